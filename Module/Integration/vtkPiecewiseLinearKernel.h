@@ -1,0 +1,58 @@
+/**
+ * @file   vtkPiecewiseLinearKernel.h
+ * @brief  Exact emission-absorption weights for one ray piece with linearly
+ *         varying attenuation, plus the special functions they need.
+ *
+ * A piece is parametrised by u in [0,1] from the front (eye side) to the back.
+ * Attenuation times length is linear, tau(u)*l = a + (b - a) u, and luminance
+ * is linear, L(u) = Lf + (Lb - Lf) u. The premultiplied colour of the piece is
+ *   C = Lf * wFront + Lb * wBack,
+ * and its opacity is alpha = 1 - exp(-(a + b)/2). Weights() returns all three
+ * to a relative accuracy of 1e-12 for a, b in [0, 1e8].
+ *
+ * All functions are pure and thread-safe; internal tables are built once on
+ * first use.
+ */
+
+#ifndef vtkPiecewiseLinearKernel_h
+#define vtkPiecewiseLinearKernel_h
+
+#include "PiecewiseIntegrationModule.h"
+
+namespace vtkPiecewiseLinearKernel
+{
+/**
+ * @brief Scaled complementary error function erfcx(x) = exp(x^2) erfc(x).
+ *
+ * Any finite x. Relative error <= 2e-14 for x >= 0. For x < 0 it uses
+ * 2 exp(x^2) - erfcx(-x) and overflows to +inf for x < about -26.6.
+ */
+PIECEWISEINTEGRATION_EXPORT double Erfcx(double x);
+
+/**
+ * @brief Dawson's integral F(x) = exp(-x^2) * integral_0^x exp(t^2) dt.
+ *
+ * Odd, any finite x, relative error <= 2e-14.
+ */
+PIECEWISEINTEGRATION_EXPORT double Dawson(double x);
+
+/**
+ * @brief Weights of the exact linear emission-absorption integral over a piece.
+ *
+ * @param a  tau_front * length, >= 0, may be +inf.
+ * @param b  tau_back * length, >= 0, may be +inf.
+ * @param wFront  on return 1 - Psi, the weight of the front luminance.
+ * @param wBack   on return Psi - zeta, the weight of the back luminance.
+ * @return alpha = 1 - zeta, where zeta = exp(-(a + b)/2) and
+ *         Psi = integral_0^1 exp(-(a u + (b - a) u^2 / 2)) du.
+ *
+ * wFront + wBack == alpha up to rounding; both are in [0, alpha]. If a or b is
+ * +inf the piece is opaque immediately behind its front: wFront = alpha = 1,
+ * wBack = 0. Negative or NaN inputs are treated as 0 so the result is never
+ * NaN.
+ */
+PIECEWISEINTEGRATION_EXPORT double Weights(double a, double b, double& wFront, double& wBack);
+}
+
+#endif
+// VTK-HeaderTest-Exclude: vtkPiecewiseLinearKernel.h

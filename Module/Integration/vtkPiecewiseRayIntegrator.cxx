@@ -1,0 +1,230 @@
+#include "vtkPiecewiseRayIntegrator.h"
+
+#include "vtkColorTransferFunction.h"
+#include "vtkDataArray.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+//------------------------------------------------------------------------------
+vtkPiecewiseRayIntegrator::vtkPiecewiseRayIntegrator()
+  : OpacityModel(EXTINCTION)
+  , TransferFunctionTolerance(1e-6)
+  , Valid(false)
+  , DataLayout(SINGLE)
+  , NumberOfComponents(0)
+  , ComponentWeights{ 1.0, 1.0, 1.0, 1.0 }
+  , ColorScale(1.0)
+  , NaNWarned(false)
+  , ModelKey(0)
+  , ModelScalarType(-1)
+  , ModelComponents(-1)
+{
+}
+
+//------------------------------------------------------------------------------
+vtkPiecewiseRayIntegrator::~vtkPiecewiseRayIntegrator() = default;
+
+//------------------------------------------------------------------------------
+const vtkPiecewiseTransferFunction* vtkPiecewiseRayIntegrator::GetTransferFunctionModel(int c) const
+{
+  return (c >= 0 && c < static_cast<int>(this->Functions.size())) ? &this->Functions[c] : nullptr;
+}
+
+//------------------------------------------------------------------------------
+void vtkPiecewiseRayIntegrator::WarnNaN()
+{
+  if (!this->NaNWarned.exchange(true))
+  {
+    vtkWarningMacro("NaN scalars: the segments that have them are left transparent "
+                    "(reported once per Initialize).");
+  }
+}
+
+//------------------------------------------------------------------------------
+bool vtkPiecewiseRayIntegrator::InitializeKernel(vtkVolume*, bool)
+{
+  return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkPiecewiseRayIntegrator::Initialize(vtkVolume* volume, vtkDataArray* scalars)
+{
+  this->NaNWarned = false;
+  vtkVolumeProperty* property = volume ? volume->GetProperty() : nullptr;
+  if (!property || !scalars)
+  {
+    vtkErrorMacro(<< (!volume ? "No volume" : (!property ? "The volume has no property" : "No scalars"))
+                  << ": nothing will be rendered.");
+    this->Valid = false;
+    this->ModelKey = 0;
+    return;
+  }
+
+  // Rebuild only when something the model depends on changed.
+  const int nc = scalars->GetNumberOfComponents();
+  vtkMTimeType key = std::max(property->GetMTime(), this->GetMTime());
+  for (int c = 0; c < std::min(std::max(nc, 1), 4); ++c)
+  {
+    // The property's getters create default functions when none is set;
+    // ask only for the ones that will be used.
+    vtkObject* color = property->GetColorChannels(c) == 1
+      ? static_cast<vtkObject*>(property->GetGrayTransferFunction(c))
+      : static_cast<vtkObject*>(property->GetRGBTransferFunction(c));
+    key = std::max(key, color->GetMTime());
+    key = std::max(key, property->GetScalarOpacity(c)->GetMTime());
+  }
+  bool changed = !this->Valid || key != this->ModelKey || nc != this->ModelComponents ||
+    scalars->GetDataType() != this->ModelScalarType;
+  if (changed)
+  {
+    this->Valid = this->BuildModel(volume, scalars);
+    this->ModelKey = this->Valid ? key : 0;
+    this->ModelComponents = nc;
+    this->ModelScalarType = scalars->GetDataType();
+  }
+  if (this->Valid)
+  {
+    this->Valid = this->InitializeKernel(volume, changed);
+    if (!this->Valid)
+    {
+      this->ModelKey = 0;
+    }
+  }
+}
+
+//------------------------------------------------------------------------------
+bool vtkPiecewiseRayIntegrator::BuildModel(vtkVolume* volume, vtkDataArray* scalars)
+{
+  vtkVolumeProperty* property = volume->GetProperty();
+  const int nc = scalars->GetNumberOfComponents();
+  if (nc < 1 || nc > 4)
+  {
+    vtkErrorMacro("Scalars with " << nc << " components: 1 to 4 are supported.");
+    return false;
+  }
+  this->NumberOfComponents = nc;
+  this->ColorScale = 1.0;
+  if (nc == 1)
+  {
+    this->DataLayout = SINGLE;
+  }
+  else if (property->GetIndependentComponents())
+  {
+    this->DataLayout = INDEPENDENT;
+  }
+  else if (nc == 2)
+  {
+    this->DataLayout = DEPENDENT_LA;
+  }
+  else if (nc == 4)
+  {
+    this->DataLayout = DEPENDENT_RGBA;
+    const int t = scalars->GetDataType();
+    if (t != VTK_FLOAT && t != VTK_DOUBLE)
+    {
+      this->ColorScale = 1.0 / scalars->GetDataTypeMax();
+    }
+  }
+  else
+  {
+    vtkErrorMacro("Dependent components need 2 (luminance, alpha) or 4 (RGB, alpha) "
+                  "components, not "
+      << nc << ".");
+    return false;
+  }
+
+  // Which (colour from, opacity from) property component each model uses.
+  struct Use
+  {
+    int Color, Opacity;
+  };
+  std::vector<Use> uses;
+  switch (this->DataLayout)
+  {
+    case SINGLE:
+      uses.push_back({ 0, 0 });
+      break;
+    case INDEPENDENT:
+      for (int c = 0; c < nc; ++c)
+      {
+        uses.push_back({ c, c });
+        this->ComponentWeights[c] = std::max(0.0, property->GetComponentWeight(c));
+      }
+      break;
+    case DEPENDENT_LA:
+      uses.push_back({ 0, -1 });
+      uses.push_back({ -1, 0 });
+      break;
+    default:
+      uses.push_back({ -1, 0 });
+      break;
+  }
+
+  this->Functions.assign(uses.size(), vtkPiecewiseTransferFunction());
+  for (size_t k = 0; k < uses.size(); ++k)
+  {
+    const int cc = uses[k].Color, oc = uses[k].Opacity;
+    vtkColorTransferFunction* color = nullptr;
+    vtkPiecewiseFunction* gray = nullptr;
+    vtkPiecewiseFunction* opacity = nullptr;
+    if (cc >= 0)
+    {
+      if (property->GetColorChannels(cc) == 1)
+      {
+        gray = property->GetGrayTransferFunction(cc);
+      }
+      else
+      {
+        color = property->GetRGBTransferFunction(cc);
+      }
+      if ((!color || color->GetSize() == 0) && (!gray || gray->GetSize() == 0))
+      {
+        vtkErrorMacro("The colour transfer function of component "
+          << cc << " is missing or empty: nothing will be rendered.");
+        return false;
+      }
+    }
+    const int unitComponent = oc >= 0 ? oc : 0;
+    if (oc >= 0)
+    {
+      opacity = property->GetScalarOpacity(oc);
+      if (!opacity || opacity->GetSize() == 0)
+      {
+        vtkErrorMacro("The scalar opacity function of component "
+          << oc << " is missing or empty: nothing will be rendered.");
+        return false;
+      }
+    }
+    std::string error;
+    if (!this->Functions[k].Build(color, gray, opacity,
+          property->GetScalarOpacityUnitDistance(unitComponent), this->OpacityModel,
+          this->GetModelTolerance(), &error))
+    {
+      vtkErrorMacro("Component " << unitComponent << ": " << error
+                                 << ": nothing will be rendered.");
+      return false;
+    }
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkPiecewiseRayIntegrator::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "OpacityModel: "
+     << (this->OpacityModel == EXTINCTION ? "Extinction" : "OpacityPerUnitDistance") << "\n";
+  os << indent << "TransferFunctionTolerance: " << this->TransferFunctionTolerance << "\n";
+  os << indent << "Valid: " << this->Valid << "\n";
+  os << indent << "Components: " << this->NumberOfComponents << "\n";
+  for (size_t k = 0; k < this->Functions.size(); ++k)
+  {
+    os << indent << "Model " << k << ": " << this->Functions[k].GetNumberOfBreakpoints()
+       << " breakpoints\n";
+  }
+}

@@ -1,0 +1,186 @@
+/**
+ * @class   vtkPiecewiseRayIntegrator
+ * @brief   Base of the Piecewise integrators: segments to pieces to colour.
+ *
+ * Owns what every Piecewise integrator shares: Initialize() validates the
+ * volume, its property and the scalars and builds one
+ * vtkPiecewiseTransferFunction per transfer function; Integrate() (in the
+ * subclasses, through a template over their kernel) reads each segment's
+ * length and end scalars, splits it at the transfer-function breakpoints into
+ * pieces along which luminance L and attenuation tau are linear, integrates
+ * each piece with the subclass's kernel and composites the pieces front to
+ * back with *under*.
+ *
+ * Data handling (documented in Documentation/optical-model.md):
+ * - one component, or any array the ZSweep mapper reduced to one value:
+ *   component 0's transfer functions;
+ * - independent components (up to 4): each component through its own
+ *   functions, mixed as a sum of emitting and absorbing species:
+ *   tau = sum_c w_c tau_c and L = sum_c w_c tau_c L_c / tau at the piece ends
+ *   (w_c: the property's component weights);
+ * - dependent, 2 components: colour from component 0 through the colour
+ *   function, opacity from component 1 through the opacity function;
+ * - dependent, 4 components: RGB taken from components 0-2 (integer types
+ *   divided by their maximum), opacity from component 3 through the opacity
+ *   function.
+ *
+ * Bad input gets a defined answer: NaN scalars make their segment
+ * transparent (one warning per Initialize); segments with a non-positive or
+ * non-finite length contribute nothing; a missing volume or property, an
+ * empty transfer function or a unit distance <= 0 is reported with
+ * vtkErrorMacro and the integrator then adds nothing to any ray.
+ *
+ * Initialize() runs on the main thread; Integrate() only reads, so one
+ * instance serves all mapper threads.
+ *
+ * @sa vtkPiecewiseTransferFunction vtkPiecewiseLinearIntegrator
+ */
+
+#ifndef vtkPiecewiseRayIntegrator_h
+#define vtkPiecewiseRayIntegrator_h
+
+#include "PiecewiseIntegrationModule.h" // For export macro
+#include "vtkUnstructuredGridVolumeRayIntegrator.h"
+
+#include "vtkPiecewiseTransferFunction.h" // For the transfer-function core
+
+#include <atomic> // For the once-per-Initialize warning
+#include <vector> // For the per-component functions
+
+class vtkVolumeProperty;
+
+class PIECEWISEINTEGRATION_EXPORT vtkPiecewiseRayIntegrator
+  : public vtkUnstructuredGridVolumeRayIntegrator
+{
+public:
+  vtkTypeMacro(vtkPiecewiseRayIntegrator, vtkUnstructuredGridVolumeRayIntegrator);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum
+  {
+    /// VTK's model: tau = opacity / unit distance (the default).
+    EXTINCTION = vtkPiecewiseTransferFunction::Extinction,
+    /// VTK's GPU image mappers: tau = -ln(1 - opacity) / unit distance.
+    OPACITY_PER_UNIT_DISTANCE = vtkPiecewiseTransferFunction::OpacityPerUnitDistance
+  };
+
+  ///@{
+  /**
+   * How opacity transfer-function values become attenuation. Default
+   * EXTINCTION, so swapping a VTK integrator for a Piecewise one changes
+   * accuracy, not the look.
+   */
+  vtkSetClampMacro(OpacityModel, int, EXTINCTION, OPACITY_PER_UNIT_DISTANCE);
+  vtkGetMacro(OpacityModel, int);
+  void SetOpacityModelToExtinction() { this->SetOpacityModel(EXTINCTION); }
+  void SetOpacityModelToOpacityPerUnitDistance()
+  {
+    this->SetOpacityModel(OPACITY_PER_UNIT_DISTANCE);
+  }
+  ///@}
+
+  ///@{
+  /**
+   * Largest deviation allowed between VTK's evaluation of the transfer
+   * functions (colour spaces, midpoint/sharpness, log scale) and the
+   * piecewise-linear model the kernels integrate, in colour and opacity
+   * units. Functions that are linear between their nodes (RGB, midpoint 0.5,
+   * sharpness 0) are modelled exactly whatever this is. Default 1e-6.
+   */
+  vtkSetClampMacro(TransferFunctionTolerance, double, 1e-12, 1.0);
+  vtkGetMacro(TransferFunctionTolerance, double);
+  ///@}
+
+  /**
+   * Validate the input and build the transfer-function model (rebuilt only
+   * when the property, its functions, the scalars' layout or this object
+   * changed).
+   */
+  void Initialize(vtkVolume* volume, vtkDataArray* scalars) override;
+
+  /// False when the last Initialize() failed (the integrator is transparent).
+  bool IsValid() const { return this->Valid; }
+
+  /// The model of component `c` (valid after Initialize()).
+  const vtkPiecewiseTransferFunction* GetTransferFunctionModel(int c) const;
+
+protected:
+  vtkPiecewiseRayIntegrator();
+  ~vtkPiecewiseRayIntegrator() override;
+
+  /**
+   * Hook for subclasses: build kernel state (tables) after the model was
+   * (re)built or when `modelChanged` is false but Initialize was called
+   * again. Return false after reporting an error to make the integrator
+   * transparent.
+   */
+  virtual bool InitializeKernel(vtkVolume* volume, bool modelChanged);
+
+  /// Tolerance used to build the model; the reference integrator tightens it.
+  virtual double GetModelTolerance() { return this->TransferFunctionTolerance; }
+
+  enum Layout
+  {
+    SINGLE,
+    INDEPENDENT,
+    DEPENDENT_LA,  // luminance (colour TF of comp 0) + alpha (opacity TF of comp 1)
+    DEPENDENT_RGBA // RGB direct + alpha (opacity TF of comp 3)
+  };
+
+  /// Called once per segment whose NaN scalars made it transparent.
+  void WarnNaN();
+
+  /**
+   * The Integrate() loop, written once (vtkPiecewiseRayIntegratorImpl.h):
+   * reads the arrays in their own type, drops invalid segments, and calls
+   * `segment(length, frontScalars, backScalars, nc, rgba)` per valid segment,
+   * where rgba is the premultiplied colour accumulated in front, updated by
+   * the call with *under*; stops once the ray is opaque.
+   */
+  template <typename SegmentFunction>
+  void IntegrateWith(SegmentFunction& segment, vtkDoubleArray* lengths, vtkDataArray* nearScalars,
+    vtkDataArray* farScalars, float color[4]);
+
+  /**
+   * The standard segment function: split at the breakpoints of every model
+   * (per the data layout), then `kernel(length, front, back, rgba)` per piece,
+   * composited with *under*.
+   */
+  template <typename PieceKernel>
+  void IntegratePieces(const PieceKernel& kernel, vtkDoubleArray* lengths,
+    vtkDataArray* nearScalars, vtkDataArray* farScalars, float color[4]);
+
+  /**
+   * Split one segment into pieces per the data layout and call
+   * `piece(length, front, back)` front to back.
+   */
+  template <typename PieceFunction>
+  void ForEachPiece(double length, const double* sf, const double* sb, int nc,
+    PieceFunction&& piece) const;
+
+  int OpacityModel;
+  double TransferFunctionTolerance;
+
+  // State built by Initialize; read-only during Integrate.
+  bool Valid;
+  int DataLayout;
+  int NumberOfComponents;
+  double ComponentWeights[4];
+  double ColorScale; // DEPENDENT_RGBA: 1 / (integer type maximum) or 1
+  // SINGLE/INDEPENDENT: one model per component. DEPENDENT_LA: [0] colour of
+  // comp 0, [1] opacity of comp 1. DEPENDENT_RGBA: [0] opacity of comp 3.
+  std::vector<vtkPiecewiseTransferFunction> Functions;
+
+private:
+  bool BuildModel(vtkVolume* volume, vtkDataArray* scalars);
+
+  std::atomic<bool> NaNWarned;
+  vtkMTimeType ModelKey;
+  int ModelScalarType;
+  int ModelComponents;
+
+  vtkPiecewiseRayIntegrator(const vtkPiecewiseRayIntegrator&) = delete;
+  void operator=(const vtkPiecewiseRayIntegrator&) = delete;
+};
+
+#endif

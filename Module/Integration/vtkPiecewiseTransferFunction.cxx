@@ -1,0 +1,331 @@
+#include "vtkPiecewiseTransferFunction.h"
+
+#include "vtkColorTransferFunction.h"
+#include "vtkPiecewiseFunction.h"
+
+#include <cmath>
+#include <limits>
+
+namespace
+{
+// tau beyond this is "opaque" for every length that matters; keeps products
+// like tau*l and the kernels' squares finite (opacity 1 in the per-unit model
+// would be +inf).
+constexpr double MaximumTau = 1e30;
+// Bisection depth limit: a step (sharpness 1) is resolved to 2^-24 of its
+// node interval.
+constexpr int MaximumDepth = 24;
+
+// One VTK function (colour, gray or opacity) as the model sees it.
+struct Source
+{
+  vtkColorTransferFunction* Color = nullptr;
+  vtkPiecewiseFunction* Function = nullptr;
+  double Range[2] = { 0.0, 0.0 };
+  bool KnownLinear = true; // every interval linear in the scalar as VTK evaluates it
+
+  void Eval(double s, double out[3]) const
+  {
+    if (this->Color)
+    {
+      this->Color->GetColor(s, out);
+    }
+    else if (this->Function)
+    {
+      out[0] = out[1] = out[2] = this->Function->GetValue(s);
+    }
+    else
+    {
+      out[0] = out[1] = out[2] = 0.0; // absent: no emission / no attenuation
+    }
+  }
+  // One-sided limits at s. Outside its range VTK returns the end node's
+  // value when clamping, else zero; ask VTK itself there, since its value at
+  // the end node can differ slightly (Lab round trip) from the clamped one.
+  void Limits(double s, double left[3], double right[3]) const
+  {
+    this->Eval(s, right);
+    left[0] = right[0];
+    left[1] = right[1];
+    left[2] = right[2];
+    const double away = 1.0 + std::abs(s);
+    if (s == this->Range[0])
+    {
+      this->Eval(s - away, left);
+    }
+    if (s == this->Range[1])
+    {
+      this->Eval(s + away, right);
+    }
+  }
+};
+
+struct Builder
+{
+  Source ColorSource;
+  Source OpacitySource;
+  double UnitDistance = 1.0;
+  int Model = vtkPiecewiseTransferFunction::Extinction;
+  double Tolerance = 1e-6;
+
+  double Tau(double opacity) const
+  {
+    // Opacities outside [0,1] (and NaN) get a defined meaning: clamped.
+    const double o = opacity > 0.0 ? (opacity < 1.0 ? opacity : 1.0) : 0.0;
+    double tau = this->Model == vtkPiecewiseTransferFunction::OpacityPerUnitDistance
+      ? -std::log1p(-o) / this->UnitDistance
+      : o / this->UnitDistance;
+    return tau < MaximumTau ? tau : MaximumTau;
+  }
+  vtkPiecewiseTransferFunction::Value Make(const double rgb[3], const double opacity[3]) const
+  {
+    vtkPiecewiseTransferFunction::Value v;
+    for (int c = 0; c < 3; ++c)
+    {
+      // Negative colour (Lab/Diverging round-off, bad nodes) would emit
+      // negative light; clamp to zero.
+      v.L[c] = rgb[c] > 0.0 ? rgb[c] : 0.0;
+    }
+    v.Tau = this->Tau(opacity[0]);
+    return v;
+  }
+  vtkPiecewiseTransferFunction::Value Exact(double s) const
+  {
+    double rgb[3], o[3];
+    this->ColorSource.Eval(s, rgb);
+    this->OpacitySource.Eval(s, o);
+    return this->Make(rgb, o);
+  }
+  bool KnownLinear() const
+  {
+    return this->ColorSource.KnownLinear && this->OpacitySource.KnownLinear &&
+      this->Model == vtkPiecewiseTransferFunction::Extinction;
+  }
+  // Deviation of the exact function from the chord, in the tolerance's units.
+  double Deviation(const vtkPiecewiseTransferFunction::Value& exact,
+    const vtkPiecewiseTransferFunction::Value& chord) const
+  {
+    double d = 0.0;
+    for (int c = 0; c < 3; ++c)
+    {
+      d = std::max(d, std::abs(exact.L[c] - chord.L[c]));
+    }
+    // Compare attenuation per unit distance: opacity units in VTK's model,
+    // relative above 1 in the per-unit-distance model where tau is unbounded.
+    const double t = exact.Tau * this->UnitDistance, tc = chord.Tau * this->UnitDistance;
+    return std::max(d, std::abs(t - tc) / std::max(1.0, t));
+  }
+};
+
+void ReadNodes(vtkColorTransferFunction* f, std::vector<double>& x, Source& src)
+{
+  const int n = f->GetSize();
+  for (int i = 0; i < n; ++i)
+  {
+    double v[6];
+    f->GetNodeValue(i, v);
+    if (std::isfinite(v[0]))
+    {
+      x.push_back(v[0]);
+    }
+    if (v[4] != 0.5 || v[5] != 0.0)
+    {
+      src.KnownLinear = false;
+    }
+  }
+  if (f->GetColorSpace() != VTK_CTF_RGB || f->GetScale() != VTK_CTF_LINEAR)
+  {
+    src.KnownLinear = false;
+  }
+}
+
+void ReadNodes(vtkPiecewiseFunction* f, std::vector<double>& x, Source& src)
+{
+  const int n = f->GetSize();
+  for (int i = 0; i < n; ++i)
+  {
+    double v[4];
+    f->GetNodeValue(i, v);
+    if (std::isfinite(v[0]))
+    {
+      x.push_back(v[0]);
+    }
+    if (v[2] != 0.5 || v[3] != 0.0)
+    {
+      src.KnownLinear = false;
+    }
+  }
+  if (f->GetUseLogScale())
+  {
+    src.KnownLinear = false;
+  }
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+bool vtkPiecewiseTransferFunction::Build(vtkColorTransferFunction* color,
+  vtkPiecewiseFunction* gray, vtkPiecewiseFunction* opacity, double unitDistance,
+  int opacityModel, double tolerance, std::string* error)
+{
+  this->X.clear();
+  this->Left.clear();
+  this->Right.clear();
+  this->Finish();
+  auto fail = [error](const char* why) {
+    if (error)
+    {
+      *error = why;
+    }
+    return false;
+  };
+  if (color && color->GetSize() == 0)
+  {
+    color = nullptr;
+  }
+  if (gray && gray->GetSize() == 0)
+  {
+    gray = nullptr;
+  }
+  if (opacity && opacity->GetSize() == 0)
+  {
+    opacity = nullptr;
+  }
+  if (!color && !gray && !opacity)
+  {
+    return fail("the transfer functions are missing or have no nodes");
+  }
+  if (!(unitDistance > 0.0) || !std::isfinite(unitDistance))
+  {
+    return fail("the scalar opacity unit distance must be positive and finite");
+  }
+
+  Builder b;
+  b.UnitDistance = unitDistance;
+  b.Model = opacityModel == OpacityPerUnitDistance ? OpacityPerUnitDistance : Extinction;
+  b.Tolerance = tolerance > 0.0 ? tolerance : 1e-6;
+
+  std::vector<double> nodes;
+  if (color)
+  {
+    b.ColorSource.Color = color;
+    color->GetRange(b.ColorSource.Range);
+    ReadNodes(color, nodes, b.ColorSource);
+  }
+  else if (gray)
+  {
+    b.ColorSource.Function = gray;
+    gray->GetRange(b.ColorSource.Range);
+    ReadNodes(gray, nodes, b.ColorSource);
+  }
+  if (opacity)
+  {
+    b.OpacitySource.Function = opacity;
+    opacity->GetRange(b.OpacitySource.Range);
+    ReadNodes(opacity, nodes, b.OpacitySource);
+  }
+  if (nodes.empty())
+  {
+    return fail("the transfer functions have no finite node");
+  }
+  std::sort(nodes.begin(), nodes.end());
+  nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
+
+  // Breakpoint values, one-sided where a range ends without clamping.
+  std::vector<Value> left(nodes.size()), right(nodes.size());
+  for (size_t j = 0; j < nodes.size(); ++j)
+  {
+    double cl[3], cr[3], ol[3], orr[3];
+    b.ColorSource.Limits(nodes[j], cl, cr);
+    b.OpacitySource.Limits(nodes[j], ol, orr);
+    left[j] = b.Make(cl, ol);
+    right[j] = b.Make(cr, orr);
+  }
+
+  // Refine each interval by bisection until the chord meets the tolerance.
+  const bool linear = b.KnownLinear();
+  static const double probes[] = { 0.125, 0.375, 0.5, 0.625, 0.875 };
+  struct Interval
+  {
+    double X0, X1;
+    Value V0, V1;
+    int Depth;
+  };
+  std::vector<Interval> stack;
+  for (size_t j = 0; j < nodes.size(); ++j)
+  {
+    this->X.push_back(nodes[j]);
+    this->Left.push_back(left[j]);
+    this->Right.push_back(right[j]);
+    if (j + 1 == nodes.size() || linear)
+    {
+      continue;
+    }
+    // Depth-first, upper half pushed first, so points come out ascending.
+    stack.push_back({ nodes[j], nodes[j + 1], right[j], left[j + 1], 0 });
+    while (!stack.empty())
+    {
+      Interval iv = stack.back();
+      stack.pop_back();
+      double worst = 0.0;
+      for (double t : probes)
+      {
+        const double s = iv.X0 + t * (iv.X1 - iv.X0);
+        worst = std::max(worst, b.Deviation(b.Exact(s), Blend(iv.V0, iv.V1, t)));
+      }
+      const double mid = 0.5 * (iv.X0 + iv.X1);
+      if (worst <= b.Tolerance || iv.Depth >= MaximumDepth || !(mid > iv.X0 && mid < iv.X1))
+      {
+        if (iv.X0 != nodes[j])
+        {
+          this->X.push_back(iv.X0);
+          this->Left.push_back(iv.V0);
+          this->Right.push_back(iv.V0);
+        }
+        continue;
+      }
+      const Value vm = b.Exact(mid);
+      stack.push_back({ mid, iv.X1, vm, iv.V1, iv.Depth + 1 });
+      stack.push_back({ iv.X0, mid, iv.V0, vm, iv.Depth + 1 });
+    }
+  }
+  this->Finish();
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkPiecewiseTransferFunction::BuildLinear(
+  const std::vector<double>& x, const std::vector<Value>& values)
+{
+  this->X.clear();
+  this->Left.clear();
+  this->Right.clear();
+  if (x.empty() || x.size() != values.size() || !std::is_sorted(x.begin(), x.end()))
+  {
+    this->Finish();
+    return false;
+  }
+  for (size_t j = 0; j < x.size(); ++j)
+  {
+    if (!this->X.empty() && this->X.back() == x[j])
+    {
+      this->Right.back() = values[j]; // a repeated x is a jump
+      continue;
+    }
+    this->X.push_back(x[j]);
+    this->Left.push_back(values[j]);
+    this->Right.push_back(values[j]);
+  }
+  this->Finish();
+  return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkPiecewiseTransferFunction::Finish()
+{
+  this->MaxTau = 0.0;
+  for (size_t j = 0; j < this->X.size(); ++j)
+  {
+    this->MaxTau = std::max(this->MaxTau, std::max(this->Left[j].Tau, this->Right[j].Tau));
+  }
+  this->Transparent = !(this->MaxTau > 0.0);
+}

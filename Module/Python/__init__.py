@@ -1,0 +1,13 @@
+"""Piecewise: piecewise integrators of the volume rendering integral for VTK.
+
+    import piecewise
+    mapper.SetRayIntegrator(piecewise.vtkPiecewiseLinearIntegrator())
+"""
+# VTK's own wrapped modules must be loaded first so that the base classes
+# (vtkUnstructuredGridVolumeRayIntegrator, ...) are known to Python.
+import vtkmodules.vtkCommonCore  # noqa: F401
+import vtkmodules.vtkRenderingVolume  # noqa: F401
+
+from .PiecewiseIntegration import *  # noqa: F401,F403
+
+__version__ = "@PROJECT_VERSION@"

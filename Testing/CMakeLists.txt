@@ -1,0 +1,19 @@
+# Entered by vtk_module_build for Piecewise::Integration (TEST_DIRECTORY_NAME).
+# Tests that read the real datasets find them here, or skip with a reason.
+set(PIECEWISE_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH
+  "Directory of the optional real datasets (post.vtk, disk_out_ref.ex2, ...)")
+
+add_subdirectory(Cxx)
+if (PIECEWISE_WRAP_PYTHON)
+  add_subdirectory(Python)
+endif ()
+
+# The installed CMake package, consumed by examples/consumer.
+find_program(PIECEWISE_PYTHON_FOR_INSTALL NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+add_test(NAME PiecewiseInstall-Consumer
+  COMMAND "${CMAKE_COMMAND}"
+    "-DBUILD_DIR=${CMAKE_BINARY_DIR}" "-DSOURCE_DIR=${PROJECT_SOURCE_DIR}"
+    "-DWORK_DIR=${CMAKE_BINARY_DIR}/consumer-test"
+    "-DPYTHON=$<$<BOOL:${PIECEWISE_WRAP_PYTHON}>:${PIECEWISE_PYTHON_FOR_INSTALL}>"
+    -P "${CMAKE_CURRENT_SOURCE_DIR}/ConsumerTest.cmake")
+set_tests_properties(PiecewiseInstall-Consumer PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE)

@@ -1,0 +1,15 @@
+vtk_add_test_cxx(PiecewiseIntegrationCxxTests tests
+  NO_DATA NO_VALID NO_OUTPUT
+  TestPiecewiseLinearKernel.cxx
+  TestPiecewiseTransferFunction.cxx
+  TestPiecewiseCompositing.cxx)
+# One baseline per integrator, same source file.
+set(piecewise_image_integrators Homogeneous Linear)
+foreach (integrator IN LISTS piecewise_image_integrators)
+  set(TestPiecewiseRayCastMapper${integrator}_ARGS --integrator ${integrator})
+  vtk_add_test_cxx(PiecewiseIntegrationCxxTests tests
+    NO_DATA DISABLE_FLOATING_POINT_EXCEPTIONS
+    TestPiecewiseRayCastMapper${integrator},TestPiecewiseRayCastMapper.cxx)
+endforeach ()
+vtk_test_cxx_executable(PiecewiseIntegrationCxxTests tests
+  RENDERING_FACTORY DISABLE_FLOATING_POINT_EXCEPTIONS)

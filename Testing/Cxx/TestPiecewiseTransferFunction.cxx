@@ -1,0 +1,180 @@
+// Tests of the transfer-function core (vtkPiecewiseTransferFunction):
+// breakpoints, exactness for linear functions, tolerance for non-linear
+// ones, clamping, jumps, piece splitting in both directions, bad input.
+#include "vtkColorTransferFunction.h"
+#include "vtkNew.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkPiecewiseTransferFunction.h"
+
+#include <cmath>
+#include <iostream>
+#include <string>
+#include <vector>
+
+namespace
+{
+int failures = 0;
+void Check(bool ok, const std::string& what)
+{
+  if (!ok)
+  {
+    std::cerr << "FAIL: " << what << "\n";
+    ++failures;
+  }
+}
+
+using Value = vtkPiecewiseTransferFunction::Value;
+
+// Largest difference between the model and VTK's own evaluation.
+double MaxDeviation(const vtkPiecewiseTransferFunction& m, vtkColorTransferFunction* c,
+  vtkPiecewiseFunction* o, double unit, double lo, double hi, bool perUnit = false)
+{
+  double worst = 0.0;
+  for (int i = 0; i <= 20000; ++i)
+  {
+    const double s = lo + (hi - lo) * (i + 0.5) / 20001.0; // not on a node: one-sided there
+    const Value v = m.Evaluate(s);
+    double rgb[3];
+    c->GetColor(s, rgb);
+    double op = std::min(1.0, std::max(0.0, o->GetValue(s)));
+    const double tau = perUnit ? -std::log1p(-op) : op;
+    for (int k = 0; k < 3; ++k)
+    {
+      worst = std::max(worst, std::abs(v.L[k] - std::max(0.0, rgb[k])));
+    }
+    worst = std::max(worst, std::abs(v.Tau * unit - tau) / std::max(1.0, tau));
+  }
+  return worst;
+}
+} // namespace
+
+int TestPiecewiseTransferFunction(int, char*[])
+{
+  // 1. Unaligned nodes, RGB, linear: the model is exact, breakpoints = union.
+  vtkNew<vtkColorTransferFunction> color;
+  color->AddRGBPoint(0.0, 0.0, 0.0, 1.0);
+  color->AddRGBPoint(0.5, 0.0, 1.0, 0.0);
+  color->AddRGBPoint(1.0, 1.0, 0.0, 0.0);
+  vtkNew<vtkPiecewiseFunction> opacity;
+  opacity->AddPoint(0.2, 0.0);
+  opacity->AddPoint(0.61, 1.0);
+  opacity->AddPoint(0.62, 0.1);
+  opacity->AddPoint(0.9, 0.5);
+  vtkPiecewiseTransferFunction model;
+  std::string error;
+  Check(model.Build(color, nullptr, opacity, 2.0, vtkPiecewiseTransferFunction::Extinction, 1e-6,
+          &error),
+    "build linear: " + error);
+  Check(model.GetNumberOfBreakpoints() == 7,
+    "union of 3 colour and 4 opacity nodes has 7 breakpoints, got " +
+      std::to_string(model.GetNumberOfBreakpoints()));
+  const double d1 = MaxDeviation(model, color, opacity, 2.0, -0.5, 1.5);
+  Check(d1 < 1e-14, "linear RGB model is exact, deviation " + std::to_string(d1));
+  Check(std::abs(model.GetMaximumTau() - 0.5) < 1e-15, "max tau = 1 / unit distance 2");
+
+  // 2. Piece splitting: lengths add up, the ends match the model, both ways.
+  for (int dir = 0; dir < 2; ++dir)
+  {
+    const double sf = dir ? 1.2 : -0.3, sb = dir ? -0.3 : 1.2, len = 3.0;
+    double total = 0.0, u = 0.0;
+    int pieces = 0;
+    bool continuous = true;
+    model.ForEachPiece(sf, sb, len, [&](double l, const Value& f, const Value& b) {
+      const double s0 = sf + (sb - sf) * u / len, s1 = sf + (sb - sf) * (u + l) / len;
+      const Value e0 = model.Evaluate(s0), e1 = model.Evaluate(s1);
+      continuous = continuous && std::abs(e0.Tau - f.Tau) < 1e-12 &&
+        std::abs(e1.Tau - b.Tau) < 1e-12 && std::abs(e0.L[1] - f.L[1]) < 1e-12;
+      u += l;
+      total += l;
+      ++pieces;
+    });
+    Check(std::abs(total - len) < 1e-12, "piece lengths add up to the segment");
+    Check(pieces == 8, "a segment across all 7 breakpoints has 8 pieces, got " +
+        std::to_string(pieces));
+    Check(continuous, "piece ends are the model's values (direction " + std::to_string(dir) + ")");
+  }
+  int single = 0;
+  model.ForEachPiece(0.3, 0.3, 1.0, [&](double l, const Value& f, const Value& b) {
+    single += (l == 1.0 && f.Tau == b.Tau) ? 1 : 100;
+  });
+  Check(single == 1, "equal end scalars give one constant piece");
+
+  // 3. Clamping: off -> zero outside, with a jump at the range ends.
+  color->ClampingOff();
+  opacity->ClampingOff();
+  Check(model.Build(color, nullptr, opacity, 1.0, 0, 1e-6, &error), "build unclamped");
+  Check(model.Evaluate(-1.0).Tau == 0.0 && model.Evaluate(-1.0).L[2] == 0.0,
+    "unclamped: zero below the range");
+  Check(model.Evaluate(2.0).Tau == 0.0 && model.Evaluate(2.0).L[0] == 0.0,
+    "unclamped: zero above the range");
+  Check(std::abs(model.Evaluate(0.95).Tau - opacity->GetValue(0.95)) < 1e-14,
+    "unclamped: unchanged inside");
+  const double d3 = MaxDeviation(model, color, opacity, 1.0, -0.5, 1.5);
+  Check(d3 < 1e-14, "unclamped model matches VTK, deviation " + std::to_string(d3));
+  color->ClampingOn();
+  opacity->ClampingOn();
+
+  // 4. Non-linear colour spaces and node parameters: within tolerance.
+  for (int space : { VTK_CTF_HSV, VTK_CTF_LAB, VTK_CTF_DIVERGING })
+  {
+    color->SetColorSpace(space);
+    const double tol = 1e-5;
+    Check(model.Build(color, nullptr, opacity, 1.0, 0, tol, &error), "build colour space");
+    const double d = MaxDeviation(model, color, opacity, 1.0, -0.2, 1.2);
+    // Probed at 5 points per interval, so allow a factor 2 between probes.
+    Check(d < 2 * tol, "colour space " + std::to_string(space) + ": deviation " +
+        std::to_string(d) + " breakpoints " + std::to_string(model.GetNumberOfBreakpoints()));
+    Check(model.GetNumberOfBreakpoints() > 7, "non-linear colour space is subdivided");
+  }
+  color->SetColorSpaceToRGB();
+  vtkNew<vtkPiecewiseFunction> curved;
+  curved->AddPoint(0.0, 0.0, 0.2, 0.6); // midpoint 0.2, sharpness 0.6
+  curved->AddPoint(1.0, 0.8, 0.5, 0.0);
+  Check(model.Build(color, nullptr, curved, 1.0, 0, 1e-6, &error), "build sharpness");
+  const double d4 = MaxDeviation(model, color, curved, 1.0, 0.0, 1.0);
+  Check(d4 < 2e-6, "midpoint/sharpness within tolerance, deviation " + std::to_string(d4));
+
+  // 5. Opacity outside [0,1] is clamped; the per-unit-distance model.
+  vtkNew<vtkPiecewiseFunction> wild;
+  wild->AddPoint(0.0, -0.5);
+  wild->AddPoint(1.0, 3.0);
+  Check(model.Build(color, nullptr, wild, 0.5, 0, 1e-6, &error), "build wild opacity");
+  Check(model.Evaluate(-1.0).Tau == 0.0 && model.Evaluate(2.0).Tau == 2.0,
+    "opacity clamped to [0,1] before dividing by the unit distance");
+  Check(model.Build(color, nullptr, opacity, 1.0,
+          vtkPiecewiseTransferFunction::OpacityPerUnitDistance, 1e-7, &error),
+    "build per-unit-distance");
+  const double d5 = MaxDeviation(model, color, opacity, 1.0, -0.2, 1.2, true);
+  Check(d5 < 2e-7, "per-unit-distance tau within tolerance, deviation " + std::to_string(d5));
+  Check(std::isfinite(model.GetMaximumTau()) && model.GetMaximumTau() > 1e20,
+    "opacity 1 in the per-unit-distance model is a finite, huge tau");
+
+  // 6. Bad input: no nodes, bad unit distance -> false with a message.
+  vtkNew<vtkPiecewiseFunction> empty;
+  vtkNew<vtkColorTransferFunction> emptyColor;
+  error.clear();
+  Check(!model.Build(emptyColor, nullptr, empty, 1.0, 0, 1e-6, &error) && !error.empty() &&
+      model.IsTransparent(),
+    "empty functions are refused");
+  error.clear();
+  Check(!model.Build(color, nullptr, opacity, 0.0, 0, 1e-6, &error) && !error.empty(),
+    "unit distance 0 is refused");
+  Check(!model.Build(color, nullptr, opacity, -1.0, 0, 1e-6, &error), "negative unit distance");
+  Check(!model.Build(color, nullptr, opacity, NAN, 0, 1e-6, &error), "NaN unit distance");
+  Check(model.Evaluate(0.5).Tau == 0.0, "a failed build is transparent");
+
+  // 7. A single node: constant everywhere.
+  vtkNew<vtkPiecewiseFunction> one;
+  one->AddPoint(0.3, 0.25);
+  Check(model.Build(color, nullptr, one, 1.0, 0, 1e-6, &error), "single node");
+  Check(model.Evaluate(-5).Tau == 0.25 && model.Evaluate(5).Tau == 0.25,
+    "a single clamped opacity node is constant");
+
+  if (failures)
+  {
+    std::cerr << failures << " failure(s)\n";
+    return EXIT_FAILURE;
+  }
+  std::cout << "transfer-function core: all checks passed\n";
+  return EXIT_SUCCESS;
+}

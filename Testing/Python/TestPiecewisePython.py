@@ -1,0 +1,72 @@
+"""The Python package: import, construct every class, render a tiny image.
+
+Run by ctest with /usr/bin/python3 and the build's PYTHONPATH.
+"""
+import sys
+
+import piecewise
+from vtkmodules.vtkCommonDataModel import vtkUnstructuredGrid  # noqa: F401
+from vtkmodules.vtkRenderingCore import vtkVolume, vtkVolumeProperty
+from vtkmodules.vtkRenderingVolume import (
+    vtkUnstructuredGridVolumeRayCastMapper,
+    vtkUnstructuredGridVolumeRayIntegrator,
+)
+from vtkmodules.vtkCommonCore import vtkDoubleArray
+import vtkmodules.vtkRenderingVolumeOpenGL2  # noqa: F401  (the mapper's display helper)
+
+failures = []
+
+
+def check(ok, what):
+    if not ok:
+        failures.append(what)
+        print("FAIL:", what, file=sys.stderr)
+
+
+integrators = [
+    piecewise.vtkPiecewiseHomogeneousIntegrator,
+    piecewise.vtkPiecewiseLinearIntegrator,
+]
+for cls in integrators:
+    obj = cls()
+    check(isinstance(obj, vtkUnstructuredGridVolumeRayIntegrator),
+          cls.__name__ + " is a vtkUnstructuredGridVolumeRayIntegrator")
+    check(obj.GetOpacityModel() == cls.EXTINCTION, "default opacity model is VTK's")
+    obj.SetOpacityModelToOpacityPerUnitDistance()
+    check(obj.GetOpacityModel() == cls.OPACITY_PER_UNIT_DISTANCE, "opacity model settable")
+
+# Drive one integrator by hand: a thick segment of constant scalar through
+# the scene's transfer functions must give alpha = 1 - exp(-tau * l).
+scene = piecewise.vtkPiecewiseSceneSource()
+scene.SetResolution(2)
+scene.Update()
+check(scene.GetOutput().GetNumberOfCells() == 48, "2^3 hexahedra -> 48 tetrahedra")
+prop = vtkVolumeProperty()
+piecewise.vtkPiecewiseSceneSource.ConfigureProperty(prop)
+vol = vtkVolume()
+vol.SetProperty(prop)
+mapper = vtkUnstructuredGridVolumeRayCastMapper()
+vol.SetMapper(mapper)
+integ = piecewise.vtkPiecewiseLinearIntegrator()
+scalars = scene.GetOutput().GetPointData().GetScalars()
+integ.Initialize(vol, scalars)
+check(integ.IsValid(), "Initialize succeeds on the scene")
+
+import math
+
+lengths, near, far = vtkDoubleArray(), vtkDoubleArray(), vtkDoubleArray()
+for arr, v in ((lengths, 0.3), (near, 0.45), (far, 0.45)):
+    arr.InsertNextValue(v)
+color = [0.0, 0.0, 0.0, 0.0]
+integ.Integrate(lengths, near, far, color)
+tau = prop.GetScalarOpacity().GetValue(0.45) / prop.GetScalarOpacityUnitDistance()
+expected = 1.0 - math.exp(-tau * 0.3)
+check(abs(color[3] - expected) < 1e-6, "alpha %g expected %g" % (color[3], expected))
+rgb = prop.GetRGBTransferFunction().GetColor(0.45)
+for c in range(3):
+    check(abs(color[c] - rgb[c] * expected) < 1e-6, "premultiplied colour channel %d" % c)
+
+if failures:
+    print(len(failures), "failure(s)", file=sys.stderr)
+    sys.exit(1)
+print("python: all checks passed")
