@@ -1,7 +1,12 @@
 set(classes
   vtkPiecewiseHomogeneousIntegrator
   vtkPiecewiseLinearIntegrator
+  vtkPiecewisePartialPreIntegrator
+  vtkPiecewisePreIntegrator
+  vtkPiecewiseQuadratureIntegrator
+  vtkPiecewiseRayCastImageFilter
   vtkPiecewiseRayIntegrator
+  vtkPiecewiseReferenceIntegrator
   vtkPiecewiseSceneSource)
 
 # Non-vtkObject core shared with the other Piecewise modules (installed, not wrapped).

@@ -203,7 +203,7 @@ bool vtkPiecewiseRayIntegrator::BuildModel(vtkVolume* volume, vtkDataArray* scal
     std::string error;
     if (!this->Functions[k].Build(color, gray, opacity,
           property->GetScalarOpacityUnitDistance(unitComponent), this->OpacityModel,
-          this->GetModelTolerance(), &error))
+          this->GetBuildTolerance(), &error))
     {
       vtkErrorMacro("Component " << unitComponent << ": " << error
                                  << ": nothing will be rendered.");

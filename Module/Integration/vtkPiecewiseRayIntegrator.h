@@ -117,7 +117,7 @@ protected:
   virtual bool InitializeKernel(vtkVolume* volume, bool modelChanged);
 
   /// Tolerance used to build the model; the reference integrator tightens it.
-  virtual double GetModelTolerance() { return this->TransferFunctionTolerance; }
+  virtual double GetBuildTolerance() { return this->TransferFunctionTolerance; }
 
   enum Layout
   {
@@ -157,6 +157,20 @@ protected:
   template <typename PieceFunction>
   void ForEachPiece(double length, const double* sf, const double* sb, int nc,
     PieceFunction&& piece) const;
+
+  /// L and tau at one point of scalar space (all components), per the layout.
+  vtkPiecewiseTransferFunction::Value EvaluatePoint(const double* s, int nc) const;
+
+  /// One model and the data component it reads.
+  struct Channel
+  {
+    const vtkPiecewiseTransferFunction* F;
+    int C;
+  };
+  int GetChannels(int nc, Channel channels[4]) const;
+  /// The layout's mixing rule: per-channel values (and the scalars) -> L, tau.
+  vtkPiecewiseTransferFunction::Value Combine(
+    const vtkPiecewiseTransferFunction::Value* perChannel, const double* s, int nc) const;
 
   int OpacityModel;
   double TransferFunctionTolerance;

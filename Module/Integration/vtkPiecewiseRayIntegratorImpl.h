@@ -17,6 +17,7 @@
 #include "vtkSetGet.h"
 
 #include <algorithm>
+#include <cfloat>
 #include <cmath>
 #include <vector>
 
@@ -35,17 +36,16 @@ inline bool SanitizeScalars(double& sf, double& sb)
     return false;
   }
   const bool fi = std::isinf(sf), bi = std::isinf(sb);
-  if (fi && bi)
+  if (fi && bi && sf != sb)
   {
-    return sf == sb;
+    return false;
   }
-  if (fi)
+  // The largest finite scalar of that sign: beyond every breakpoint, where
+  // the model is constant, and safe in arithmetic (inf * 0 would be NaN).
+  const double end = std::copysign(DBL_MAX, fi ? sf : sb);
+  if (fi || bi)
   {
-    sb = sf;
-  }
-  else if (bi)
-  {
-    sf = sb;
+    sf = sb = end;
   }
   return true;
 }
@@ -63,17 +63,25 @@ bool IntegrateTyped(SegmentFunction& segment, const double* lengths, vtkIdType n
     {
       continue; // non-positive, NaN and infinite lengths contribute nothing
     }
-    bool ok = true;
+    bool finite = true;
     for (int c = 0; c < nc; ++c)
     {
       sf[c] = static_cast<double>(nearP[i * stride + c]);
       sb[c] = static_cast<double>(farP[i * stride + c]);
-      ok = SanitizeScalars(sf[c], sb[c]) && ok;
+      finite = finite && std::abs(sf[c]) <= DBL_MAX && std::abs(sb[c]) <= DBL_MAX;
     }
-    if (!ok)
+    if (!finite) // rare: one predictable branch on the common path
     {
-      sawNaN = true;
-      continue;
+      bool ok = true;
+      for (int c = 0; c < nc; ++c)
+      {
+        ok = SanitizeScalars(sf[c], sb[c]) && ok;
+      }
+      if (!ok)
+      {
+        sawNaN = true;
+        continue;
+      }
     }
     segment(length, sf, sb, nc, acc);
     if (acc[3] >= OpaqueAlpha)
@@ -144,27 +152,14 @@ void vtkPiecewiseRayIntegrator::IntegrateWith(SegmentFunction& segment, vtkDoubl
 }
 
 //------------------------------------------------------------------------------
-template <typename PieceFunction>
-void vtkPiecewiseRayIntegrator::ForEachPiece(
-  double length, const double* sf, const double* sb, int nc, PieceFunction&& piece) const
+inline int vtkPiecewiseRayIntegrator::GetChannels(int nc, Channel channels[4]) const
 {
-  using Value = vtkPiecewiseTransferFunction::Value;
-  if (nc == 1 || this->DataLayout == SINGLE)
-  {
-    this->Functions[0].ForEachPiece(sf[0], sb[0], length, piece);
-    return;
-  }
-  // Several models over different components: cut where any of them has a
-  // breakpoint, then evaluate each on the interval that holds the piece.
-  struct Channel
-  {
-    const vtkPiecewiseTransferFunction* F;
-    int C;
-  };
-  Channel channels[4];
   int nch = 0;
   switch (this->DataLayout)
   {
+    case SINGLE:
+      channels[nch++] = { &this->Functions[0], 0 };
+      break;
     case INDEPENDENT:
       for (int c = 0; c < nc && c < static_cast<int>(this->Functions.size()); ++c)
       {
@@ -179,6 +174,87 @@ void vtkPiecewiseRayIntegrator::ForEachPiece(
       channels[nch++] = { &this->Functions[0], std::min(3, nc - 1) };
       break;
   }
+  return nch;
+}
+
+//------------------------------------------------------------------------------
+inline vtkPiecewiseTransferFunction::Value vtkPiecewiseRayIntegrator::Combine(
+  const vtkPiecewiseTransferFunction::Value* perChannel, const double* s, int nc) const
+{
+  using Value = vtkPiecewiseTransferFunction::Value;
+  Value out;
+  if (this->DataLayout == INDEPENDENT && nc > 1)
+  {
+    // Emitting, absorbing species add up: tau = sum w tau_c, L = sum w tau_c L_c / tau.
+    double tau = 0.0, emit[3] = { 0, 0, 0 }, plain[3] = { 0, 0, 0 }, wsum = 0.0;
+    for (int k = 0; k < nc && k < static_cast<int>(this->Functions.size()); ++k)
+    {
+      const double w = this->ComponentWeights[k];
+      const double wt = w * perChannel[k].Tau;
+      tau += wt;
+      wsum += w;
+      for (int c = 0; c < 3; ++c)
+      {
+        emit[c] += wt * perChannel[k].L[c];
+        plain[c] += w * perChannel[k].L[c];
+      }
+    }
+    out.Tau = tau;
+    for (int c = 0; c < 3; ++c)
+    {
+      out.L[c] = tau > 0.0 ? emit[c] / tau : (wsum > 0.0 ? plain[c] / wsum : 0.0);
+    }
+  }
+  else if (this->DataLayout == DEPENDENT_LA && nc > 1)
+  {
+    out = perChannel[0];
+    out.Tau = perChannel[1].Tau;
+  }
+  else if (this->DataLayout == DEPENDENT_RGBA && nc > 1)
+  {
+    out.Tau = perChannel[0].Tau;
+    for (int c = 0; c < 3; ++c)
+    {
+      const double l = s[std::min(c, nc - 1)] * this->ColorScale;
+      out.L[c] = l > 0.0 ? l : 0.0;
+    }
+  }
+  else
+  {
+    out = perChannel[0];
+  }
+  return out;
+}
+
+//------------------------------------------------------------------------------
+inline vtkPiecewiseTransferFunction::Value vtkPiecewiseRayIntegrator::EvaluatePoint(
+  const double* s, int nc) const
+{
+  Channel channels[4];
+  const int nch = this->GetChannels(nc, channels);
+  vtkPiecewiseTransferFunction::Value perChannel[4];
+  for (int k = 0; k < nch; ++k)
+  {
+    perChannel[k] = channels[k].F->Evaluate(s[channels[k].C]);
+  }
+  return this->Combine(perChannel, s, nc);
+}
+
+//------------------------------------------------------------------------------
+template <typename PieceFunction>
+void vtkPiecewiseRayIntegrator::ForEachPiece(
+  double length, const double* sf, const double* sb, int nc, PieceFunction&& piece) const
+{
+  using Value = vtkPiecewiseTransferFunction::Value;
+  if (nc == 1 || this->DataLayout == SINGLE)
+  {
+    this->Functions[0].ForEachPiece(sf[0], sb[0], length, piece);
+    return;
+  }
+  // Several models over different components: cut where any of them has a
+  // breakpoint, then evaluate each on the interval that holds the piece.
+  Channel channels[4];
+  const int nch = this->GetChannels(nc, channels);
   thread_local std::vector<double> cuts;
   cuts.clear();
   cuts.push_back(0.0);
@@ -209,43 +285,12 @@ void vtkPiecewiseRayIntegrator::ForEachPiece(
     Value v[2];
     for (int e = 0; e < 2; ++e)
     {
-      const double u = e ? u1 : u0;
-      Value& out = v[e];
-      if (this->DataLayout == INDEPENDENT)
+      double s[4];
+      for (int c = 0; c < nc; ++c)
       {
-        double tau = 0.0, emit[3] = { 0, 0, 0 }, plain[3] = { 0, 0, 0 }, wsum = 0.0;
-        for (int k = 0; k < nch; ++k)
-        {
-          const double w = this->ComponentWeights[channels[k].C];
-          const double wt = w * ends[e][k].Tau;
-          tau += wt;
-          wsum += w;
-          for (int c = 0; c < 3; ++c)
-          {
-            emit[c] += wt * ends[e][k].L[c];
-            plain[c] += w * ends[e][k].L[c];
-          }
-        }
-        out.Tau = tau;
-        for (int c = 0; c < 3; ++c)
-        {
-          out.L[c] = tau > 0.0 ? emit[c] / tau : (wsum > 0.0 ? plain[c] / wsum : 0.0);
-        }
+        s[c] = at(c, e ? u1 : u0);
       }
-      else if (this->DataLayout == DEPENDENT_LA)
-      {
-        out = ends[e][0];
-        out.Tau = ends[e][1].Tau;
-      }
-      else
-      {
-        out.Tau = ends[e][0].Tau;
-        for (int c = 0; c < 3; ++c)
-        {
-          const double l = at(std::min(c, nc - 1), u) * this->ColorScale;
-          out.L[c] = l > 0.0 ? l : 0.0;
-        }
-      }
+      v[e] = this->Combine(ends[e], s, nc);
     }
     piece((u1 - u0) * length, v[0], v[1]);
   }

@@ -322,6 +322,53 @@ bool vtkPiecewiseTransferFunction::BuildLinear(
 //------------------------------------------------------------------------------
 void vtkPiecewiseTransferFunction::Finish()
 {
+  const int n = static_cast<int>(this->X.size());
+  this->P.clear();
+  if (n > 0)
+  {
+    this->P.push_back({ this->X[0], this->Left[0], Value{ { 0, 0, 0 }, 0 }, false });
+  }
+  for (int j = 0; j < n; ++j)
+  {
+    Interval iv{ this->X[j], this->Right[j], Value{ { 0, 0, 0 }, 0 }, false };
+    if (j + 1 < n)
+    {
+      const double inv = 1.0 / (this->X[j + 1] - this->X[j]);
+      const Value& b = this->Left[j + 1];
+      for (int c = 0; c < 3; ++c)
+      {
+        iv.Slope.L[c] = (b.L[c] - iv.V0.L[c]) * inv;
+      }
+      iv.Slope.Tau = (b.Tau - iv.V0.Tau) * inv;
+    }
+    this->P.push_back(iv);
+  }
+  for (Interval& iv : this->P)
+  {
+    iv.Clear = iv.V0.Tau == 0.0 && iv.Slope.Tau == 0.0;
+  }
+  // Uniform cells over the breakpoint range, eight per breakpoint, each
+  // remembering the last breakpoint at or below its start: Locate() then
+  // rarely needs a step, so its branches predict well.
+  const int cells = std::max(64, 8 * n);
+  this->Grid.assign(cells, 0);
+  this->GridScale = 0.0;
+  this->GridMax = cells - 1;
+  if (n > 1)
+  {
+    const double x0 = this->X[0], width = this->X[n - 1] - x0;
+    this->GridScale = cells / width;
+    int j = 0;
+    for (int k = 0; k < cells; ++k)
+    {
+      const double start = x0 + width * k / cells;
+      while (j + 1 < n - 1 && this->X[j + 1] <= start)
+      {
+        ++j;
+      }
+      this->Grid[k] = j;
+    }
+  }
   this->MaxTau = 0.0;
   for (size_t j = 0; j < this->X.size(); ++j)
   {

@@ -104,17 +104,32 @@ public:
 
   /// Index of the last breakpoint <= s, in [-1, n-1] (for multi-function
   /// splitting: locate once at a piece's midpoint, then ValueIn at its ends).
+  /// O(1): a uniform grid over the breakpoint range gives the start.
   int Locate(double s) const
   {
-    return static_cast<int>(std::upper_bound(this->X.begin(), this->X.end(), s) - this->X.begin()) -
-      1;
+    const int n = static_cast<int>(this->X.size());
+    if (n == 0 || !(s >= this->X[0]))
+    {
+      return -1;
+    }
+    if (s >= this->X[n - 1])
+    {
+      return n - 1;
+    }
+    const double g = (s - this->X[0]) * this->GridScale;
+    int j = this->Grid[g < this->GridMax ? static_cast<int>(g) : static_cast<int>(this->GridMax)];
+    while (j > 0 && this->X[j] > s) // a cell start rounded above s
+    {
+      --j;
+    }
+    while (this->X[j + 1] <= s)
+    {
+      ++j;
+    }
+    return j;
   }
   /// The model's linear expression on interval j (from Locate) evaluated at s.
-  Value ValueIn(int j, double s) const
-  {
-    const int n = static_cast<int>(this->X.size());
-    return j < 0 ? this->Left[0] : (j >= n - 1 ? this->Right[n - 1] : this->Lerp(j, s));
-  }
+  Value ValueIn(int j, double s) const { return this->At(j, s); }
   /// Call `f(u)` for every breakpoint strictly between sf and sb, with
   /// u = (x_j - sf) / (sb - sf) in (0, 1), in increasing u.
   template <typename F>
@@ -146,13 +161,32 @@ public:
 
 private:
   void Finish();
-  // Value inside (x_{j}, x_{j+1}) at s, linear between Right[j] and Left[j+1].
-  Value Lerp(int j, double s) const;
   static Value Blend(const Value& a, const Value& b, double t);
 
   std::vector<double> X;    // distinct breakpoints, ascending
   std::vector<Value> Left;  // value approaching X[j] from below
   std::vector<Value> Right; // value leaving X[j] upwards
+  // Interval j (from X[j] up) as P[j + 1] = {X[j], Right[j], slope}; P[0] is
+  // the constant region below X[0] and the last one has slope 0, so any
+  // j in [-1, n-1] from Locate() evaluates without a branch.
+  struct Interval
+  {
+    double X0;
+    Value V0, Slope;
+    bool Clear; // tau = 0 on the whole interval: pieces there emit and absorb nothing
+  };
+  std::vector<Interval> P;
+  Value At(int j, double s) const
+  {
+    const Interval& iv = this->P[j + 1];
+    const double d = s - iv.X0;
+    return Value{ { iv.V0.L[0] + d * iv.Slope.L[0], iv.V0.L[1] + d * iv.Slope.L[1],
+                    iv.V0.L[2] + d * iv.Slope.L[2] },
+      iv.V0.Tau + d * iv.Slope.Tau };
+  }
+  std::vector<int> Grid;    // last breakpoint <= start of each uniform cell
+  double GridScale = 0.0;   // cells per unit scalar
+  double GridMax = 0.0;     // last cell index
   double MaxTau = 0.0;
   bool Transparent = true;
 };
@@ -170,32 +204,13 @@ inline vtkPiecewiseTransferFunction::Value vtkPiecewiseTransferFunction::Blend(
 }
 
 //------------------------------------------------------------------------------
-inline vtkPiecewiseTransferFunction::Value vtkPiecewiseTransferFunction::Lerp(int j, double s) const
-{
-  const double x0 = this->X[j], x1 = this->X[j + 1];
-  return Blend(this->Right[j], this->Left[j + 1], (s - x0) / (x1 - x0));
-}
-
-//------------------------------------------------------------------------------
 inline vtkPiecewiseTransferFunction::Value vtkPiecewiseTransferFunction::Evaluate(double s) const
 {
-  const int n = static_cast<int>(this->X.size());
-  if (n == 0 || !(s == s))
+  if (this->X.empty() || !(s == s))
   {
     return Value{ { 0.0, 0.0, 0.0 }, 0.0 };
   }
-  // j: last breakpoint <= s.
-  const int j =
-    static_cast<int>(std::upper_bound(this->X.begin(), this->X.end(), s) - this->X.begin()) - 1;
-  if (j < 0)
-  {
-    return this->Left[0];
-  }
-  if (j == n - 1 || s == this->X[j])
-  {
-    return this->Right[j];
-  }
-  return this->Lerp(j, s);
+  return this->At(this->Locate(s), s); // right-sided at a jump
 }
 
 //------------------------------------------------------------------------------
@@ -209,57 +224,52 @@ void vtkPiecewiseTransferFunction::ForEachPiece(
     return;
   }
   const double* x = this->X.data();
-  if (sb == sf)
+  // Most segments cross no breakpoint: one piece from the interval holding
+  // both ends, whichever the direction (no branch on it to mispredict), and
+  // nothing at all where tau = 0 on that interval.
+  int j = this->Locate(std::min(sf, sb));
+  if (j + 1 >= n || !(x[j + 1] < std::max(sf, sb)))
   {
-    const Value v = this->Evaluate(sf);
-    piece(length, v, v);
+    if (!this->P[j + 1].Clear)
+    {
+      piece(length, this->At(j, sf), this->At(j, sb));
+    }
     return;
   }
-  const double inv = 1.0 / (sb - sf);
-  double uPrev = 0.0;
-  Value front, back;
   if (sb > sf)
   {
-    // First breakpoint > sf; the front value is the one leaving sf upwards.
-    int j = static_cast<int>(std::upper_bound(x, x + n, sf) - x);
-    front = (j == 0) ? this->Left[0] : (j == n ? this->Right[n - 1] : this->Lerp(j - 1, sf));
-    for (; j < n && x[j] < sb; ++j)
+    // j is the interval leaving sf upwards.
+    Value front = this->At(j, sf);
+    const double scale = length / (sb - sf);
+    double prev = sf;
+    do
     {
-      const double u = (x[j] - sf) * inv;
-      if (u > uPrev)
-      {
-        piece((u - uPrev) * length, front, this->Left[j]);
-      }
+      ++j;
+      piece((x[j] - prev) * scale, front, this->Left[j]);
       front = this->Right[j];
-      uPrev = u;
-    }
-    // Back value approaching sb from below.
-    back = (j == 0) ? this->Left[0]
-                    : (j == n ? this->Right[n - 1]
-                              : (x[j] == sb ? this->Left[j] : this->Lerp(j - 1, sb)));
+      prev = x[j];
+    } while (j + 1 < n && x[j + 1] < sb);
+    piece((sb - prev) * scale, front, this->At(j, sb));
   }
   else
   {
-    // Last breakpoint < sf; the front value is the one leaving sf downwards.
-    int j = static_cast<int>(std::lower_bound(x, x + n, sf) - x) - 1;
-    front = (j == n - 1) ? this->Right[n - 1] : (j < 0 ? this->Left[0] : this->Lerp(j, sf));
-    for (; j >= 0 && x[j] > sb; --j)
+    // The interval leaving sf downwards.
+    j = this->Locate(sf);
+    if (x[j] == sf)
     {
-      const double u = (x[j] - sf) * inv;
-      if (u > uPrev)
-      {
-        piece((u - uPrev) * length, front, this->Right[j]);
-      }
-      front = this->Left[j];
-      uPrev = u;
+      --j;
     }
-    back = (j == n - 1) ? this->Right[n - 1]
-                        : (j < 0 ? this->Left[0]
-                                 : (x[j] == sb ? this->Right[j] : this->Lerp(j, sb)));
-  }
-  if (uPrev < 1.0)
-  {
-    piece((1.0 - uPrev) * length, front, back);
+    Value front = this->At(j, sf);
+    const double scale = length / (sf - sb);
+    double prev = sf;
+    do
+    {
+      piece((prev - x[j]) * scale, front, this->Right[j]);
+      front = this->Left[j];
+      prev = x[j];
+      --j;
+    } while (j >= 0 && x[j] > sb);
+    piece((prev - sb) * scale, front, this->At(j, sb));
   }
 }
 

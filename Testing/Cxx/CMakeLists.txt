@@ -2,9 +2,16 @@ vtk_add_test_cxx(PiecewiseIntegrationCxxTests tests
   NO_DATA NO_VALID NO_OUTPUT
   TestPiecewiseLinearKernel.cxx
   TestPiecewiseTransferFunction.cxx
-  TestPiecewiseCompositing.cxx)
+  TestPiecewiseCompositing.cxx
+  TestPiecewiseIntegratorAccuracy.cxx
+  TestPiecewiseIntegratorConcurrency.cxx
+  TestPiecewisePreIntegrator.cxx
+  TestPiecewiseRayCastImageFilter.cxx)
+vtk_add_test_cxx(PiecewiseIntegrationCxxTests tests
+  NO_DATA NO_VALID NO_OUTPUT DISABLE_FLOATING_POINT_EXCEPTIONS
+  TestPiecewiseZSweepMapper.cxx)
 # One baseline per integrator, same source file.
-set(piecewise_image_integrators Homogeneous Linear)
+set(piecewise_image_integrators Homogeneous Linear PartialPre Pre Quadrature Reference)
 foreach (integrator IN LISTS piecewise_image_integrators)
   set(TestPiecewiseRayCastMapper${integrator}_ARGS --integrator ${integrator})
   vtk_add_test_cxx(PiecewiseIntegrationCxxTests tests

@@ -17,6 +17,10 @@
 
 #include "vtkPiecewiseHomogeneousIntegrator.h"
 #include "vtkPiecewiseLinearIntegrator.h"
+#include "vtkPiecewisePartialPreIntegrator.h"
+#include "vtkPiecewisePreIntegrator.h"
+#include "vtkPiecewiseQuadratureIntegrator.h"
+#include "vtkPiecewiseReferenceIntegrator.h"
 
 #include <cstring>
 #include <iostream>
@@ -32,6 +36,22 @@ vtkSmartPointer<vtkUnstructuredGridVolumeRayIntegrator> MakeIntegrator(const cha
   if (!std::strcmp(name, "Linear"))
   {
     return vtkSmartPointer<vtkPiecewiseLinearIntegrator>::New();
+  }
+  if (!std::strcmp(name, "PartialPre"))
+  {
+    return vtkSmartPointer<vtkPiecewisePartialPreIntegrator>::New();
+  }
+  if (!std::strcmp(name, "Pre"))
+  {
+    return vtkSmartPointer<vtkPiecewisePreIntegrator>::New();
+  }
+  if (!std::strcmp(name, "Quadrature"))
+  {
+    return vtkSmartPointer<vtkPiecewiseQuadratureIntegrator>::New();
+  }
+  if (!std::strcmp(name, "Reference"))
+  {
+    return vtkSmartPointer<vtkPiecewiseReferenceIntegrator>::New();
   }
   return nullptr;
 }

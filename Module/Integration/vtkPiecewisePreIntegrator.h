@@ -1,0 +1,207 @@
+/**
+ * @class   vtkPiecewisePreIntegrator
+ * @brief   Full pre-integration: whole segments by table lookup over
+ *          (front scalar, back scalar, log length).
+ *
+ * Model. For one-component data a segment of length l whose scalar runs
+ * linearly from s_f (eye side) to s_b has an exact emission-absorption
+ * integral that depends on (s_f, s_b, l) only. Two tables hold it:
+ * - T(s_f, s_b), 2-D: the segment's mean attenuation,
+ *   T = (1/(s_b - s_f)) integral tau(s) ds (tau(s_f) when s_f == s_b). It does
+ *   not depend on l, so alpha = 1 - exp(-T l) is exact up to the scalar
+ *   interpolation, whatever the length;
+ * - R(s_f, s_b, l), 3-D: the premultiplied colour per unit opacity, C / alpha,
+ *   three channels. It varies smoothly in log l (from the tau-weighted mean
+ *   of L for thin segments to the front colour for opaque ones), so the
+ *   length axis is logarithmic: LengthResolution samples from
+ *   MaximumLength * 1e-4 to MaximumLength.
+ * The tables are filled with the exact kernel (vtkPiecewiseKernels::Linear)
+ * over the model's pieces, so within their resolution they honour every
+ * colour and opacity node: each grid cell [s_m, s_m+1] is integrated exactly
+ * over its pieces, and a segment spanning w cells is the chain of w cells of
+ * length l / w, composited with a sliding window (O(N^2 K) kernel calls
+ * whatever the number of breakpoints). A lookup is bilinear in (s_f, s_b)
+ * for T and tau-weighted bilinear for R (corner weights w_c T_c / sum w T: a
+ * convex combination, so the colour stays within the corners' colours, is
+ * never negative, and transparent corners, whose C / alpha is undefined,
+ * drop out), and linear in log l for R.
+ *
+ * The scalar axis is uniform over the model's breakpoint range
+ * [GetMinimumScalar(), GetMaximumScalar()] with ScalarResolution samples (a
+ * range of zero width, a single breakpoint, is widened to +-0.5 around it).
+ * Outside that range the model is constant, so a segment is split where it
+ * leaves the range and its outside parts are integrated exactly as constant
+ * pieces; only the inside part is looked up. Constant segments (s_f == s_b,
+ * cell scalars) are integrated exactly, which is cheaper than a lookup.
+ * Segments shorter than the first length sample use that sample's C / alpha
+ * (C / alpha converges as l -> 0, unlike VTK's
+ * vtkUnstructuredGridPreIntegration, whose linear length axis drops segments
+ * shorter than about its maximum length / 510); segments longer than
+ * MaximumLength are cut into ceil(l / MaximumLength) equal sub-segments
+ * composited with *under* (beyond 64 of them the exact path is cheaper and is
+ * used instead). So the maximum length affects speed and the length
+ * sampling, never whether a segment is handled.
+ *
+ * Error sources, relative to the exact vtkPiecewiseLinearIntegrator:
+ * - scalar interpolation, second order in the grid spacing
+ *   h = (smax - smin) / (ScalarResolution - 1) where the transfer functions
+ *   vary on scales larger than h: about h^2/8 |d2 T| with
+ *   |d2 T| ~ |tau'| / |s_b - s_f|, largest at the steep flanks of narrow
+ *   features. Features narrower than h are smeared over the neighbouring
+ *   cells (their peak is lost for segments that end near them); an
+ *   infinite-like tau (opacity 1 under the per-unit-distance model) makes
+ *   segments ending within one cell of it opaque;
+ * - length interpolation, linear in log l with step
+ *   ln(1e4) / (LengthResolution - 1) (0.30 at the default 32), second order:
+ *   a floor near 3e-5 RMS at the default;
+ * - float storage (relative 6e-8).
+ * For the test's transfer function (eleven breakpoints, an opacity spike
+ * 0.02 wide over a range of 1, random segments of optical depth up to 8)
+ * the RMS RGBA error is 8e-5 at the default resolution (max 3e-3) and
+ * 1.2e-3 at 64 (max 5e-2): 15x, as second order predicts above the length
+ * floor. TestPiecewisePreIntegrator.cxx derives and asserts 3e-4.
+ *
+ * Memory (GetTableMemory()): N^2 floats for T and 3 N^2 K floats for R, with
+ * N = ScalarResolution and K = LengthResolution: 4 N^2 (1 + 3 K) bytes, at the
+ * defaults 256 and 32 4 * 65536 * 97 = 25,427,968 bytes (24.25 MiB), about
+ * 40 % of VTK's 128 x 128 x 256 RGBA table. Build time is proportional to
+ * N^2 K (about 0.3 s at the defaults).
+ *
+ * When to choose it: single-component point scalars rendered many times with
+ * one transfer function (the tables are rebuilt only when the model, the
+ * resolutions or the maximum length change) whose segments cross many
+ * transfer-function breakpoints: a lookup costs the same whatever the number
+ * of breakpoints, the exact kernel one evaluation per piece. When exactness
+ * matters, when segments rarely cross a breakpoint (the exact path is then
+ * as fast), or when the transfer function has features narrower than the
+ * grid spacing, use vtkPiecewiseLinearIntegrator.
+ *
+ * Other layouts (independent or dependent components) and segments with more
+ * than one component are integrated exactly instead (the model's pieces and
+ * vtkPiecewiseKernels::Linear); no table is built for them.
+ *
+ * Initialize() builds the tables on the main thread and fires StartEvent,
+ * ProgressEvent (call data: a double in [0, 1], ScalarResolution times, once
+ * per scalar-axis offset |j - i| filled, ending with 1.0) and EndEvent.
+ * Integrate() only reads them, so one instance serves all mapper threads.
+ *
+ * @sa vtkPiecewiseRayIntegrator vtkPiecewiseLinearIntegrator
+ */
+
+#ifndef vtkPiecewisePreIntegrator_h
+#define vtkPiecewisePreIntegrator_h
+
+#include "PiecewiseIntegrationModule.h" // For export macro
+#include "vtkPiecewiseRayIntegrator.h"
+
+#include <cstddef> // For size_t
+#include <vector>  // For the tables
+
+class PIECEWISEINTEGRATION_EXPORT vtkPiecewisePreIntegrator : public vtkPiecewiseRayIntegrator
+{
+public:
+  static vtkPiecewisePreIntegrator* New();
+  vtkTypeMacro(vtkPiecewisePreIntegrator, vtkPiecewiseRayIntegrator);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /**
+   * Number of samples of each scalar axis (front and back), uniform over the
+   * model's breakpoint range. Default 256.
+   */
+  vtkSetClampMacro(ScalarResolution, int, 2, 2048);
+  vtkGetMacro(ScalarResolution, int);
+  ///@}
+
+  ///@{
+  /**
+   * Number of samples of the logarithmic length axis, from
+   * MaximumLength * 1e-4 to MaximumLength. Default 32.
+   */
+  vtkSetClampMacro(LengthResolution, int, 2, 1024);
+  vtkGetMacro(LengthResolution, int);
+  ///@}
+
+  ///@{
+  /**
+   * Longest segment looked up in one piece; longer ones are cut into equal
+   * sub-segments. Default 0: automatic, the largest cell's bounding-box
+   * diagonal of the mapper's vtkDataSet input (cached on the data set's
+   * MTime), else 4 x the property's ScalarOpacityUnitDistance.
+   */
+  vtkSetClampMacro(MaximumLength, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(MaximumLength, double);
+  ///@}
+
+  /// The maximum length of the current tables (0 before they are built).
+  double GetEffectiveMaximumLength() const { return this->TableMaximumLength; }
+
+  /// The scalar range of the current tables' axes.
+  void GetTableScalarRange(double range[2]) const
+  {
+    range[0] = this->TableMinimumScalar;
+    range[1] = this->TableMaximumScalar;
+  }
+
+  /**
+   * Bytes held by the tables: 4 N^2 (1 + 3 K) for N = ScalarResolution and
+   * K = LengthResolution once built (25,427,968 at the defaults), 0 when no
+   * table is built (before Initialize, after a failed one, multi-component
+   * data).
+   */
+  size_t GetTableMemory() const;
+
+  /// As the base class; also releases the tables when the integrator ends up invalid.
+  void Initialize(vtkVolume* volume, vtkDataArray* scalars) override;
+
+  void Integrate(vtkDoubleArray* intersectionLengths, vtkDataArray* nearIntersections,
+    vtkDataArray* farIntersections, float color[4]) override;
+
+protected:
+  vtkPiecewisePreIntegrator();
+  ~vtkPiecewisePreIntegrator() override;
+
+  bool InitializeKernel(vtkVolume* volume, bool modelChanged) override;
+
+  /// The automatic maximum length (see SetMaximumLength), > 0.
+  double ComputeMaximumLength(vtkVolume* volume);
+
+  /// Fill the tables for the current model and table parameters.
+  bool BuildTables();
+  void ReleaseTables();
+
+  /// Composite one single-component segment under acc (the table path).
+  void IntegrateSegment(double length, double sf, double sb, double acc[4]) const;
+  /// The same for a segment whose scalars lie in the table's range.
+  void IntegrateInside(double length, double sf, double sb, double acc[4]) const;
+  /// Table lookup of a segment inside the range and no longer than the maximum.
+  void LookUp(double length, double sf, double sb, double rgba[4]) const;
+
+  int ScalarResolution;
+  int LengthResolution;
+  double MaximumLength;
+
+  // State of the built tables, read-only during Integrate.
+  bool HasTables;
+  int TableScalarResolution;
+  int TableLengthResolution;
+  double TableMaximumLength;
+  double TableMinimumScalar;
+  double TableMaximumScalar;
+  double ScalarScale;                 // (N - 1) / (smax - smin)
+  double LogMinimumLength;            // ln of the first length sample
+  double LogLengthScale;              // (K - 1) / ln(MaximumLength / first sample)
+  std::vector<float> MeanTau;         // T: [i * N + j], i front, j back
+  std::vector<float> ColorPerOpacity; // C / alpha: [((i * N + j) * K + k) * 3 + c]
+
+  // Cache of the automatic maximum length.
+  const void* CachedDataSet;
+  vtkMTimeType CachedDataSetTime;
+  double CachedDiagonal;
+
+private:
+  vtkPiecewisePreIntegrator(const vtkPiecewisePreIntegrator&) = delete;
+  void operator=(const vtkPiecewisePreIntegrator&) = delete;
+};
+
+#endif

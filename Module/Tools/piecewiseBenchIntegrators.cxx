@@ -1,0 +1,314 @@
+// piecewise-bench-integrators: Google Benchmark of the integrators.
+//
+// 1. ns per segment inside Integrate(): the segments are recorded from a real
+//    render (vtkUnstructuredGridVolumeRayCastMapper on the generated scene,
+//    or on --scene FILE --array NAME), in the mapper's own batches, then
+//    replayed through each Piecewise integrator and each of VTK's four.
+// 2. ms per frame of the mapper with each integrator on the same scene.
+// Counters: "ns/segment" (per segment, all batches) and "ms/frame".
+#include "vtkCamera.h"
+#include "vtkColorTransferFunction.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkDataSetReader.h"
+#include "vtkDoubleArray.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPiecewiseHomogeneousIntegrator.h"
+#include "vtkPiecewiseLinearIntegrator.h"
+#include "vtkPiecewisePartialPreIntegrator.h"
+#include "vtkPiecewisePreIntegrator.h"
+#include "vtkPiecewiseQuadratureIntegrator.h"
+#include "vtkPiecewiseReferenceIntegrator.h"
+#include "vtkPiecewiseSceneSource.h"
+#include "vtkPointData.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkSmartPointer.h"
+#include "vtkUnstructuredGrid.h"
+#include "vtkUnstructuredGridHomogeneousRayIntegrator.h"
+#include "vtkUnstructuredGridLinearRayIntegrator.h"
+#include "vtkUnstructuredGridPartialPreIntegration.h"
+#include "vtkUnstructuredGridPreIntegration.h"
+#include "vtkUnstructuredGridVolumeRayCastMapper.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
+
+#include <benchmark/benchmark.h>
+
+#include <cstring>
+#include <functional>
+#include <iostream>
+#include <mutex>
+#include <string>
+#include <vector>
+
+namespace
+{
+// Records the batches a mapper passes (thread-safe), integrating nothing.
+// Replay copies each batch into the same three arrays, as a mapper thread
+// fills its own arrays before each Integrate call.
+class Recorder : public vtkUnstructuredGridVolumeRayIntegrator
+{
+public:
+  static Recorder* New();
+  vtkTypeMacro(Recorder, vtkUnstructuredGridVolumeRayIntegrator);
+  void Initialize(vtkVolume*, vtkDataArray*) override {}
+  void Integrate(vtkDoubleArray* l, vtkDataArray* n, vtkDataArray* f, float[4]) override
+  {
+    std::lock_guard<std::mutex> guard(this->Lock);
+    const vtkIdType count = l->GetNumberOfTuples();
+    const int nc = n->GetNumberOfComponents();
+    if (!this->Near)
+    {
+      this->Near.TakeReference(n->NewInstance());
+      this->Far.TakeReference(f->NewInstance());
+      this->Near->SetNumberOfComponents(nc);
+      this->Far->SetNumberOfComponents(nc);
+      this->ValueSize = n->GetDataTypeSize();
+    }
+    this->Offsets.push_back(this->Lengths.size());
+    for (vtkIdType i = 0; i < count; ++i)
+    {
+      this->Lengths.push_back(l->GetValue(i));
+    }
+    const size_t bytes = static_cast<size_t>(count) * nc * this->ValueSize;
+    const char* np = static_cast<const char*>(n->GetVoidPointer(0));
+    const char* fp = static_cast<const char*>(f->GetVoidPointer(0));
+    this->NearBytes.insert(this->NearBytes.end(), np, np + bytes);
+    this->FarBytes.insert(this->FarBytes.end(), fp, fp + bytes);
+    this->Segments += count;
+  }
+  size_t NumberOfBatches() const { return this->Offsets.size(); }
+  // Fill the replay arrays with batch b.
+  void Load(size_t b)
+  {
+    const size_t begin = this->Offsets[b];
+    const size_t end = b + 1 < this->Offsets.size() ? this->Offsets[b + 1] : this->Lengths.size();
+    const vtkIdType count = static_cast<vtkIdType>(end - begin);
+    const size_t stride = this->Near->GetNumberOfComponents() * this->ValueSize;
+    this->L->SetNumberOfTuples(count);
+    this->Near->SetNumberOfTuples(count);
+    this->Far->SetNumberOfTuples(count);
+    std::memcpy(this->L->GetPointer(0), &this->Lengths[begin], count * sizeof(double));
+    std::memcpy(this->Near->GetVoidPointer(0), &this->NearBytes[begin * stride], count * stride);
+    std::memcpy(this->Far->GetVoidPointer(0), &this->FarBytes[begin * stride], count * stride);
+  }
+  vtkNew<vtkDoubleArray> L;
+  vtkSmartPointer<vtkDataArray> Near, Far;
+  vtkIdType Segments = 0;
+
+private:
+  std::vector<size_t> Offsets;
+  std::vector<double> Lengths;
+  std::vector<char> NearBytes, FarBytes;
+  int ValueSize = 8;
+  std::mutex Lock;
+};
+vtkStandardNewMacro(Recorder);
+
+struct Scene
+{
+  vtkSmartPointer<vtkDataSet> Data;
+  vtkSmartPointer<vtkVolumeProperty> Property;
+  vtkSmartPointer<vtkVolume> Volume;
+  vtkSmartPointer<vtkUnstructuredGridVolumeRayCastMapper> Mapper;
+  vtkSmartPointer<vtkRenderWindow> Window;
+  vtkSmartPointer<Recorder> Record;
+  std::string Name;
+};
+
+Scene* TheScene = nullptr;
+
+using Factory = std::function<vtkSmartPointer<vtkUnstructuredGridVolumeRayIntegrator>()>;
+template <typename T>
+Factory Make()
+{
+  return [] { return vtkSmartPointer<T>::New(); };
+}
+
+void SetupScene(Scene& s, const std::string& file, const std::string& array, int size)
+{
+  vtkNew<vtkPiecewiseSceneSource> generated;
+  s.Property = vtkSmartPointer<vtkVolumeProperty>::New();
+  vtkPiecewiseSceneSource::ConfigureProperty(s.Property);
+  if (file.empty())
+  {
+    generated->Update();
+    s.Data = generated->GetOutput();
+    s.Name = "generated";
+  }
+  else
+  {
+    vtkNew<vtkDataSetReader> reader;
+    reader->SetFileName(file.c_str());
+    reader->ReadAllScalarsOn();
+    reader->Update();
+    s.Data = reader->GetOutput();
+    vtkDataArray* a = s.Data ? s.Data->GetPointData()->GetArray(array.c_str()) : nullptr;
+    if (!a)
+    {
+      std::cerr << "piecewise-bench-integrators: no point array '" << array << "' in " << file
+                << "\n";
+      std::exit(2);
+    }
+    s.Data->GetPointData()->SetScalars(a);
+    // Rescale the scene's transfer functions (defined on [0,1]) to the data range.
+    double range[2];
+    a->GetRange(range);
+    vtkColorTransferFunction* c = s.Property->GetRGBTransferFunction();
+    vtkPiecewiseFunction* o = s.Property->GetScalarOpacity();
+    for (int i = 0; i < c->GetSize(); ++i)
+    {
+      double v[6];
+      c->GetNodeValue(i, v);
+      v[0] = range[0] + v[0] * (range[1] - range[0]);
+      c->SetNodeValue(i, v);
+    }
+    for (int i = 0; i < o->GetSize(); ++i)
+    {
+      double v[4];
+      o->GetNodeValue(i, v);
+      v[0] = range[0] + v[0] * (range[1] - range[0]);
+      o->SetNodeValue(i, v);
+    }
+    double bounds[6];
+    s.Data->GetBounds(bounds);
+    const double diag = std::sqrt((bounds[1] - bounds[0]) * (bounds[1] - bounds[0]) +
+      (bounds[3] - bounds[2]) * (bounds[3] - bounds[2]) +
+      (bounds[5] - bounds[4]) * (bounds[5] - bounds[4]));
+    s.Property->SetScalarOpacityUnitDistance(diag / 20.0);
+    s.Name = file;
+  }
+  s.Mapper = vtkSmartPointer<vtkUnstructuredGridVolumeRayCastMapper>::New();
+  s.Mapper->SetInputData(s.Data);
+  s.Volume = vtkSmartPointer<vtkVolume>::New();
+  s.Volume->SetMapper(s.Mapper);
+  s.Volume->SetProperty(s.Property);
+  vtkNew<vtkRenderer> renderer;
+  renderer->AddVolume(s.Volume);
+  renderer->ResetCamera();
+  renderer->GetActiveCamera()->Azimuth(30);
+  renderer->GetActiveCamera()->Elevation(20);
+  renderer->GetActiveCamera()->Zoom(1.3);
+  renderer->ResetCameraClippingRange();
+  s.Window = vtkSmartPointer<vtkRenderWindow>::New();
+  s.Window->SetOffScreenRendering(1);
+  s.Window->SetSize(size, size);
+  s.Window->AddRenderer(renderer);
+  s.Record = vtkSmartPointer<Recorder>::New();
+  s.Mapper->SetRayIntegrator(s.Record);
+  s.Window->Render();
+}
+
+void BM_Segments(benchmark::State& state, Factory make)
+{
+  Scene& s = *TheScene;
+  auto integ = make();
+  integ->Initialize(s.Volume, s.Data->GetPointData()->GetScalars());
+  for (auto _ : state)
+  {
+    for (size_t b = 0; b < s.Record->NumberOfBatches(); ++b)
+    {
+      s.Record->Load(b);
+      float color[4] = { 0, 0, 0, 0 };
+      integ->Integrate(s.Record->L, s.Record->Near, s.Record->Far, color);
+      benchmark::DoNotOptimize(color);
+    }
+  }
+  state.counters["ns/segment"] = benchmark::Counter(
+    static_cast<double>(s.Record->Segments) * state.iterations(),
+    benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+
+// The cost of filling the arrays alone, included in every Segments/ figure.
+void BM_Load(benchmark::State& state)
+{
+  Scene& s = *TheScene;
+  for (auto _ : state)
+  {
+    for (size_t b = 0; b < s.Record->NumberOfBatches(); ++b)
+    {
+      s.Record->Load(b);
+      benchmark::DoNotOptimize(s.Record->L->GetPointer(0));
+    }
+  }
+  state.counters["ns/segment"] = benchmark::Counter(
+    static_cast<double>(s.Record->Segments) * state.iterations(),
+    benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+
+void BM_Frame(benchmark::State& state, Factory make)
+{
+  Scene& s = *TheScene;
+  s.Mapper->SetRayIntegrator(make());
+  s.Window->Render(); // tables, traversal structures
+  for (auto _ : state)
+  {
+    s.Mapper->Modified();
+    s.Window->Render();
+  }
+  s.Mapper->SetRayIntegrator(s.Record);
+}
+} // namespace
+
+int main(int argc, char** argv)
+{
+  std::string file, array;
+  int size = 256;
+  std::vector<char*> rest = { argv[0] };
+  for (int i = 1; i < argc; ++i)
+  {
+    if (!std::strcmp(argv[i], "--scene") && i + 1 < argc)
+    {
+      file = argv[++i];
+    }
+    else if (!std::strcmp(argv[i], "--array") && i + 1 < argc)
+    {
+      array = argv[++i];
+    }
+    else if (!std::strcmp(argv[i], "--size") && i + 1 < argc)
+    {
+      size = std::atoi(argv[++i]);
+    }
+    else
+    {
+      rest.push_back(argv[i]);
+    }
+  }
+  Scene scene;
+  SetupScene(scene, file, array, size);
+  TheScene = &scene;
+  std::cout << "scene " << scene.Name << ": " << scene.Data->GetNumberOfCells() << " cells, "
+            << size << "x" << size << ", " << scene.Record->Segments << " segments in "
+            << scene.Record->NumberOfBatches() << " batches\n";
+
+  const std::vector<std::pair<std::string, Factory>> integrators = {
+    { "PiecewiseHomogeneous", Make<vtkPiecewiseHomogeneousIntegrator>() },
+    { "PiecewiseLinear", Make<vtkPiecewiseLinearIntegrator>() },
+    { "PiecewisePartialPre", Make<vtkPiecewisePartialPreIntegrator>() },
+    { "PiecewisePre", Make<vtkPiecewisePreIntegrator>() },
+    { "PiecewiseQuadrature4", Make<vtkPiecewiseQuadratureIntegrator>() },
+    { "PiecewiseReference", Make<vtkPiecewiseReferenceIntegrator>() },
+    { "VTKHomogeneous", Make<vtkUnstructuredGridHomogeneousRayIntegrator>() },
+    { "VTKLinear", Make<vtkUnstructuredGridLinearRayIntegrator>() },
+    { "VTKPartialPreIntegration", Make<vtkUnstructuredGridPartialPreIntegration>() },
+    { "VTKPreIntegration", Make<vtkUnstructuredGridPreIntegration>() },
+  };
+  benchmark::RegisterBenchmark("Segments/ArrayFillOnly", BM_Load)->Unit(benchmark::kMillisecond);
+  for (const auto& e : integrators)
+  {
+    benchmark::RegisterBenchmark(("Segments/" + e.first).c_str(), BM_Segments, e.second)
+      ->Unit(benchmark::kMillisecond);
+  }
+  for (const auto& e : integrators)
+  {
+    benchmark::RegisterBenchmark(("Frame/" + e.first).c_str(), BM_Frame, e.second)
+      ->Unit(benchmark::kMillisecond)
+      ->MinTime(0.5);
+  }
+  int n = static_cast<int>(rest.size());
+  benchmark::Initialize(&n, rest.data());
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
