@@ -25,6 +25,8 @@
 #include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkUnstructuredGrid.h"
+#include "vtkUnstructuredGridVolumeMapper.h"
 #include "vtkUnstructuredGridVolumeRayIntegrator.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
@@ -302,12 +304,24 @@ struct View
   // Screen coordinate of the centre of pixel column i (row j): the product
   // comes first so that a scale that is a multiple of the size gives exact
   // positions.
-  double X(int i) const { return (this->ScaleX * (2.0 * i + 1.0 - this->W)) / this->W + this->ScaleX * this->Cx; }
-  double Y(int j) const { return (this->ScaleY * (2.0 * j + 1.0 - this->H)) / this->H + this->ScaleY * this->Cy; }
+  double X(int i) const
+  {
+    return (this->ScaleX * (2.0 * i + 1.0 - this->W)) / this->W + this->ScaleX * this->Cx;
+  }
+  double Y(int j) const
+  {
+    return (this->ScaleY * (2.0 * j + 1.0 - this->H)) / this->H + this->ScaleY * this->Cy;
+  }
 
   // Continuous pixel index of a screen coordinate (inverse of X and Y).
-  double PixelX(double x) const { return ((x / this->ScaleX - this->Cx) * this->W + this->W - 1.0) * 0.5; }
-  double PixelY(double y) const { return ((y / this->ScaleY - this->Cy) * this->H + this->H - 1.0) * 0.5; }
+  double PixelX(double x) const
+  {
+    return ((x / this->ScaleX - this->Cx) * this->W + this->W - 1.0) * 0.5;
+  }
+  double PixelY(double y) const
+  {
+    return ((y / this->ScaleY - this->Cy) * this->H + this->H - 1.0) * 0.5;
+  }
 
   void Ray(int i, int j, double o[3], double d[3]) const
   {
@@ -434,11 +448,26 @@ bool ProjectTetra(const View& v, const double* cam, const vtkIdType* ids, int ra
       return false; // off screen (or NaN)
     }
     range[2 * c] = lo[c] > 0.0 ? static_cast<int>(std::floor(lo[c])) : 0;
-    range[2 * c + 1] =
-      hi[c] < size[c] - 1.0 ? static_cast<int>(std::ceil(hi[c])) : size[c] - 1;
+    range[2 * c + 1] = hi[c] < size[c] - 1.0 ? static_cast<int>(std::ceil(hi[c])) : size[c] - 1;
   }
   return true;
 }
+} // namespace
+
+namespace
+{
+// Integrators may look at the volume's mapper for its mesh (VTK's
+// vtkUnstructuredGridPreIntegration crashes without one; Piecewise's
+// pre-integrator sizes its length axis from it). This one renders nothing and
+// needs no OpenGL.
+class MeshOnlyMapper : public vtkUnstructuredGridVolumeMapper
+{
+public:
+  static MeshOnlyMapper* New();
+  vtkTypeMacro(MeshOnlyMapper, vtkUnstructuredGridVolumeMapper);
+  void Render(vtkRenderer*, vtkVolume*) override {}
+};
+vtkStandardNewMacro(MeshOnlyMapper);
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -453,6 +482,43 @@ public:
   std::vector<double> Points;       // 3 coordinates per point
 
   vtkNew<vtkVolume> Volume;
+  vtkNew<MeshOnlyMapper> Mapper;
+  // The mesh given to Mapper: the input itself when it is an unstructured
+  // grid, else the tetrahedralisation.
+  vtkSmartPointer<vtkUnstructuredGrid> Mesh;
+  vtkDataSet* MeshOf = nullptr;
+  vtkMTimeType MeshTime = 0;
+
+  void UpdateMesh(vtkDataSet* input)
+  {
+    if (this->MeshOf == input && this->MeshTime == input->GetMTime() && this->Mesh)
+    {
+      return;
+    }
+    this->MeshOf = input;
+    this->MeshTime = input->GetMTime();
+    this->Mesh = vtkUnstructuredGrid::SafeDownCast(input);
+    if (!this->Mesh)
+    {
+      this->Mesh = vtkSmartPointer<vtkUnstructuredGrid>::New();
+      vtkNew<vtkPoints> points;
+      points->SetDataTypeToDouble();
+      const vtkIdType np = static_cast<vtkIdType>(this->Points.size() / 3);
+      points->SetNumberOfPoints(np);
+      for (vtkIdType i = 0; i < np; ++i)
+      {
+        points->SetPoint(i, &this->Points[3 * i]);
+      }
+      this->Mesh->SetPoints(points);
+      this->Mesh->Allocate(static_cast<vtkIdType>(this->TetraCell.size()));
+      for (size_t t = 0; t < this->TetraCell.size(); ++t)
+      {
+        this->Mesh->InsertNextCell(VTK_TETRA, 4, &this->Tetra[4 * t]);
+      }
+    }
+    this->Mapper->SetInputData(this->Mesh);
+    this->Volume->SetMapper(this->Mapper);
+  }
 };
 
 vtkStandardNewMacro(vtkPiecewiseRayCastImageFilter);
@@ -473,8 +539,8 @@ vtkPiecewiseRayCastImageFilter::vtkPiecewiseRayCastImageFilter()
 {
   this->SetNumberOfInputPorts(1);
   this->SetNumberOfOutputPorts(1);
-  this->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS_THEN_CELLS,
-    vtkDataSetAttributes::SCALARS);
+  this->SetInputArrayToProcess(
+    0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS_THEN_CELLS, vtkDataSetAttributes::SCALARS);
 }
 
 //------------------------------------------------------------------------------
@@ -542,6 +608,12 @@ int vtkPiecewiseRayCastImageFilter::RequestUpdateExtent(
     inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER(), 0);
     inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES(), 1);
     inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS(), 0);
+    // Structured inputs: the whole extent, not the image's.
+    if (inInfo->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
+    {
+      inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(),
+        inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()), 6);
+    }
   }
   return 1;
 }
@@ -716,6 +788,7 @@ int vtkPiecewiseRayCastImageFilter::RequestData(
   }
   vtkUnstructuredGridVolumeRayIntegrator* integrator = this->RayIntegrator;
   in.Volume->SetProperty(this->VolumeProperty);
+  in.UpdateMesh(input);
   integrator->Initialize(in.Volume, scalars);
 
   // The view.
@@ -740,7 +813,8 @@ int vtkPiecewiseRayCastImageFilter::RequestData(
   }
   else
   {
-    const double tangent = std::tan(vtkMath::RadiansFromDegrees(this->Camera->GetViewAngle()) / 2.0);
+    const double tangent =
+      std::tan(vtkMath::RadiansFromDegrees(this->Camera->GetViewAngle()) / 2.0);
     if (this->Camera->GetUseHorizontalViewAngle())
     {
       view.ScaleX = tangent;
@@ -757,7 +831,8 @@ int vtkPiecewiseRayCastImageFilter::RequestData(
   view.Cy = center[1];
   if (!(view.ScaleX > 0.0) || !(view.ScaleY > 0.0))
   {
-    vtkErrorMacro("Degenerate camera (zero view angle or parallel scale): the image is left empty.");
+    vtkErrorMacro(
+      "Degenerate camera (zero view angle or parallel scale): the image is left empty.");
     return 1;
   }
   // The camera's own position, not -R^T T from the matrix: no rounding.
@@ -790,7 +865,8 @@ int vtkPiecewiseRayCastImageFilter::RequestData(
       const double* p = in.Points.data() + 3 * i;
       for (int r = 0; r < 3; ++r)
       {
-        cam[3 * i + r] = view.R[r][0] * p[0] + view.R[r][1] * p[1] + view.R[r][2] * p[2] + view.T[r];
+        cam[3 * i + r] =
+          view.R[r][0] * p[0] + view.R[r][1] * p[1] + view.R[r][2] * p[2] + view.T[r];
       }
     }
   });
@@ -865,145 +941,145 @@ int vtkPiecewiseRayCastImageFilter::RequestData(
   const vtkIdType* tetraCell = in.TetraCell.data();
   const double* vals = values.data();
 
-  vtkSMPTools::For(0, static_cast<vtkIdType>(tilesX) * tilesY, 1, [&](vtkIdType tileBegin,
-                                                                    vtkIdType tileEnd) {
-    Scratch& s = scratch.Local();
-    if (!s.Lengths)
-    {
-      s.Lengths = vtkSmartPointer<vtkDoubleArray>::New();
-      s.Lengths->SetNumberOfTuples(BatchSize);
-      s.Near = vtkSmartPointer<vtkDataArray>::Take(vtkDataArray::CreateDataArray(scalarType));
-      s.Far = vtkSmartPointer<vtkDataArray>::Take(vtkDataArray::CreateDataArray(scalarType));
-      for (vtkDataArray* a : { s.Near.Get(), s.Far.Get() })
+  vtkSMPTools::For(
+    0, static_cast<vtkIdType>(tilesX) * tilesY, 1, [&](vtkIdType tileBegin, vtkIdType tileEnd) {
+      Scratch& s = scratch.Local();
+      if (!s.Lengths)
       {
-        a->SetNumberOfComponents(ncomp);
-        a->SetNumberOfTuples(BatchSize);
-      }
-    }
-    FaceHit hits[2];
-    for (vtkIdType tile = tileBegin; tile < tileEnd; ++tile)
-    {
-      const int i0 = static_cast<int>(tile % tilesX) * TileSize;
-      const int j0 = static_cast<int>(tile / tilesX) * TileSize;
-      const int i1 = std::min(W, i0 + TileSize) - 1, j1 = std::min(H, j0 + TileSize) - 1;
-      for (int j = j0; j <= j1; ++j)
-      {
-        for (int i = i0; i <= i1; ++i)
+        s.Lengths = vtkSmartPointer<vtkDoubleArray>::New();
+        s.Lengths->SetNumberOfTuples(BatchSize);
+        s.Near = vtkSmartPointer<vtkDataArray>::Take(vtkDataArray::CreateDataArray(scalarType));
+        s.Far = vtkSmartPointer<vtkDataArray>::Take(vtkDataArray::CreateDataArray(scalarType));
+        for (vtkDataArray* a : { s.Near.Get(), s.Far.Get() })
         {
-          const int p = (j - j0) * TileSize + (i - i0);
-          double o[3], d[3];
-          view.Ray(i, j, o, d);
-          s.Frames[p].Set(o, d);
-          s.Segments[p].clear();
-          s.Values[p].clear();
+          a->SetNumberOfComponents(ncomp);
+          a->SetNumberOfTuples(BatchSize);
         }
       }
-      for (vtkIdType k = tileStart[tile]; k < tileStart[tile + 1]; ++k)
+      FaceHit hits[2];
+      for (vtkIdType tile = tileBegin; tile < tileEnd; ++tile)
       {
-        const vtkIdType t = tileList[k];
-        const int* r = ranges.data() + 4 * t;
-        const vtkIdType* ids = tetra + 4 * t;
-        const int ja = std::max(j0, r[2]), jb = std::min(j1, r[3]);
-        const int ia = std::max(i0, r[0]), ib = std::min(i1, r[1]);
-        for (int j = ja; j <= jb; ++j)
+        const int i0 = static_cast<int>(tile % tilesX) * TileSize;
+        const int j0 = static_cast<int>(tile / tilesX) * TileSize;
+        const int i1 = std::min(W, i0 + TileSize) - 1, j1 = std::min(H, j0 + TileSize) - 1;
+        for (int j = j0; j <= j1; ++j)
         {
-          for (int i = ia; i <= ib; ++i)
+          for (int i = i0; i <= i1; ++i)
           {
             const int p = (j - j0) * TileSize + (i - i0);
-            if (!IntersectTetra(s.Frames[p], points, ids, hits))
-            {
-              continue;
-            }
-            const double tIn = hits[0].T, tOut = hits[1].T;
-            if (!(tOut > tIn) || !(tOut > 0.0))
-            {
-              continue;
-            }
-            std::vector<double>& values = s.Values[p];
-            const size_t offset = values.size();
-            values.resize(offset + 2 * ncomp);
-            double* sn = values.data() + offset;
-            double* sf = sn + ncomp;
-            if (cellScalars)
-            {
-              const double* cv = vals + tetraCell[t] * ncomp;
-              std::copy(cv, cv + ncomp, sn);
-              std::copy(cv, cv + ncomp, sf);
-            }
-            else
-            {
-              for (int h = 0; h < 2; ++h)
-              {
-                const FaceHit& fh = hits[h];
-                const double* s0 = vals + ids[fh.V[0]] * ncomp;
-                const double* s1 = vals + ids[fh.V[1]] * ncomp;
-                const double* s2 = vals + ids[fh.V[2]] * ncomp;
-                double* dst = h == 0 ? sn : sf;
-                for (int c = 0; c < ncomp; ++c)
-                {
-                  dst[c] = ((fh.W[0] * s0[c] + fh.W[1] * s1[c]) + fh.W[2] * s2[c]) / fh.Sum;
-                }
-              }
-              if (tIn < 0.0)
-              {
-                // The eye is inside: the field is linear along the ray.
-                const double u = -tIn / (tOut - tIn);
-                for (int c = 0; c < ncomp; ++c)
-                {
-                  sn[c] += u * (sf[c] - sn[c]);
-                }
-              }
-            }
-            s.Segments[p].push_back(Segment{ std::max(tIn, 0.0), tOut, t, offset });
+            double o[3], d[3];
+            view.Ray(i, j, o, d);
+            s.Frames[p].Set(o, d);
+            s.Segments[p].clear();
+            s.Values[p].clear();
           }
         }
-      }
-      for (int j = j0; j <= j1; ++j)
-      {
-        for (int i = i0; i <= i1; ++i)
+        for (vtkIdType k = tileStart[tile]; k < tileStart[tile + 1]; ++k)
         {
-          const int p = (j - j0) * TileSize + (i - i0);
-          std::vector<Segment>& segments = s.Segments[p];
-          const std::vector<double>& values = s.Values[p];
-          std::sort(segments.begin(), segments.end());
-          float color[4] = { 0.0f, 0.0f, 0.0f, 0.0f };
-          const size_t n = segments.size();
-          // Past alpha 1 nothing behind can show: stop handing segments over.
-          for (size_t b = 0; b < n && color[3] < 1.0f; b += BatchSize)
+          const vtkIdType t = tileList[k];
+          const int* r = ranges.data() + 4 * t;
+          const vtkIdType* ids = tetra + 4 * t;
+          const int ja = std::max(j0, r[2]), jb = std::min(j1, r[3]);
+          const int ia = std::max(i0, r[0]), ib = std::min(i1, r[1]);
+          for (int j = ja; j <= jb; ++j)
           {
-            const int count = static_cast<int>(std::min<size_t>(BatchSize, n - b));
-            s.Lengths->SetNumberOfTuples(count);
-            s.Near->SetNumberOfTuples(count);
-            s.Far->SetNumberOfTuples(count);
-            for (int k = 0; k < count; ++k)
+            for (int i = ia; i <= ib; ++i)
             {
-              const Segment& seg = segments[b + k];
-              s.Lengths->SetValue(k, seg.TOut - seg.TIn);
-              const double* sn = values.data() + seg.Offset;
-              for (int c = 0; c < ncomp; ++c)
+              const int p = (j - j0) * TileSize + (i - i0);
+              if (!IntersectTetra(s.Frames[p], points, ids, hits))
               {
-                double vn = sn[c], vf = sn[ncomp + c];
-                if (roundScalars)
-                {
-                  vn = std::floor(vn + 0.5);
-                  vf = std::floor(vf + 0.5);
-                }
-                s.Near->SetComponent(k, c, vn);
-                s.Far->SetComponent(k, c, vf);
+                continue;
               }
+              const double tIn = hits[0].T, tOut = hits[1].T;
+              if (!(tOut > tIn) || !(tOut > 0.0))
+              {
+                continue;
+              }
+              std::vector<double>& values = s.Values[p];
+              const size_t offset = values.size();
+              values.resize(offset + 2 * ncomp);
+              double* sn = values.data() + offset;
+              double* sf = sn + ncomp;
+              if (cellScalars)
+              {
+                const double* cv = vals + tetraCell[t] * ncomp;
+                std::copy(cv, cv + ncomp, sn);
+                std::copy(cv, cv + ncomp, sf);
+              }
+              else
+              {
+                for (int h = 0; h < 2; ++h)
+                {
+                  const FaceHit& fh = hits[h];
+                  const double* s0 = vals + ids[fh.V[0]] * ncomp;
+                  const double* s1 = vals + ids[fh.V[1]] * ncomp;
+                  const double* s2 = vals + ids[fh.V[2]] * ncomp;
+                  double* dst = h == 0 ? sn : sf;
+                  for (int c = 0; c < ncomp; ++c)
+                  {
+                    dst[c] = ((fh.W[0] * s0[c] + fh.W[1] * s1[c]) + fh.W[2] * s2[c]) / fh.Sum;
+                  }
+                }
+                if (tIn < 0.0)
+                {
+                  // The eye is inside: the field is linear along the ray.
+                  const double u = -tIn / (tOut - tIn);
+                  for (int c = 0; c < ncomp; ++c)
+                  {
+                    sn[c] += u * (sf[c] - sn[c]);
+                  }
+                }
+              }
+              s.Segments[p].push_back(Segment{ std::max(tIn, 0.0), tOut, t, offset });
             }
-            integrator->Integrate(s.Lengths, s.Near, s.Far, color);
-            s.Count += count;
           }
-          float* px = image + 4 * (static_cast<size_t>(j) * W + i);
-          for (int c = 0; c < 4; ++c)
+        }
+        for (int j = j0; j <= j1; ++j)
+        {
+          for (int i = i0; i <= i1; ++i)
           {
-            px[c] = color[c];
+            const int p = (j - j0) * TileSize + (i - i0);
+            std::vector<Segment>& segments = s.Segments[p];
+            const std::vector<double>& values = s.Values[p];
+            std::sort(segments.begin(), segments.end());
+            float color[4] = { 0.0f, 0.0f, 0.0f, 0.0f };
+            const size_t n = segments.size();
+            // Past alpha 1 nothing behind can show: stop handing segments over.
+            for (size_t b = 0; b < n && color[3] < 1.0f; b += BatchSize)
+            {
+              const int count = static_cast<int>(std::min<size_t>(BatchSize, n - b));
+              s.Lengths->SetNumberOfTuples(count);
+              s.Near->SetNumberOfTuples(count);
+              s.Far->SetNumberOfTuples(count);
+              for (int k = 0; k < count; ++k)
+              {
+                const Segment& seg = segments[b + k];
+                s.Lengths->SetValue(k, seg.TOut - seg.TIn);
+                const double* sn = values.data() + seg.Offset;
+                for (int c = 0; c < ncomp; ++c)
+                {
+                  double vn = sn[c], vf = sn[ncomp + c];
+                  if (roundScalars)
+                  {
+                    vn = std::floor(vn + 0.5);
+                    vf = std::floor(vf + 0.5);
+                  }
+                  s.Near->SetComponent(k, c, vn);
+                  s.Far->SetComponent(k, c, vf);
+                }
+              }
+              integrator->Integrate(s.Lengths, s.Near, s.Far, color);
+              s.Count += count;
+            }
+            float* px = image + 4 * (static_cast<size_t>(j) * W + i);
+            for (int c = 0; c < 4; ++c)
+            {
+              px[c] = color[c];
+            }
           }
         }
       }
-    }
-  });
+    });
 
   vtkIdType total = 0;
   for (const Scratch& s : scratch)

@@ -39,25 +39,35 @@ double vtkPiecewiseSceneSource::Field(double x, double y, double z)
 //------------------------------------------------------------------------------
 void vtkPiecewiseSceneSource::ConfigureProperty(vtkVolumeProperty* property)
 {
+  vtkPiecewiseSceneSource::ConfigureProperty(property, 0.0, 1.0, 0.2);
+}
+
+//------------------------------------------------------------------------------
+void vtkPiecewiseSceneSource::ConfigureProperty(
+  vtkVolumeProperty* property, double lo, double hi, double unitDistance)
+{
   if (!property)
   {
     return;
   }
+  auto at = [lo, hi](double f) { return lo + f * (hi - lo); };
   vtkNew<vtkColorTransferFunction> color;
-  color->AddRGBPoint(0.0, 0.05, 0.1, 0.6);
-  color->AddRGBPoint(0.3, 0.1, 0.8, 0.9);
-  color->AddRGBPoint(0.65, 1.0, 0.9, 0.2);
-  color->AddRGBPoint(1.0, 0.9, 0.1, 0.05);
+  color->AddRGBPoint(at(0.0), 0.05, 0.1, 0.6);
+  color->AddRGBPoint(at(0.3), 0.1, 0.8, 0.9);
+  color->AddRGBPoint(at(0.65), 1.0, 0.9, 0.2);
+  color->AddRGBPoint(at(1.0), 0.9, 0.1, 0.05);
+  // Opacity nodes that do not line up with the colour nodes, and a spike
+  // 4 % of the range wide.
   vtkNew<vtkPiecewiseFunction> opacity;
-  opacity->AddPoint(0.1, 0.0);
-  opacity->AddPoint(0.45, 0.6);
-  opacity->AddPoint(0.68, 0.4);
-  opacity->AddPoint(0.7, 1.0); // the narrow spike
-  opacity->AddPoint(0.72, 0.4);
-  opacity->AddPoint(0.9, 0.8);
+  opacity->AddPoint(at(0.1), 0.0);
+  opacity->AddPoint(at(0.45), 0.6);
+  opacity->AddPoint(at(0.68), 0.4);
+  opacity->AddPoint(at(0.7), 1.0);
+  opacity->AddPoint(at(0.72), 0.4);
+  opacity->AddPoint(at(0.9), 0.8);
   property->SetColor(color);
   property->SetScalarOpacity(opacity);
-  property->SetScalarOpacityUnitDistance(0.2);
+  property->SetScalarOpacityUnitDistance(unitDistance);
   property->SetInterpolationTypeToLinear();
   property->ShadeOff();
 }

@@ -58,6 +58,14 @@ public:
    */
   static void ConfigureProperty(vtkVolumeProperty* property);
 
+  /**
+   * The same transfer functions stretched over the scalar range [lo, hi],
+   * with the given unit distance: the default transfer function for any
+   * dataset (the benchmark and the real-data tests use it).
+   */
+  static void ConfigureProperty(
+    vtkVolumeProperty* property, double lo, double hi, double unitDistance);
+
 protected:
   vtkPiecewiseSceneSource();
   ~vtkPiecewiseSceneSource() override;

@@ -87,7 +87,8 @@ public:
   double GetMaximumScalar() const { return this->X.empty() ? 0.0 : this->X.back(); }
 
   /**
-   * The model's value at scalar s (right-sided at a jump). NaN gives a
+   * The model's value at scalar s (right-sided at a jump, except at the last
+   * breakpoint, which belongs to the range as in VTK). NaN gives a
    * transparent value.
    */
   Value Evaluate(double s) const;
@@ -114,7 +115,9 @@ public:
     }
     if (s >= this->X[n - 1])
     {
-      return n - 1;
+      // The last node itself belongs to the interval below, as VTK
+      // evaluates it (matters when clamping is off).
+      return (s == this->X[n - 1] && n > 1) ? n - 2 : n - 1;
     }
     const double g = (s - this->X[0]) * this->GridScale;
     int j = this->Grid[g < this->GridMax ? static_cast<int>(g) : static_cast<int>(this->GridMax)];

@@ -10,6 +10,11 @@ vtk_add_test_cxx(PiecewiseIntegrationCxxTests tests
 vtk_add_test_cxx(PiecewiseIntegrationCxxTests tests
   NO_DATA NO_VALID NO_OUTPUT DISABLE_FLOATING_POINT_EXCEPTIONS
   TestPiecewiseZSweepMapper.cxx)
+# Real datasets: skipped with a message when PIECEWISE_DATA_DIR has none.
+set(TestPiecewiseRealScenes_ARGS --data-dir "${PIECEWISE_DATA_DIR}")
+vtk_add_test_cxx(PiecewiseIntegrationCxxTests tests
+  NO_DATA NO_VALID NO_OUTPUT
+  TestPiecewiseRealScenes.cxx)
 # One baseline per integrator, same source file.
 set(piecewise_image_integrators Homogeneous Linear PartialPre Pre Quadrature Reference)
 foreach (integrator IN LISTS piecewise_image_integrators)

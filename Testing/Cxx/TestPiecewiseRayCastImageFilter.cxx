@@ -399,9 +399,9 @@ void TestReference()
     int w, h;
   };
   const Setup setups[] = {
-    { true, { 0, 0, 5 }, { 0, 0, 0 }, { 0, 1, 0 }, 1.0, 8, 8 },          // along -z, closed form
-    { true, { 0.3, -4, 2.5 }, { 0.4, 0.3, 0 }, { 0, 0, 1 }, 1.3, 24, 20 }, // oblique parallel
-    { false, { 2.0, 1.5, 3.0 }, { 0.3, 0.3, 0 }, { 0, 1, 0 }, 0, 20, 24 }, // perspective
+    { true, { 0, 0, 5 }, { 0, 0, 0 }, { 0, 1, 0 }, 1.0, 8, 8 },             // along -z, closed form
+    { true, { 0.3, -4, 2.5 }, { 0.4, 0.3, 0 }, { 0, 0, 1 }, 1.3, 24, 20 },  // oblique parallel
+    { false, { 2.0, 1.5, 3.0 }, { 0.3, 0.3, 0 }, { 0, 1, 0 }, 0, 20, 24 },  // perspective
     { false, { 0.2, 0.2, 0.3 }, { 0.5, 0.6, -2 }, { 0, 1, 0 }, 0, 16, 16 }, // eye inside a cell
   };
   int setupIndex = 0;
@@ -478,8 +478,7 @@ void TestReference()
       }
     }
     Check(worst <= 1e-6,
-      "setup " + std::to_string(setupIndex) + ": filter equals the reference, worst " +
-        Num(worst));
+      "setup " + std::to_string(setupIndex) + ": filter equals the reference, worst " + Num(worst));
     Check(hit > 4, "setup " + std::to_string(setupIndex) + ": rays hit the cells");
     ++setupIndex;
   }
@@ -567,8 +566,7 @@ void TestWatertight()
       const double worst = WorstAgainstChords(filter, camera, cube, boundary.data());
       Check(worst <= 1e-6,
         std::string("axis-aligned rays through edges and vertices") +
-          (shuffled ? " (shuffled ids)" : "") + ": alpha = 1 - exp(-2 tau), worst " +
-          Num(worst));
+          (shuffled ? " (shuffled ids)" : "") + ": alpha = 1 - exp(-2 tau), worst " + Num(worst));
     }
   }
   filter->SetInputData(grid);
@@ -824,8 +822,8 @@ void TestDeterminism(int repeats)
     const std::clock_t c0 = std::clock();
     Render(filter);
     cpu = std::min(cpu, 1e3 * double(std::clock() - c0) / CLOCKS_PER_SEC);
-    ms = std::min(ms,
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    ms = std::min(
+      ms, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
   }
   const vtkIdType n = filter->GetNumberOfSegments();
   std::cout << "Resolution 16, 256x256: " << ms << " ms (" << cpu << " ms CPU), " << n

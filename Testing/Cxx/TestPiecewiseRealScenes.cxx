@@ -1,0 +1,217 @@
+// Whole images of real scenes (../shared/data or $PIECEWISE_DATA_DIR:
+// post.vtk "Pressure", disk_out_ref.ex2 "Temp", office.binary.vtk "scalars")
+// through vtkPiecewiseRayCastImageFilter, with transfer functions whose
+// opacity nodes do not line up with the colour nodes and that have a narrow
+// opacity spike (vtkPiecewiseSceneSource::ConfigureProperty). Against the
+// reference integrator (relative RMS = RMS error / RMS of the reference):
+//   linear <= 1e-5, partial pre-integration <= 1e-4, pre-integration <= 1e-3,
+// and no NaN or negative pixel. VTK's four built-ins on the same segments are
+// printed, not asserted. Skips (exit 125) when the data is absent.
+#include "vtkCamera.h"
+#include "vtkCompositeDataIterator.h"
+#include "vtkDataSetReader.h"
+#include "vtkExodusIIReader.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkMultiBlockDataSet.h"
+#include "vtkNew.h"
+#include "vtkPiecewiseLinearIntegrator.h"
+#include "vtkPiecewisePartialPreIntegrator.h"
+#include "vtkPiecewisePreIntegrator.h"
+#include "vtkPiecewiseRayCastImageFilter.h"
+#include "vtkPiecewiseReferenceIntegrator.h"
+#include "vtkPiecewiseSceneSource.h"
+#include "vtkPointData.h"
+#include "vtkSmartPointer.h"
+#include "vtkUnstructuredGrid.h"
+#include "vtkUnstructuredGridHomogeneousRayIntegrator.h"
+#include "vtkUnstructuredGridLinearRayIntegrator.h"
+#include "vtkUnstructuredGridPartialPreIntegration.h"
+#include "vtkUnstructuredGridPreIntegration.h"
+#include "vtkVolumeProperty.h"
+
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <string>
+#include <vector>
+
+namespace
+{
+vtkSmartPointer<vtkDataSet> Load(const std::string& path, const char* array)
+{
+  vtkSmartPointer<vtkDataSet> data;
+  if (path.size() > 4 && path.substr(path.size() - 4) == ".ex2")
+  {
+    vtkNew<vtkExodusIIReader> reader;
+    reader->SetFileName(path.c_str());
+    reader->UpdateInformation();
+    reader->SetAllArrayStatus(vtkExodusIIReader::NODAL, 1);
+    reader->Update();
+    vtkSmartPointer<vtkCompositeDataIterator> it;
+    it.TakeReference(vtkMultiBlockDataSet::SafeDownCast(reader->GetOutput())->NewIterator());
+    for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
+    {
+      data = vtkDataSet::SafeDownCast(it->GetCurrentDataObject());
+      if (data)
+      {
+        break;
+      }
+    }
+  }
+  else
+  {
+    vtkNew<vtkDataSetReader> reader;
+    reader->SetFileName(path.c_str());
+    reader->ReadAllScalarsOn();
+    reader->Update();
+    data = reader->GetOutput();
+  }
+  if (!data || !data->GetPointData()->GetArray(array))
+  {
+    return nullptr;
+  }
+  data->GetPointData()->SetActiveScalars(array);
+  return data;
+}
+
+std::vector<float> Render(vtkDataSet* data, vtkVolumeProperty* property, vtkCamera* camera,
+  vtkUnstructuredGridVolumeRayIntegrator* integrator, int size)
+{
+  vtkNew<vtkPiecewiseRayCastImageFilter> filter;
+  filter->SetInputData(data);
+  filter->SetVolumeProperty(property);
+  filter->SetCamera(camera);
+  filter->SetImageSize(size, size);
+  filter->SetRayIntegrator(integrator);
+  filter->Update();
+  vtkFloatArray* rgba =
+    vtkFloatArray::SafeDownCast(filter->GetOutput()->GetPointData()->GetArray("RGBA"));
+  if (!rgba)
+  {
+    return {};
+  }
+  return std::vector<float>(rgba->GetPointer(0), rgba->GetPointer(0) + rgba->GetNumberOfValues());
+}
+} // namespace
+
+int TestPiecewiseRealScenes(int argc, char* argv[])
+{
+  std::string dir;
+  if (const char* env = std::getenv("PIECEWISE_DATA_DIR"))
+  {
+    dir = env;
+  }
+  for (int i = 1; i < argc; ++i)
+  {
+    if (!std::strcmp(argv[i], "--data-dir") && i + 1 < argc && dir.empty())
+    {
+      dir = argv[++i];
+    }
+  }
+  struct Case
+  {
+    const char* File;
+    const char* Array;
+  };
+  const Case cases[] = { { "post.vtk", "Pressure" }, { "disk_out_ref.ex2", "Temp" },
+    { "office.binary.vtk", "scalars" } };
+  int failures = 0, ran = 0;
+  const int size = 96;
+  for (const Case& c : cases)
+  {
+    const std::string path = dir + "/" + c.File;
+    if (dir.empty() || !std::ifstream(path).good())
+    {
+      std::cout << "skipped " << c.File << ": not found in '" << dir
+                << "' (set PIECEWISE_DATA_DIR to the real datasets)\n";
+      continue;
+    }
+    auto data = Load(path, c.Array);
+    if (!data)
+    {
+      std::cerr << "FAIL: " << c.File << " has no point array " << c.Array << "\n";
+      ++failures;
+      continue;
+    }
+    ++ran;
+    double range[2], b[6];
+    data->GetPointData()->GetArray(c.Array)->GetRange(range);
+    data->GetBounds(b);
+    const double center[3] = { 0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), 0.5 * (b[4] + b[5]) };
+    const double diag = std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) +
+      (b[5] - b[4]) * (b[5] - b[4]));
+    vtkNew<vtkVolumeProperty> property;
+    vtkPiecewiseSceneSource::ConfigureProperty(property, range[0], range[1], diag / 10.0);
+    vtkNew<vtkCamera> camera;
+    camera->SetFocalPoint(center);
+    camera->SetPosition(center[0] + 1.2 * diag, center[1] + 0.7 * diag, center[2] + 0.9 * diag);
+    camera->SetViewUp(0, 0, 1);
+    camera->SetViewAngle(30);
+
+    vtkNew<vtkPiecewiseReferenceIntegrator> reference;
+    const std::vector<float> ref = Render(data, property, camera, reference, size);
+    double norm = 0.0;
+    for (float v : ref)
+    {
+      norm += double(v) * v;
+    }
+    norm = std::sqrt(norm / std::max<size_t>(ref.size(), 1));
+    if (ref.empty() || !(norm > 1e-4))
+    {
+      std::cerr << "FAIL: " << c.File << ": the reference image is empty\n";
+      ++failures;
+      continue;
+    }
+    struct Row
+    {
+      const char* Name;
+      vtkSmartPointer<vtkUnstructuredGridVolumeRayIntegrator> Integrator;
+      double Bound; // < 0: report only
+    };
+    const Row rows[] = {
+      { "PiecewiseLinear", vtkSmartPointer<vtkPiecewiseLinearIntegrator>::New(), 1e-5 },
+      { "PiecewisePartialPre", vtkSmartPointer<vtkPiecewisePartialPreIntegrator>::New(), 1e-4 },
+      { "PiecewisePre", vtkSmartPointer<vtkPiecewisePreIntegrator>::New(), 1e-3 },
+      { "VTKHomogeneous", vtkSmartPointer<vtkUnstructuredGridHomogeneousRayIntegrator>::New(),
+        -1 },
+      { "VTKLinear", vtkSmartPointer<vtkUnstructuredGridLinearRayIntegrator>::New(), -1 },
+      { "VTKPartialPreIntegration",
+        vtkSmartPointer<vtkUnstructuredGridPartialPreIntegration>::New(), -1 },
+      { "VTKPreIntegration", vtkSmartPointer<vtkUnstructuredGridPreIntegration>::New(), -1 },
+    };
+    std::cout << c.File << " (" << c.Array << ", " << data->GetNumberOfCells() << " cells, "
+              << size << "x" << size << "): relative RMS error against the reference\n";
+    for (const Row& row : rows)
+    {
+      const std::vector<float> img = Render(data, property, camera, row.Integrator, size);
+      double sum = 0.0;
+      bool sane = img.size() == ref.size();
+      for (size_t i = 0; sane && i < img.size(); ++i)
+      {
+        sane = std::isfinite(img[i]) && img[i] >= 0.0f;
+        const double d = double(img[i]) - ref[i];
+        sum += d * d;
+      }
+      const double rel = sane ? std::sqrt(sum / img.size()) / norm : HUGE_VAL;
+      std::cout << "  " << std::left << std::setw(26) << row.Name << std::scientific
+                << std::setprecision(2) << rel << (row.Bound > 0 ? "" : "   (reported)")
+                << std::defaultfloat << (sane ? "" : "   NaN or negative pixels") << "\n";
+      if (row.Bound > 0 && !(rel <= row.Bound))
+      {
+        std::cerr << "FAIL: " << c.File << ": " << row.Name << " relative RMS " << rel
+                  << " above " << row.Bound << "\n";
+        ++failures;
+      }
+    }
+  }
+  if (!ran && !failures)
+  {
+    std::cout << "no dataset found: test skipped\n";
+    return 125; // VTK_SKIP_RETURN_CODE
+  }
+  return failures ? EXIT_FAILURE : EXIT_SUCCESS;
+}
