@@ -28,6 +28,10 @@ set(piecewise_vtk_components
   FiltersCore
   FiltersGeneral
   FiltersSources
+  ChartsCore
+  ViewsContext2D
+  RenderingContext2D
+  RenderingContextOpenGL2
   ImagingCore
   IOImage
   IOLegacy
@@ -56,22 +60,34 @@ set(ExternalData_OBJECT_STORES "${CMAKE_BINARY_DIR}/ExternalData/Objects")
 vtk_module_find_modules(piecewise_module_files "${CMAKE_CURRENT_SOURCE_DIR}/Module")
 vtk_module_scan(
   MODULE_FILES        ${piecewise_module_files}
-  REQUEST_MODULES     Piecewise::Integration
+  REQUEST_MODULES     Piecewise::Integration Piecewise::IOOpenEXR
   PROVIDES_MODULES    piecewise_modules
   ENABLE_TESTS        "${BUILD_TESTING}")
 
-vtk_module_build(
-  MODULES             ${piecewise_modules}
-  INSTALL_EXPORT      Piecewise
+# One build per module set: the top-level Testing/ can be entered once only
+# (vtk_module_build adds <module>/<TEST_DIRECTORY_NAME> per module), so every
+# test lives with Piecewise::Integration's, whose TEST_DEPENDS name the other
+# modules; those are built first, without a test directory.
+set(piecewise_build_args
   ARCHIVE_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
   HEADERS_DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/piecewise"
   CMAKE_DESTINATION   "${piecewise_cmake_destination}"
   LIBRARY_NAME_SUFFIX ""
   VERSION             "${PROJECT_VERSION}"
   SOVERSION           1
-  # Tests of Module/<Name> live in the top-level Testing/.
-  TEST_DIRECTORY_NAME "../../Testing"
   TEST_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/Testing/Temporary")
+vtk_module_build(
+  MODULES             Piecewise::IOOpenEXR
+  PACKAGE             PiecewiseIO
+  INSTALL_EXPORT      PiecewiseIO
+  ${piecewise_build_args}
+  TEST_DIRECTORY_NAME NONE)
+vtk_module_build(
+  MODULES             Piecewise::Integration
+  PACKAGE             Piecewise
+  INSTALL_EXPORT      Piecewise
+  ${piecewise_build_args}
+  TEST_DIRECTORY_NAME "../../Testing")
 
 if (PIECEWISE_WRAP_PYTHON)
   vtk_module_wrap_python(

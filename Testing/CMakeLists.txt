@@ -17,3 +17,10 @@ add_test(NAME PiecewiseInstall-Consumer
     "-DPYTHON=$<$<BOOL:${PIECEWISE_WRAP_PYTHON}>:${PIECEWISE_PYTHON_FOR_INSTALL}>"
     -P "${CMAKE_CURRENT_SOURCE_DIR}/ConsumerTest.cmake")
 set_tests_properties(PiecewiseInstall-Consumer PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE)
+
+# piecewise-bench end to end on a tiny image: CSV, chart, EXR files, errors.
+add_test(NAME PiecewiseBench-Smoke
+  COMMAND "${CMAKE_COMMAND}" -DBENCH=$<TARGET_FILE:piecewise-bench>
+    -DOUT=${CMAKE_BINARY_DIR}/bench-smoke
+    -P "${CMAKE_CURRENT_SOURCE_DIR}/BenchSmokeTest.cmake")
+set_tests_properties(PiecewiseBench-Smoke PROPERTIES TIMEOUT 600)

@@ -1,9 +1,11 @@
 set(classes
+  vtkPiecewiseAdaptiveIntegrator
   vtkPiecewiseHomogeneousIntegrator
   vtkPiecewiseLinearIntegrator
   vtkPiecewisePartialPreIntegrator
   vtkPiecewisePreIntegrator
   vtkPiecewiseQuadratureIntegrator
+  vtkPiecewiseRayCastFunction
   vtkPiecewiseRayCastImageFilter
   vtkPiecewiseRayIntegrator
   vtkPiecewiseReferenceIntegrator
@@ -19,11 +21,15 @@ set(nowrap_headers
   vtkPiecewiseKernels.h
   vtkPiecewiseLinearKernel.h)
 set(private_headers
-  vtkPiecewiseRayIntegratorImpl.h)
+  vtkPiecewiseRayIntegratorImpl.h
+  vtkPiecewiseTetraTraversal.h)
+# Shared ray-tetrahedron traversal of the ray-cast filter and function (not installed).
+set(private_sources
+  vtkPiecewiseTetraTraversal.cxx)
 
 vtk_module_add_module(Piecewise::Integration
   CLASSES ${classes}
   NOWRAP_CLASSES ${nowrap_classes}
-  SOURCES ${nowrap_sources}
+  SOURCES ${nowrap_sources} ${private_sources}
   NOWRAP_HEADERS ${nowrap_headers}
   PRIVATE_HEADERS ${private_headers})

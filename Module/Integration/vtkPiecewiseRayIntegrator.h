@@ -158,6 +158,11 @@ protected:
   void ForEachPiece(double length, const double* sf, const double* sb, int nc,
     PieceFunction&& piece) const;
 
+  /// ForEachPiece for several components (out of line: the rare case).
+  template <typename PieceFunction>
+  void ForEachPieceMulti(double length, const double* sf, const double* sb, int nc,
+    PieceFunction&& piece) const;
+
   /// L and tau at one point of scalar space (all components), per the layout.
   vtkPiecewiseTransferFunction::Value EvaluatePoint(const double* s, int nc) const;
 

@@ -50,10 +50,13 @@ inline bool SanitizeScalars(double& sf, double& sb)
   return true;
 }
 
-template <typename T, typename SegmentFunction>
+/// NC > 0: the number of components known at compile time (1 is by far the
+/// most common: one scalar, or the ZSweep mapper's reduction); 0: use nc.
+template <int NC, typename T, typename SegmentFunction>
 bool IntegrateTyped(SegmentFunction& segment, const double* lengths, vtkIdType n, const T* nearP,
-  const T* farP, int nc, int stride, double acc[4])
+  const T* farP, int ncRuntime, int stride, double acc[4])
 {
+  const int nc = NC > 0 ? NC : ncRuntime;
   bool sawNaN = false;
   double sf[4], sb[4];
   for (vtkIdType i = 0; i < n; ++i)
@@ -120,11 +123,14 @@ void vtkPiecewiseRayIntegrator::IntegrateWith(SegmentFunction& segment, vtkDoubl
   {
     switch (nearScalars->GetDataType())
     {
-      vtkTemplateMacro(sawNaN = vtkPiecewiseDetail::IntegrateTyped(segment,
-                         lengths->GetPointer(0), n,
-                         static_cast<const VTK_TT*>(nearScalars->GetVoidPointer(0)),
-                         static_cast<const VTK_TT*>(farScalars->GetVoidPointer(0)), nc, stride,
-                         acc));
+      vtkTemplateMacro(
+        const VTK_TT* nearP = static_cast<const VTK_TT*>(nearScalars->GetVoidPointer(0));
+        const VTK_TT* farP = static_cast<const VTK_TT*>(farScalars->GetVoidPointer(0));
+        sawNaN = nc == 1
+          ? vtkPiecewiseDetail::IntegrateTyped<1>(
+              segment, lengths->GetPointer(0), n, nearP, farP, 1, stride, acc)
+          : vtkPiecewiseDetail::IntegrateTyped<0>(
+              segment, lengths->GetPointer(0), n, nearP, farP, nc, stride, acc));
       default:
         return;
     }
@@ -138,7 +144,7 @@ void vtkPiecewiseRayIntegrator::IntegrateWith(SegmentFunction& segment, vtkDoubl
       nearScalars->GetTuple(i, nd.data() + i * stride);
       farScalars->GetTuple(i, fd.data() + i * stride);
     }
-    sawNaN = vtkPiecewiseDetail::IntegrateTyped(
+    sawNaN = vtkPiecewiseDetail::IntegrateTyped<0>(
       segment, lengths->GetPointer(0), n, nd.data(), fd.data(), nc, stride, acc);
   }
   if (sawNaN)
@@ -242,7 +248,7 @@ inline vtkPiecewiseTransferFunction::Value vtkPiecewiseRayIntegrator::EvaluatePo
 
 //------------------------------------------------------------------------------
 template <typename PieceFunction>
-void vtkPiecewiseRayIntegrator::ForEachPiece(
+inline void vtkPiecewiseRayIntegrator::ForEachPiece(
   double length, const double* sf, const double* sb, int nc, PieceFunction&& piece) const
 {
   using Value = vtkPiecewiseTransferFunction::Value;
@@ -251,6 +257,15 @@ void vtkPiecewiseRayIntegrator::ForEachPiece(
     this->Functions[0].ForEachPiece(sf[0], sb[0], length, piece);
     return;
   }
+  this->ForEachPieceMulti(length, sf, sb, nc, piece);
+}
+
+//------------------------------------------------------------------------------
+template <typename PieceFunction>
+void vtkPiecewiseRayIntegrator::ForEachPieceMulti(
+  double length, const double* sf, const double* sb, int nc, PieceFunction&& piece) const
+{
+  using Value = vtkPiecewiseTransferFunction::Value;
   // Several models over different components: cut where any of them has a
   // breakpoint, then evaluate each on the interval that holds the piece.
   Channel channels[4];

@@ -376,3 +376,76 @@ void vtkPiecewiseTransferFunction::Finish()
   }
   this->Transparent = !(this->MaxTau > 0.0);
 }
+
+//------------------------------------------------------------------------------
+double vtkPiecewiseTransferFunction::GetMaximumLuminance() const
+{
+  double m = 0.0;
+  for (size_t j = 0; j < this->X.size(); ++j)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      m = std::max(m, std::max(this->Left[j].L[c], this->Right[j].L[c]));
+    }
+  }
+  return m;
+}
+
+//------------------------------------------------------------------------------
+vtkPiecewiseTransferFunction vtkPiecewiseTransferFunction::Simplified(
+  double colorTolerance, double relativeTauTolerance) const
+{
+  const int n = static_cast<int>(this->X.size());
+  vtkPiecewiseTransferFunction out;
+  if (n <= 2)
+  {
+    out = *this;
+    return out;
+  }
+  // Does the chord from breakpoint i (leaving it) to k (arriving) stay
+  // within the tolerances at every breakpoint strictly between?
+  auto chordFits = [&](int i, int k) {
+    for (int m = i + 1; m < k; ++m)
+    {
+      if (!(this->Left[m].Tau == this->Right[m].Tau && this->Left[m].L[0] == this->Right[m].L[0] &&
+            this->Left[m].L[1] == this->Right[m].L[1] && this->Left[m].L[2] == this->Right[m].L[2]))
+      {
+        return false; // a jump stays
+      }
+      const Value c =
+        Blend(this->Right[i], this->Left[k], (this->X[m] - this->X[i]) / (this->X[k] - this->X[i]));
+      const Value& v = this->Right[m];
+      for (int ch = 0; ch < 3; ++ch)
+      {
+        if (std::abs(c.L[ch] - v.L[ch]) > colorTolerance)
+        {
+          return false;
+        }
+      }
+      if (std::abs(c.Tau - v.Tau) > relativeTauTolerance * std::min(c.Tau, v.Tau))
+      {
+        return false;
+      }
+    }
+    return true;
+  };
+  // Greedy: from each kept breakpoint, reach as far as a chord fits.
+  int i = 0;
+  out.X.push_back(this->X[0]);
+  out.Left.push_back(this->Left[0]);
+  out.Right.push_back(this->Right[0]);
+  while (i < n - 1)
+  {
+    int k = i + 1;
+    while (k + 1 < n && chordFits(i, k + 1))
+    {
+      ++k;
+    }
+    out.X.push_back(this->X[k]);
+    out.Left.push_back(this->Left[k]);
+    out.Right.push_back(this->Right[k]);
+    i = k;
+  }
+  out.Finish();
+  return out;
+}

@@ -75,6 +75,19 @@ public:
   /// clamped function with x sorted ascending (rgb and tau per node).
   bool BuildLinear(const std::vector<double>& x, const std::vector<Value>& values);
 
+  /**
+   * A copy without the breakpoints whose removal keeps the model within
+   * `colorTolerance` (absolute) in L and `relativeTauTolerance` (relative)
+   * in tau everywhere. The model is linear between breakpoints, so checking
+   * the removed ones is exact. Jumps, the ends and the edges of transparent
+   * regions (tau = 0 cannot become tau > 0 under a relative bound) are kept.
+   */
+  vtkPiecewiseTransferFunction Simplified(
+    double colorTolerance, double relativeTauTolerance) const;
+
+  /// Largest luminance channel anywhere.
+  double GetMaximumLuminance() const;
+
   /// Number of distinct breakpoints (0 when empty).
   int GetNumberOfBreakpoints() const { return static_cast<int>(this->X.size()); }
   double GetBreakpoint(int j) const { return this->X[j]; }

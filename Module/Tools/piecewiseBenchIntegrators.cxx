@@ -7,12 +7,15 @@
 // 2. ms per frame of the mapper with each integrator on the same scene.
 // Counters: "ns/segment" (per segment, all batches) and "ms/frame".
 #include "vtkCamera.h"
-#include "vtkColorTransferFunction.h"
-#include "vtkPiecewiseFunction.h"
+#include "vtkCompositeDataIterator.h"
 #include "vtkDataSetReader.h"
+#include "vtkDataSetTriangleFilter.h"
+#include "vtkExodusIIReader.h"
+#include "vtkMultiBlockDataSet.h"
 #include "vtkDoubleArray.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
+#include "vtkPiecewiseAdaptiveIntegrator.h"
 #include "vtkPiecewiseHomogeneousIntegrator.h"
 #include "vtkPiecewiseLinearIntegrator.h"
 #include "vtkPiecewisePartialPreIntegrator.h"
@@ -139,11 +142,39 @@ void SetupScene(Scene& s, const std::string& file, const std::string& array, int
   }
   else
   {
-    vtkNew<vtkDataSetReader> reader;
-    reader->SetFileName(file.c_str());
-    reader->ReadAllScalarsOn();
-    reader->Update();
-    s.Data = reader->GetOutput();
+    if (file.size() > 4 && file.substr(file.size() - 4) == ".ex2")
+    {
+      vtkNew<vtkExodusIIReader> reader;
+      reader->SetFileName(file.c_str());
+      reader->UpdateInformation();
+      reader->SetAllArrayStatus(vtkExodusIIReader::NODAL, 1);
+      reader->Update();
+      vtkSmartPointer<vtkCompositeDataIterator> it;
+      it.TakeReference(vtkMultiBlockDataSet::SafeDownCast(reader->GetOutput())->NewIterator());
+      it->InitTraversal();
+      s.Data = it->IsDoneWithTraversal() ? nullptr : vtkDataSet::SafeDownCast(it->GetCurrentDataObject());
+    }
+    else
+    {
+      vtkNew<vtkDataSetReader> reader;
+      reader->SetFileName(file.c_str());
+      reader->ReadAllScalarsOn();
+      reader->Update();
+      s.Data = reader->GetOutput();
+    }
+    // VTK's ray-cast mapper (Bunyk) takes tetrahedra only.
+    bool tets = s.Data != nullptr;
+    for (vtkIdType c = 0; tets && c < s.Data->GetNumberOfCells(); ++c)
+    {
+      tets = s.Data->GetCellType(c) == VTK_TETRA;
+    }
+    if (s.Data && !tets)
+    {
+      vtkNew<vtkDataSetTriangleFilter> tetra;
+      tetra->SetInputData(s.Data);
+      tetra->Update();
+      s.Data = tetra->GetOutput();
+    }
     vtkDataArray* a = s.Data ? s.Data->GetPointData()->GetArray(array.c_str()) : nullptr;
     if (!a)
     {
@@ -152,31 +183,13 @@ void SetupScene(Scene& s, const std::string& file, const std::string& array, int
       std::exit(2);
     }
     s.Data->GetPointData()->SetScalars(a);
-    // Rescale the scene's transfer functions (defined on [0,1]) to the data range.
-    double range[2];
+    double range[2], bounds[6];
     a->GetRange(range);
-    vtkColorTransferFunction* c = s.Property->GetRGBTransferFunction();
-    vtkPiecewiseFunction* o = s.Property->GetScalarOpacity();
-    for (int i = 0; i < c->GetSize(); ++i)
-    {
-      double v[6];
-      c->GetNodeValue(i, v);
-      v[0] = range[0] + v[0] * (range[1] - range[0]);
-      c->SetNodeValue(i, v);
-    }
-    for (int i = 0; i < o->GetSize(); ++i)
-    {
-      double v[4];
-      o->GetNodeValue(i, v);
-      v[0] = range[0] + v[0] * (range[1] - range[0]);
-      o->SetNodeValue(i, v);
-    }
-    double bounds[6];
     s.Data->GetBounds(bounds);
     const double diag = std::sqrt((bounds[1] - bounds[0]) * (bounds[1] - bounds[0]) +
       (bounds[3] - bounds[2]) * (bounds[3] - bounds[2]) +
       (bounds[5] - bounds[4]) * (bounds[5] - bounds[4]));
-    s.Property->SetScalarOpacityUnitDistance(diag / 20.0);
+    vtkPiecewiseSceneSource::ConfigureProperty(s.Property, range[0], range[1], diag / 10.0);
     s.Name = file;
   }
   s.Mapper = vtkSmartPointer<vtkUnstructuredGridVolumeRayCastMapper>::New();
@@ -283,6 +296,7 @@ int main(int argc, char** argv)
             << scene.Record->NumberOfBatches() << " batches\n";
 
   const std::vector<std::pair<std::string, Factory>> integrators = {
+    { "PiecewiseAdaptive", Make<vtkPiecewiseAdaptiveIntegrator>() },
     { "PiecewiseHomogeneous", Make<vtkPiecewiseHomogeneousIntegrator>() },
     { "PiecewiseLinear", Make<vtkPiecewiseLinearIntegrator>() },
     { "PiecewisePartialPre", Make<vtkPiecewisePartialPreIntegrator>() },

@@ -6,15 +6,18 @@ vtk_add_test_cxx(PiecewiseIntegrationCxxTests tests
   TestPiecewiseIntegratorAccuracy.cxx
   TestPiecewiseIntegratorConcurrency.cxx
   TestPiecewisePreIntegrator.cxx
-  TestPiecewiseRayCastImageFilter.cxx)
+  TestPiecewiseRayCastImageFilter.cxx
+  TestOpenEXRReaderWriter.cxx)
 vtk_add_test_cxx(PiecewiseIntegrationCxxTests tests
   NO_DATA NO_VALID NO_OUTPUT DISABLE_FLOATING_POINT_EXCEPTIONS
   TestPiecewiseZSweepMapper.cxx)
 # Real datasets: skipped with a message when PIECEWISE_DATA_DIR has none.
 set(TestPiecewiseRealScenes_ARGS --data-dir "${PIECEWISE_DATA_DIR}")
+set(TestPiecewiseAdaptiveIntegrator_ARGS --data-dir "${PIECEWISE_DATA_DIR}")
 vtk_add_test_cxx(PiecewiseIntegrationCxxTests tests
   NO_DATA NO_VALID NO_OUTPUT
-  TestPiecewiseRealScenes.cxx)
+  TestPiecewiseRealScenes.cxx
+  TestPiecewiseAdaptiveIntegrator.cxx)
 # One baseline per integrator, same source file.
 set(piecewise_image_integrators Homogeneous Linear PartialPre Pre Quadrature Reference)
 foreach (integrator IN LISTS piecewise_image_integrators)
@@ -23,5 +26,9 @@ foreach (integrator IN LISTS piecewise_image_integrators)
     NO_DATA DISABLE_FLOATING_POINT_EXCEPTIONS
     TestPiecewiseRayCastMapper${integrator},TestPiecewiseRayCastMapper.cxx)
 endforeach ()
+# The watertight ray-cast function through VTK's mapper (one baseline image).
+vtk_add_test_cxx(PiecewiseIntegrationCxxTests tests
+  NO_DATA DISABLE_FLOATING_POINT_EXCEPTIONS
+  TestPiecewiseRayCastFunction.cxx)
 vtk_test_cxx_executable(PiecewiseIntegrationCxxTests tests
   RENDERING_FACTORY DISABLE_FLOATING_POINT_EXCEPTIONS)

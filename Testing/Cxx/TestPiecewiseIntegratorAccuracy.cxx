@@ -14,7 +14,9 @@
 //   and falls by ~4x when both resolutions double (second order).
 // - homogeneous: exact alpha; colour error alpha*|beta_h - beta|*|L_b - L_f|
 //   with beta_h = (2-r)/3 the thin limit of beta, so the error is O(t) times
-//   alpha: asserted <= t/4 * alpha * |L_b - L_f| (|d beta/dt| <= 1/4).
+//   alpha: asserted <= t/12 * alpha * |L_b - L_f| (|beta - beta_h| <= t/12,
+//   the slope at t -> 0, r = 1/2).
+#include "PiecewiseTestUtilities.h"
 #include "vtkColorTransferFunction.h"
 #include "vtkCommand.h"
 #include "vtkDoubleArray.h"
@@ -41,28 +43,14 @@
 
 namespace
 {
-int failures = 0;
-void Check(bool ok, const std::string& what)
-{
-  if (!ok)
-  {
-    std::cerr << "FAIL: " << what << "\n";
-    ++failures;
-  }
-}
+using PiecewiseTest::Check;
 
 double Rel(double x, double ref)
 {
   return std::abs(x - ref) / std::max(std::abs(ref), 1e-300);
 }
 
-class Counter : public vtkCommand
-{
-public:
-  static Counter* New() { return new Counter; }
-  void Execute(vtkObject*, unsigned long, void*) override { ++this->Count; }
-  int Count = 0;
-};
+using Counter = PiecewiseTest::EventCounter;
 
 struct Segments
 {
@@ -266,7 +254,7 @@ int TestPiecewiseIntegratorAccuracy(int, char*[])
     s.B = { 1.0 };
     const auto h = Run(homogeneous, s), r = Run(reference, s);
     Check(Rel(h[3], r[3]) < 1e-6, "homogeneous alpha is exact");
-    Check(std::abs(h[0] - r[0]) <= t / 4 * r[3] + 1e-7,
+    Check(std::abs(h[0] - r[0]) <= t / 12 * r[3] + 1e-7,
       "homogeneous colour error O(t) at t=" + std::to_string(t) + ": " +
         std::to_string(std::abs(h[0] - r[0])));
   }
@@ -414,10 +402,5 @@ int TestPiecewiseIntegratorAccuracy(int, char*[])
   Check(Rel(l5[0], r5[0]) < 1e-6 && Rel(l5[3], r5[3]) < 1e-6 && l5[3] > 0.1,
     "independent components: linear equals reference");
 
-  if (failures)
-  {
-    std::cerr << failures << " failure(s)\n";
-    return EXIT_FAILURE;
-  }
-  return EXIT_SUCCESS;
+  return PiecewiseTest::Result();
 }

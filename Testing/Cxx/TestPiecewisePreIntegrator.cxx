@@ -3,6 +3,7 @@
 // with the scalar resolution, thin and long segments, outside the range,
 // table memory, progress events and rebuilds, the automatic maximum length,
 // the multi-component fallback and an empty opacity function.
+#include "PiecewiseTestUtilities.h"
 #include "vtkCallbackCommand.h"
 #include "vtkColorTransferFunction.h"
 #include "vtkCommand.h"
@@ -28,15 +29,7 @@
 
 namespace
 {
-int failures = 0;
-void Check(bool ok, const std::string& what)
-{
-  if (!ok)
-  {
-    std::cerr << "FAIL: " << what << "\n";
-    ++failures;
-  }
-}
+using PiecewiseTest::Check;
 
 struct Segment
 {
@@ -488,10 +481,5 @@ int TestPiecewisePreIntegrator(int, char*[])
       "an invalid integrator leaves the colour unchanged");
   }
 
-  if (failures)
-  {
-    std::cerr << failures << " failure(s)\n";
-    return EXIT_FAILURE;
-  }
-  return EXIT_SUCCESS;
+  return PiecewiseTest::Result();
 }

@@ -2,6 +2,7 @@
 // segments computed independently, watertightness on rays through edges and
 // vertices, a camera inside the mesh, a non-convex mesh, cell scalars, array
 // selection, bad input, determinism across runs and thread counts.
+#include "PiecewiseTestUtilities.h"
 #include "vtkCamera.h"
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
@@ -38,29 +39,17 @@
 
 namespace
 {
-int failures = 0;
 bool verbose = false; // --verbose: print the passing checks too
 void Check(bool ok, const std::string& what)
 {
-  if (ok && verbose)
+  if (PiecewiseTest::Check(ok, what) && verbose)
   {
     std::cout << "ok: " << what << "\n";
-  }
-  if (!ok)
-  {
-    std::cerr << "FAIL: " << what << "\n";
-    ++failures;
   }
 }
 
 // Counts errors instead of printing them.
-class ErrorCounter : public vtkCommand
-{
-public:
-  static ErrorCounter* New() { return new ErrorCounter; }
-  void Execute(vtkObject*, unsigned long, void*) override { ++this->Count; }
-  int Count = 0;
-};
+using ErrorCounter = PiecewiseTest::EventCounter;
 
 constexpr double Tau = 0.8; // constant opacity 0.8, unit distance 1, extinction
 
@@ -860,10 +849,5 @@ int TestPiecewiseRayCastImageFilter(int argc, char* argv[])
   TestCellTypes();
   TestInputs();
   TestDeterminism(repeats);
-  if (failures)
-  {
-    std::cerr << failures << " failure(s)\n";
-    return EXIT_FAILURE;
-  }
-  return EXIT_SUCCESS;
+  return PiecewiseTest::Result();
 }

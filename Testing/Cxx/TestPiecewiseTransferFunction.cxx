@@ -1,6 +1,7 @@
 // Tests of the transfer-function core (vtkPiecewiseTransferFunction):
 // breakpoints, exactness for linear functions, tolerance for non-linear
 // ones, clamping, jumps, piece splitting in both directions, bad input.
+#include "PiecewiseTestUtilities.h"
 #include "vtkColorTransferFunction.h"
 #include "vtkNew.h"
 #include "vtkPiecewiseFunction.h"
@@ -13,15 +14,7 @@
 
 namespace
 {
-int failures = 0;
-void Check(bool ok, const std::string& what)
-{
-  if (!ok)
-  {
-    std::cerr << "FAIL: " << what << "\n";
-    ++failures;
-  }
-}
+using PiecewiseTest::Check;
 
 using Value = vtkPiecewiseTransferFunction::Value;
 
@@ -170,11 +163,5 @@ int TestPiecewiseTransferFunction(int, char*[])
   Check(model.Evaluate(-5).Tau == 0.25 && model.Evaluate(5).Tau == 0.25,
     "a single clamped opacity node is constant");
 
-  if (failures)
-  {
-    std::cerr << failures << " failure(s)\n";
-    return EXIT_FAILURE;
-  }
-  std::cout << "transfer-function core: all checks passed\n";
-  return EXIT_SUCCESS;
+  return PiecewiseTest::Result();
 }

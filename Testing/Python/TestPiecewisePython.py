@@ -26,6 +26,10 @@ def check(ok, what):
 integrators = [
     piecewise.vtkPiecewiseHomogeneousIntegrator,
     piecewise.vtkPiecewiseLinearIntegrator,
+    piecewise.vtkPiecewisePartialPreIntegrator,
+    piecewise.vtkPiecewisePreIntegrator,
+    piecewise.vtkPiecewiseQuadratureIntegrator,
+    piecewise.vtkPiecewiseReferenceIntegrator,
 ]
 for cls in integrators:
     obj = cls()
@@ -65,6 +69,31 @@ check(abs(color[3] - expected) < 1e-6, "alpha %g expected %g" % (color[3], expec
 rgb = prop.GetRGBTransferFunction().GetColor(0.45)
 for c in range(3):
     check(abs(color[c] - rgb[c] * expected) < 1e-6, "premultiplied colour channel %d" % c)
+
+# A float render through the pipeline filter, from Python.
+from vtkmodules.vtkRenderingCore import vtkCamera
+
+camera = vtkCamera()
+camera.SetPosition(3, 2, 4)
+camera.SetFocalPoint(0, 0, 0)
+render = piecewise.vtkPiecewiseRayCastImageFilter()
+render.SetInputConnection(scene.GetOutputPort())
+render.SetCamera(camera)
+render.SetVolumeProperty(prop)
+render.SetImageSize(24, 16)
+render.SetRayIntegrator(piecewise.vtkPiecewisePartialPreIntegrator())
+render.Update()
+image = render.GetOutput()
+check(image.GetDimensions() == (24, 16, 1), "image size %s" % (image.GetDimensions(),))
+rgba = image.GetPointData().GetArray("RGBA")
+check(rgba is not None and rgba.GetNumberOfComponents() == 4, "float RGBA array")
+if rgba is not None:
+    alpha = [rgba.GetComponent(i, 3) for i in range(rgba.GetNumberOfTuples())]
+    check(max(alpha) > 0.05 and min(alpha) >= 0.0 and max(alpha) <= 1.0,
+          "the scene is visible, alpha in [0, 1]")
+    center = rgba.GetTuple4(8 * 24 + 12)
+    check(center[3] > 0.05, "the centre pixel sees the volume")
+check(render.GetNumberOfSegments() > 0, "segments counted")
 
 if failures:
     print(len(failures), "failure(s)", file=sys.stderr)

@@ -1,0 +1,71 @@
+/**
+ * @class   vtkPiecewiseAdaptiveIntegrator
+ * @brief   No more model than a piece needs: the cheapest kernel within a
+ *          pixel-error budget.
+ *
+ * Tolerance is absolute, in final colour units (default 1/1024, a quarter of
+ * an 8-bit step). The budget is split so that the error of every pixel stays
+ * below it (Documentation/adaptive.md derives the bounds):
+ * - the ray's tail is dropped once T * max(1, L_max) < Tolerance / 2, T the
+ *   transmittance left (what is behind can change the pixel by at most that);
+ * - each piece i may err by T_i delta_i <= (Tolerance / 4) alpha_i sqrt(T_i);
+ *   since sum_i alpha_i sqrt(T_i) <= 2 for any ray, all pieces together stay
+ *   below Tolerance / 2, while pieces behind much opacity (small T_i) get a
+ *   looser bound;
+ * - half of that per-piece budget goes to a simplified transfer-function
+ *   model (breakpoints removed while L stays within Tolerance / 16 and tau
+ *   within a relative Tolerance / (16 L_max): the piece error is then at most
+ *   alpha Tolerance / 8), the rest to the kernel: homogeneous where its
+ *   bound (t/12) alpha |L_b - L_f| fits, i.e. t |L_b - L_f| sqrt(T) <= Tolerance
+ *   (t the piece's mean optical depth), the exact linear kernel otherwise;
+ * - transparent pieces are skipped without work (the shared core does that).
+ * Multi-component layouts use the full model with the same kernel choice.
+ *
+ * @sa vtkPiecewiseLinearIntegrator vtkPiecewiseHomogeneousIntegrator
+ */
+
+#ifndef vtkPiecewiseAdaptiveIntegrator_h
+#define vtkPiecewiseAdaptiveIntegrator_h
+
+#include "PiecewiseIntegrationModule.h" // For export macro
+#include "vtkPiecewiseRayIntegrator.h"
+
+class PIECEWISEINTEGRATION_EXPORT vtkPiecewiseAdaptiveIntegrator : public vtkPiecewiseRayIntegrator
+{
+public:
+  static vtkPiecewiseAdaptiveIntegrator* New();
+  vtkTypeMacro(vtkPiecewiseAdaptiveIntegrator, vtkPiecewiseRayIntegrator);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  void Integrate(vtkDoubleArray* intersectionLengths, vtkDataArray* nearIntersections,
+    vtkDataArray* farIntersections, float color[4]) override;
+
+  ///@{
+  /**
+   * Largest error allowed in any pixel, in final (premultiplied, linear)
+   * colour and alpha units. Default 1/1024; between 1e-9 and 1.
+   */
+  vtkSetClampMacro(Tolerance, double, 1e-9, 1.0);
+  vtkGetMacro(Tolerance, double);
+  ///@}
+
+  /// Breakpoints of the simplified model in use (single component), for reports.
+  int GetNumberOfSimplifiedBreakpoints() const { return this->Coarse.GetNumberOfBreakpoints(); }
+
+protected:
+  vtkPiecewiseAdaptiveIntegrator();
+  ~vtkPiecewiseAdaptiveIntegrator() override;
+
+  bool InitializeKernel(vtkVolume* volume, bool modelChanged) override;
+
+  double Tolerance;
+  vtkPiecewiseTransferFunction Coarse;
+  double MaximumLuminance;
+  double CoarseTolerance; // the Tolerance Coarse was built for
+
+private:
+  vtkPiecewiseAdaptiveIntegrator(const vtkPiecewiseAdaptiveIntegrator&) = delete;
+  void operator=(const vtkPiecewiseAdaptiveIntegrator&) = delete;
+};
+
+#endif

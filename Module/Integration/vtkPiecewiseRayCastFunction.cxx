@@ -1,0 +1,335 @@
+#include "vtkPiecewiseRayCastFunction.h"
+
+#include "vtkCamera.h"
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkIdList.h"
+#include "vtkMatrix4x4.h"
+#include "vtkObjectFactory.h"
+#include "vtkPiecewiseTetraTraversal.h"
+#include "vtkRenderer.h"
+#include "vtkUnstructuredGridBase.h"
+#include "vtkUnstructuredGridVolumeRayCastIterator.h"
+#include "vtkUnstructuredGridVolumeRayCastMapper.h"
+#include "vtkVolume.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+namespace
+{
+using Traversal = vtkPiecewiseTetraTraversal;
+// Pixels per side of a binning tile.
+constexpr int TileSize = 8;
+} // namespace
+
+//------------------------------------------------------------------------------
+class vtkPiecewiseRayCastFunction::vtkInternals
+{
+public:
+  Traversal Mesh3D;
+  Traversal::View View;
+  Traversal::Bins Bins;
+  bool Valid = false;
+  // Point scalars as doubles (empty for cell scalars: the mapper looks them
+  // up from the cell ids).
+  vtkDataArray* ScalarArray = nullptr;
+  bool CellScalars = false;
+  int NComp = 1;
+  std::vector<double> Values;
+  // Rows 2 and 3 of the camera -> depth projection (depth 0 at the near
+  // clipping plane, 1 at the far one), for the iterator's Bounds.
+  double Depth[2][4];
+
+  // The ray parameters [t0, t1] of the depths [b0, b1] on the ray of pixel
+  // (x, y); false if the range is empty.
+  bool DepthRange(int x, int y, const double bounds[2], double& t0, double& t1) const
+  {
+    double o[3], d[3];
+    this->View.CameraRay(x, y, o, d);
+    const double* pz = this->Depth[0];
+    const double* pw = this->Depth[1];
+    // depth(t) = (a + b t) / (c + e t)
+    const double a = pz[0] * o[0] + pz[1] * o[1] + pz[2] * o[2] + pz[3];
+    const double b = pz[0] * d[0] + pz[1] * d[1] + pz[2] * d[2];
+    const double c = pw[0] * o[0] + pw[1] * o[1] + pw[2] * o[2] + pw[3];
+    const double e = pw[0] * d[0] + pw[1] * d[1] + pw[2] * d[2];
+    auto at = [&](double depth) {
+      const double den = b - depth * e;
+      return den != 0.0 ? (depth * c - a) / den : std::numeric_limits<double>::infinity();
+    };
+    t0 = std::max(0.0, at(bounds[0]));
+    t1 = at(bounds[1]);
+    return t1 > t0;
+  }
+};
+
+//------------------------------------------------------------------------------
+// The per-thread iterator: the sorted segments of one pixel's ray, handed out
+// in batches.
+class vtkPiecewiseRayCastFunctionIterator : public vtkUnstructuredGridVolumeRayCastIterator
+{
+public:
+  static vtkPiecewiseRayCastFunctionIterator* New();
+  vtkTypeMacro(vtkPiecewiseRayCastFunctionIterator, vtkUnstructuredGridVolumeRayCastIterator);
+
+  void Initialize(int x, int y) override;
+  vtkIdType GetNextIntersections(vtkIdList* intersectedCells, vtkDoubleArray* intersectionLengths,
+    vtkDataArray* scalars, vtkDataArray* nearIntersections,
+    vtkDataArray* farIntersections) override;
+
+  void SetFunction(vtkPiecewiseRayCastFunction* f)
+  {
+    if (f)
+    {
+      f->Register(this);
+    }
+    if (this->Function)
+    {
+      this->Function->UnRegister(this);
+    }
+    this->Function = f;
+  }
+
+protected:
+  vtkPiecewiseRayCastFunctionIterator() = default;
+  ~vtkPiecewiseRayCastFunctionIterator() override { this->SetFunction(nullptr); }
+
+  vtkPiecewiseRayCastFunction* Function = nullptr;
+  Traversal::RaySegments Ray;
+  size_t Next = 0;
+
+private:
+  vtkPiecewiseRayCastFunctionIterator(const vtkPiecewiseRayCastFunctionIterator&) = delete;
+  void operator=(const vtkPiecewiseRayCastFunctionIterator&) = delete;
+};
+
+vtkStandardNewMacro(vtkPiecewiseRayCastFunctionIterator);
+
+//------------------------------------------------------------------------------
+void vtkPiecewiseRayCastFunctionIterator::Initialize(int x, int y)
+{
+  this->Ray.Clear();
+  this->Next = 0;
+  const vtkPiecewiseRayCastFunction::vtkInternals* in =
+    this->Function ? this->Function->Internals : nullptr;
+  if (!in || !in->Valid)
+  {
+    return;
+  }
+  double t0, t1;
+  if (!in->DepthRange(x, y, this->Bounds, t0, t1))
+  {
+    return;
+  }
+  in->Mesh3D.TracePixel(in->View, in->Bins, x, y, t0, t1, this->Ray);
+}
+
+//------------------------------------------------------------------------------
+vtkIdType vtkPiecewiseRayCastFunctionIterator::GetNextIntersections(vtkIdList* intersectedCells,
+  vtkDoubleArray* intersectionLengths, vtkDataArray* scalars, vtkDataArray* nearIntersections,
+  vtkDataArray* farIntersections)
+{
+  const size_t total = this->Ray.Segments.size();
+  const size_t left = this->Next < total ? total - this->Next : 0;
+  const int count = static_cast<int>(
+    std::min<size_t>(left, static_cast<size_t>(std::max<vtkIdType>(0, this->MaxNumberOfIntersections))));
+  const vtkPiecewiseRayCastFunction::vtkInternals* in =
+    this->Function ? this->Function->Internals : nullptr;
+  Traversal::Scalars source;
+  if (in && scalars && !in->CellScalars)
+  {
+    source.Values = in->Values.data();
+    source.NComp = in->NComp;
+    if (scalars->GetNumberOfComponents() != in->NComp ||
+      static_cast<size_t>(scalars->GetNumberOfTuples()) * in->NComp != in->Values.size())
+    {
+      source.Values = nullptr; // not the array of Initialize(): nothing sensible to give
+    }
+  }
+  if (source.Values)
+  {
+    const int type = nearIntersections ? nearIntersections->GetDataType()
+                                       : (farIntersections ? farIntersections->GetDataType() : VTK_DOUBLE);
+    source.Round = type != VTK_FLOAT && type != VTK_DOUBLE;
+  }
+  else
+  {
+    // Cell scalars (the mapper looks them up) or none: no values.
+    nearIntersections = farIntersections = nullptr;
+  }
+  if (!in || count == 0 || (scalars && !source.Values && !in->CellScalars))
+  {
+    if (intersectedCells)
+    {
+      intersectedCells->SetNumberOfIds(0);
+    }
+    if (intersectionLengths)
+    {
+      intersectionLengths->SetNumberOfTuples(0);
+    }
+    return 0;
+  }
+  in->Mesh3D.Fill(this->Ray, this->Next, count, source, intersectionLengths, nearIntersections,
+    farIntersections, intersectedCells);
+  this->Next += count;
+  return count;
+}
+
+//------------------------------------------------------------------------------
+vtkStandardNewMacro(vtkPiecewiseRayCastFunction);
+
+vtkPiecewiseRayCastFunction::vtkPiecewiseRayCastFunction()
+  : Internals(new vtkInternals)
+{
+}
+
+vtkPiecewiseRayCastFunction::~vtkPiecewiseRayCastFunction()
+{
+  delete this->Internals;
+}
+
+//------------------------------------------------------------------------------
+void vtkPiecewiseRayCastFunction::Initialize(vtkRenderer* ren, vtkVolume* vol)
+{
+  vtkInternals& in = *this->Internals;
+  in.Valid = false;
+  if (!ren)
+  {
+    vtkErrorMacro("No renderer: nothing is rendered.");
+    return;
+  }
+  if (!vol)
+  {
+    vtkErrorMacro("No volume: nothing is rendered.");
+    return;
+  }
+  auto* mapper = vtkUnstructuredGridVolumeRayCastMapper::SafeDownCast(vol->GetMapper());
+  if (!mapper)
+  {
+    vtkErrorMacro("The volume's mapper is not a vtkUnstructuredGridVolumeRayCastMapper.");
+    return;
+  }
+  vtkUnstructuredGridBase* input = mapper->GetInput();
+  if (!input)
+  {
+    vtkErrorMacro("The mapper has no input.");
+    return;
+  }
+  vtkCamera* camera = ren->GetActiveCamera();
+  if (input->GetNumberOfPoints() == 0 || input->GetNumberOfCells() == 0 || !camera)
+  {
+    return; // nothing to see
+  }
+
+  // The scalars the mapper integrates (it selected them the same way).
+  int cellFlag = 0;
+  vtkDataArray* scalars = vtkAbstractMapper::GetScalars(input, mapper->GetScalarMode(),
+    mapper->GetArrayAccessMode(), mapper->GetArrayId(), mapper->GetArrayName(), cellFlag);
+  if (!scalars)
+  {
+    return; // the mapper reports it
+  }
+
+  in.Mesh3D.Update(input);
+  if (in.Mesh3D.GetNumberOfTetrahedra() == 0)
+  {
+    return;
+  }
+  in.ScalarArray = scalars;
+  in.CellScalars = cellFlag == 1;
+  in.NComp = scalars->GetNumberOfComponents();
+  if (in.CellScalars)
+  {
+    in.Values.clear();
+  }
+  else
+  {
+    Traversal::ToDoubles(scalars, in.Values);
+  }
+
+  // The view of the mapper's image.
+  int viewport[2], inUse[2], origin[2];
+  mapper->GetImageViewportSize(viewport);
+  mapper->GetImageInUseSize(inUse);
+  mapper->GetImageOrigin(origin);
+  if (viewport[0] < 1 || viewport[1] < 1)
+  {
+    return;
+  }
+  ren->ComputeAspect();
+  const double* rendererAspect = ren->GetAspect();
+  const double aspect = rendererAspect[0] / rendererAspect[1];
+  if (!in.View.Set(camera, viewport[0], viewport[1], aspect))
+  {
+    return; // degenerate camera
+  }
+  // Texel k of the in-use image is displayed at normalised viewport
+  // coordinate (O + k U / (U - 1)) / V: screen coordinate 2 u - 1 =
+  // (2 x + A) / D with the x below, in viewport pixels.
+  double mapping[2][2];
+  for (int c = 0; c < 2; ++c)
+  {
+    const double V = viewport[c], U = inUse[c], O = origin[c];
+    if (U >= 2)
+    {
+      mapping[c][0] = -(2.0 * O + V * (U - 1.0)) / U;
+      mapping[c][1] = V * (U - 1.0) / U;
+    }
+    else
+    {
+      mapping[c][0] = 1.0 - V; // a single texel: the pixel centre
+      mapping[c][1] = V;
+    }
+  }
+  in.View.SetPixelMapping(mapping[0][0], mapping[0][1], mapping[1][0], mapping[1][1]);
+  in.View.SetModelToWorld(&vol->GetMatrix()->Element[0][0]);
+
+  vtkMatrix4x4* projection = camera->GetProjectionTransformMatrix(aspect, 0.0, 1.0);
+  for (int c = 0; c < 4; ++c)
+  {
+    in.Depth[0][c] = projection->GetElement(2, c);
+    in.Depth[1][c] = projection->GetElement(3, c);
+  }
+
+  in.Bins.Build(in.Mesh3D, in.View, TileSize);
+  in.Valid = true;
+}
+
+//------------------------------------------------------------------------------
+void vtkPiecewiseRayCastFunction::Finalize()
+{
+  // Keep the tetrahedra and the bins' memory for the next render.
+  this->Internals->Valid = false;
+}
+
+//------------------------------------------------------------------------------
+vtkUnstructuredGridVolumeRayCastIterator* vtkPiecewiseRayCastFunction::NewIterator()
+{
+  vtkPiecewiseRayCastFunctionIterator* it = vtkPiecewiseRayCastFunctionIterator::New();
+  it->SetFunction(this);
+  return it;
+}
+
+//------------------------------------------------------------------------------
+vtkIdType vtkPiecewiseRayCastFunction::GetNumberOfTetrahedralizations()
+{
+  return this->Internals->Mesh3D.GetNumberOfTetrahedralizations();
+}
+
+//------------------------------------------------------------------------------
+vtkIdType vtkPiecewiseRayCastFunction::GetNumberOfTetrahedra()
+{
+  return this->Internals->Mesh3D.GetNumberOfTetrahedra();
+}
+
+//------------------------------------------------------------------------------
+void vtkPiecewiseRayCastFunction::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "NumberOfTetrahedra: " << this->GetNumberOfTetrahedra() << "\n";
+  os << indent << "NumberOfTetrahedralizations: " << this->GetNumberOfTetrahedralizations()
+     << "\n";
+}

@@ -1,0 +1,1267 @@
+// piecewise-bench: speed against accuracy of every ray integrator.
+//
+// Renders one scene (the generated default, or a .vtk/.vtu/.ex2 dataset with
+// a named point or cell array) into float images with
+// vtkPiecewiseRayCastImageFilter, once per integrator, with the same camera,
+// image size and transfer functions, and compares each image with the one of
+// vtkPiecewiseReferenceIntegrator (always rendered, as ground truth). Writes
+//   DIR/results.csv        one row per integrator: time, error, validity
+//   DIR/chart.png          relative RMS error against frame time, log-log
+//   DIR/<name>.exr         the float RGBA image (vtkOpenEXRWriter)
+//   DIR/<name>-error.exr   the per-pixel RMS (over RGBA) difference to the reference
+// and prints a summary table on stdout. Progress goes to stderr.
+//
+// Exit codes: 0 success, 2 usage error or unusable scene (missing or
+// unreadable file, missing array), 1 when the output cannot be written.
+#include "vtkAxis.h"
+#include "vtkCamera.h"
+#include "vtkCellData.h"
+#include "vtkChartLegend.h"
+#include "vtkChartXY.h"
+#include "vtkCompositeDataIterator.h"
+#include "vtkContext2D.h"
+#include "vtkContextScene.h"
+#include "vtkContextView.h"
+#include "vtkDataSetReader.h"
+#include "vtkExodusIIReader.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkLogger.h"
+#include "vtkMultiBlockDataSet.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkOpenEXRWriter.h"
+#include "vtkPNGWriter.h"
+#include "vtkPen.h"
+#include "vtkPiecewiseAdaptiveIntegrator.h"
+#include "vtkPiecewiseHomogeneousIntegrator.h"
+#include "vtkPiecewiseLinearIntegrator.h"
+#include "vtkPiecewisePartialPreIntegrator.h"
+#include "vtkPiecewisePreIntegrator.h"
+#include "vtkPiecewiseQuadratureIntegrator.h"
+#include "vtkPiecewiseRayCastImageFilter.h"
+#include "vtkPiecewiseReferenceIntegrator.h"
+#include "vtkPiecewiseSceneSource.h"
+#include "vtkPlotPoints.h"
+#include "vtkPointData.h"
+#include "vtkPoints2D.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkSMPTools.h"
+#include "vtkSmartPointer.h"
+#include "vtkStringOutputWindow.h"
+#include "vtkTable.h"
+#include "vtkTextProperty.h"
+#include "vtkTransform2D.h"
+#include "vtkUnstructuredGrid.h"
+#include "vtkUnstructuredGridHomogeneousRayIntegrator.h"
+#include "vtkUnstructuredGridLinearRayIntegrator.h"
+#include "vtkUnstructuredGridPartialPreIntegration.h"
+#include "vtkUnstructuredGridPreIntegration.h"
+#include "vtkVolumeProperty.h"
+#include "vtkWindowToImageFilter.h"
+#include "vtkXMLUnstructuredGridReader.h"
+
+#include <algorithm>
+#include <cerrno>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <exception>
+#include <fstream>
+#include <functional>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+#include <vector>
+
+namespace
+{
+const char* const Program = "piecewise-bench";
+const char* const ReferenceName = "PiecewiseReference";
+
+//------------------------------------------------------------------------------
+// The integrators, in the order of the default list.
+struct Entry
+{
+  std::string Name;
+  std::function<vtkSmartPointer<vtkUnstructuredGridVolumeRayIntegrator>()> Make;
+};
+
+template <typename T>
+Entry Plain(const char* name)
+{
+  return { name, [] { return vtkSmartPointer<vtkUnstructuredGridVolumeRayIntegrator>(
+                        vtkSmartPointer<T>::New()); } };
+}
+
+Entry Adaptive(const char* name, double tolerance)
+{
+  return { name, [tolerance] {
+            auto a = vtkSmartPointer<vtkPiecewiseAdaptiveIntegrator>::New();
+            a->SetTolerance(tolerance);
+            return vtkSmartPointer<vtkUnstructuredGridVolumeRayIntegrator>(a);
+          } };
+}
+
+Entry Quadrature(const char* name, int samples, int rule)
+{
+  return { name, [samples, rule] {
+            auto q = vtkSmartPointer<vtkPiecewiseQuadratureIntegrator>::New();
+            q->SetNumberOfSamples(samples);
+            q->SetRule(rule);
+            return vtkSmartPointer<vtkUnstructuredGridVolumeRayIntegrator>(q);
+          } };
+}
+
+std::vector<Entry> AllEntries()
+{
+  return {
+    Plain<vtkPiecewiseHomogeneousIntegrator>("PiecewiseHomogeneous"),
+    Plain<vtkPiecewiseLinearIntegrator>("PiecewiseLinear"),
+    Plain<vtkPiecewisePartialPreIntegrator>("PiecewisePartialPre"),
+    Plain<vtkPiecewisePreIntegrator>("PiecewisePre"),
+    Adaptive("PiecewiseAdaptive256", 1.0 / 256),
+    Adaptive("PiecewiseAdaptive1024", 1.0 / 1024),
+    Quadrature("PiecewiseQuadrature4", 4, vtkPiecewiseQuadratureIntegrator::MIDPOINT),
+    Quadrature("PiecewiseQuadrature16", 16, vtkPiecewiseQuadratureIntegrator::MIDPOINT),
+    Quadrature("PiecewiseGaussLegendre8", 8, vtkPiecewiseQuadratureIntegrator::GAUSS_LEGENDRE),
+    Plain<vtkPiecewiseReferenceIntegrator>(ReferenceName),
+    Plain<vtkUnstructuredGridHomogeneousRayIntegrator>("VTKHomogeneous"),
+    Plain<vtkUnstructuredGridLinearRayIntegrator>("VTKLinear"),
+    Plain<vtkUnstructuredGridPartialPreIntegration>("VTKPartialPreIntegration"),
+    Plain<vtkUnstructuredGridPreIntegration>("VTKPreIntegration"),
+  };
+}
+
+bool IsVtk(const std::string& name)
+{
+  return name.compare(0, 3, "VTK") == 0;
+}
+
+//------------------------------------------------------------------------------
+void Usage(std::ostream& os)
+{
+  os << "usage: " << Program
+     << " --output DIR [--size N] [--scene FILE --array NAME] [--integrators LIST]"
+        " [--repeats K]\n"
+        "  --output DIR       directory for results.csv, chart.png and the EXR images\n"
+        "  --size N           image of N x N pixels (default 256)\n"
+        "  --scene FILE       a .vtk, .vtu or .ex2 dataset (default: the generated scene)\n"
+        "  --array NAME       its point array (else cell array) to render; needs --scene\n"
+        "  --integrators LIST comma-separated names (default: all); "
+     << ReferenceName
+     << " is always rendered\n"
+        "  --repeats K        timed renders per integrator, median reported (default 5)\n"
+        "integrators:";
+  for (const Entry& e : AllEntries())
+  {
+    os << " " << e.Name;
+  }
+  os << "\n";
+}
+
+int UsageError(const std::string& message)
+{
+  std::cerr << Program << ": " << message << "\n";
+  Usage(std::cerr);
+  return 2;
+}
+
+bool ParseInt(const char* text, int lo, int hi, int& value)
+{
+  char* end = nullptr;
+  errno = 0;
+  const long v = std::strtol(text, &end, 10);
+  if (errno || end == text || *end || v < lo || v > hi)
+  {
+    return false;
+  }
+  value = static_cast<int>(v);
+  return true;
+}
+
+std::string Lower(std::string s)
+{
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
+  return s;
+}
+
+bool EndsWith(const std::string& s, const std::string& suffix)
+{
+  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+std::string FirstLine(const std::string& text)
+{
+  std::istringstream in(text);
+  std::string line, last;
+  while (std::getline(in, line))
+  {
+    // VTK messages: "ERROR: In file, line N\nvtkClass (0x...): message"; keep the message.
+    if (!line.empty() && line.compare(0, 6, "ERROR:") && line.compare(0, 8, "Warning:"))
+    {
+      const size_t colon = line.find("): ");
+      return colon == std::string::npos ? line : line.substr(colon + 3);
+    }
+  }
+  return std::string();
+}
+
+//------------------------------------------------------------------------------
+// Silences file descriptor 2 while alive: the Exodus and NetCDF libraries
+// print their complaints about unreadable files straight to stderr.
+class SilentStderr
+{
+public:
+  SilentStderr()
+  {
+    std::fflush(stderr);
+    std::cerr.flush();
+    this->Saved = dup(2);
+    const int null = open("/dev/null", O_WRONLY);
+    if (this->Saved >= 0 && null >= 0)
+    {
+      dup2(null, 2);
+    }
+    if (null >= 0)
+    {
+      close(null);
+    }
+  }
+  ~SilentStderr()
+  {
+    std::fflush(stderr);
+    std::cerr.flush();
+    if (this->Saved >= 0)
+    {
+      dup2(this->Saved, 2);
+      close(this->Saved);
+    }
+  }
+  SilentStderr(const SilentStderr&) = delete;
+  SilentStderr& operator=(const SilentStderr&) = delete;
+
+private:
+  int Saved = -1;
+};
+
+//------------------------------------------------------------------------------
+// Scene loading. Returns nullptr with `error` set on failure.
+struct Scene
+{
+  vtkSmartPointer<vtkDataSet> Data;
+  std::string Description;
+  int Association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
+  double Range[2] = { 0.0, 1.0 };
+};
+
+bool LoadScene(const std::string& path, const std::string& array, vtkStringOutputWindow* messages,
+  Scene& scene, std::string& error)
+{
+  struct stat st;
+  if (stat(path.c_str(), &st) != 0 || !S_ISREG(st.st_mode))
+  {
+    error = "scene file '" + path + "' not found";
+    return false;
+  }
+  if (!std::ifstream(path).good())
+  {
+    error = "scene file '" + path + "' cannot be opened";
+    return false;
+  }
+  const std::string lower = Lower(path);
+  vtkSmartPointer<vtkDataSet> data;
+  const size_t before = messages->GetOutput().size();
+  std::string kind;
+  SilentStderr silent;
+  if (EndsWith(lower, ".ex2") || EndsWith(lower, ".exo") || EndsWith(lower, ".e") ||
+    EndsWith(lower, ".g"))
+  {
+    kind = "an Exodus II file";
+    vtkNew<vtkExodusIIReader> reader;
+    if (reader->CanReadFile(path.c_str()))
+    {
+      reader->SetFileName(path.c_str());
+      reader->UpdateInformation();
+      reader->SetAllArrayStatus(vtkExodusIIReader::NODAL, 1);
+      reader->SetAllArrayStatus(vtkExodusIIReader::ELEM_BLOCK, 1);
+      reader->Update();
+      auto* mb = vtkMultiBlockDataSet::SafeDownCast(reader->GetOutput());
+      if (mb)
+      {
+        vtkSmartPointer<vtkCompositeDataIterator> it;
+        it.TakeReference(mb->NewIterator());
+        for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
+        {
+          data = vtkDataSet::SafeDownCast(it->GetCurrentDataObject());
+          if (data)
+          {
+            break;
+          }
+        }
+      }
+    }
+  }
+  else if (EndsWith(lower, ".vtu"))
+  {
+    kind = "a VTK XML unstructured grid";
+    vtkNew<vtkXMLUnstructuredGridReader> reader;
+    if (reader->CanReadFile(path.c_str()))
+    {
+      reader->SetFileName(path.c_str());
+      reader->Update();
+      data = reader->GetOutput();
+    }
+  }
+  else if (EndsWith(lower, ".vtk"))
+  {
+    kind = "a legacy VTK dataset";
+    vtkNew<vtkDataSetReader> reader;
+    reader->SetFileName(path.c_str());
+    if (reader->OpenVTKFile() && reader->ReadHeader())
+    {
+      reader->CloseVTKFile();
+      reader->ReadAllScalarsOn();
+      reader->Update();
+      data = reader->GetOutput();
+    }
+    else
+    {
+      reader->CloseVTKFile();
+    }
+  }
+  else
+  {
+    error = "scene file '" + path + "': unsupported extension (use .vtk, .vtu or .ex2)";
+    return false;
+  }
+  const std::string vtkMessage = FirstLine(messages->GetOutput().substr(before));
+  if (!data || data->GetNumberOfPoints() == 0 || data->GetNumberOfCells() == 0)
+  {
+    error = "cannot read '" + path + "' as " + kind +
+      (vtkMessage.empty() ? std::string(" (no cells read)") : ": " + vtkMessage);
+    return false;
+  }
+  if (data->GetMaxCellSize() < 4)
+  {
+    error = "'" + path + "' has no 3-D cells to render";
+    return false;
+  }
+  vtkDataArray* values = data->GetPointData()->GetArray(array.c_str());
+  scene.Association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
+  if (!values)
+  {
+    values = data->GetCellData()->GetArray(array.c_str());
+    scene.Association = vtkDataObject::FIELD_ASSOCIATION_CELLS;
+  }
+  if (!values)
+  {
+    std::string names;
+    for (vtkDataSetAttributes* attributes :
+      { static_cast<vtkDataSetAttributes*>(data->GetPointData()),
+        static_cast<vtkDataSetAttributes*>(data->GetCellData()) })
+    {
+      for (int i = 0; i < attributes->GetNumberOfArrays(); ++i)
+      {
+        if (attributes->GetArray(i) && attributes->GetArrayName(i))
+        {
+          names += std::string(names.empty() ? "" : ", ") + attributes->GetArrayName(i);
+        }
+      }
+    }
+    error = "'" + path + "' has no point or cell array '" + array + "' (arrays: " +
+      (names.empty() ? std::string("none") : names) + ")";
+    return false;
+  }
+  if (values->GetNumberOfComponents() != 1)
+  {
+    error = "array '" + array + "' of '" + path + "' has " +
+      std::to_string(values->GetNumberOfComponents()) + " components; a scalar array is needed";
+    return false;
+  }
+  values->GetRange(scene.Range, 0);
+  if (!(std::isfinite(scene.Range[0]) && std::isfinite(scene.Range[1])))
+  {
+    error = "array '" + array + "' of '" + path + "' has no finite values";
+    return false;
+  }
+  if (scene.Association == vtkDataObject::FIELD_ASSOCIATION_POINTS)
+  {
+    data->GetPointData()->SetActiveScalars(array.c_str());
+  }
+  else
+  {
+    data->GetCellData()->SetActiveScalars(array.c_str());
+  }
+  scene.Data = data;
+  const size_t slash = path.find_last_of('/');
+  scene.Description = (slash == std::string::npos ? path : path.substr(slash + 1)) + " (" +
+    (scene.Association == vtkDataObject::FIELD_ASSOCIATION_POINTS ? "point" : "cell") +
+    " array " + array + ")";
+  return true;
+}
+
+//------------------------------------------------------------------------------
+// Progress bar on stderr.
+class Progress
+{
+public:
+  explicit Progress(int total)
+    : Total(total)
+  {
+  }
+  void Show(int done, const std::string& what)
+  {
+    const int width = 20;
+    const int filled = this->Total ? done * width / this->Total : width;
+    std::string line = "[" + std::string(filled, '#') + std::string(width - filled, '-') + "] " +
+      std::to_string(done) + "/" + std::to_string(this->Total) + " " + what;
+    const size_t length = line.size();
+    if (line.size() < this->Last)
+    {
+      line += std::string(this->Last - line.size(), ' ');
+    }
+    this->Last = length;
+    std::cerr << "\r" << line << std::flush;
+  }
+  void Finish() { std::cerr << "\n" << std::flush; }
+
+private:
+  int Total;
+  size_t Last = 0;
+};
+
+//------------------------------------------------------------------------------
+struct Result
+{
+  std::string Name;
+  bool Vtk = false;
+  double FrameMs = std::nan("");
+  vtkIdType Segments = 0;
+  double Rms = std::nan("");
+  double Max = std::nan("");
+  double Relative = std::nan("");
+  bool Valid = false;
+  std::string Note; // why it is invalid
+  std::vector<float> Image;
+  double NsPerSegment() const
+  {
+    return this->Segments > 0 ? this->FrameMs * 1e6 / double(this->Segments) : std::nan("");
+  }
+};
+
+double Median(std::vector<double> v)
+{
+  std::sort(v.begin(), v.end());
+  const size_t n = v.size();
+  return n == 0 ? std::nan("") : (n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]));
+}
+
+void Render(vtkPiecewiseRayCastImageFilter* filter, const Entry& entry, int repeats,
+  vtkStringOutputWindow* messages, Result& result)
+{
+  result.Name = entry.Name;
+  result.Vtk = IsVtk(entry.Name);
+  const size_t before = messages->GetOutput().size();
+  try
+  {
+    filter->SetRayIntegrator(entry.Make());
+    // Warm-up: builds the integrator's tables and the filter's tetrahedra.
+    filter->Modified();
+    filter->Update();
+    std::vector<double> times;
+    for (int r = 0; r < repeats; ++r)
+    {
+      filter->Modified(); // force the filter to cast the rays again
+      const auto t0 = std::chrono::steady_clock::now();
+      filter->Update();
+      times.push_back(
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    }
+    result.FrameMs = Median(times);
+    result.Segments = filter->GetNumberOfSegments();
+    auto* rgba =
+      vtkFloatArray::SafeDownCast(filter->GetOutput()->GetPointData()->GetArray("RGBA"));
+    const int* size = filter->GetImageSize();
+    const vtkIdType expected = vtkIdType(4) * size[0] * size[1];
+    if (!rgba || rgba->GetNumberOfComponents() != 4 || rgba->GetNumberOfValues() != expected)
+    {
+      result.Note = "no RGBA image";
+    }
+    else
+    {
+      result.Image.assign(rgba->GetPointer(0), rgba->GetPointer(0) + expected);
+    }
+  }
+  catch (const std::exception& e)
+  {
+    result.Note = std::string("exception: ") + e.what();
+  }
+  catch (...)
+  {
+    result.Note = "unknown exception";
+  }
+  filter->SetRayIntegrator(nullptr);
+  const std::string error = FirstLine(messages->GetOutput().substr(before));
+  if (!error.empty() && result.Note.empty() &&
+    messages->GetOutput().find("ERROR", before) != std::string::npos)
+  {
+    result.Note = "VTK error: " + error;
+    result.Image.clear();
+  }
+}
+
+// Errors against the reference; validity (no NaN, infinity or negative value).
+void Compare(const std::vector<float>& reference, double referenceRms, Result& result)
+{
+  if (result.Image.empty() || result.Image.size() != reference.size())
+  {
+    result.Valid = false;
+    if (result.Note.empty())
+    {
+      result.Note = "empty image";
+    }
+    return;
+  }
+  double sum = 0.0, worst = 0.0;
+  size_t nonFinite = 0, negative = 0;
+  float lowest = 0.0f;
+  for (size_t i = 0; i < reference.size(); ++i)
+  {
+    const float v = result.Image[i];
+    if (!std::isfinite(v))
+    {
+      ++nonFinite;
+    }
+    else if (v < 0.0f)
+    {
+      ++negative;
+      lowest = std::min(lowest, v);
+    }
+    const double d = double(v) - double(reference[i]);
+    sum += d * d;
+    worst = std::isnan(d) ? d : std::max(worst, std::abs(d));
+  }
+  result.Rms = std::sqrt(sum / double(reference.size()));
+  result.Max = worst;
+  result.Relative = referenceRms > 0.0 ? result.Rms / referenceRms : std::nan("");
+  result.Valid = nonFinite == 0 && negative == 0;
+  if (!result.Valid)
+  {
+    std::ostringstream note;
+    if (nonFinite)
+    {
+      note << nonFinite << " NaN or infinite values";
+    }
+    if (negative)
+    {
+      note << (nonFinite ? ", " : "") << negative << " negative values (lowest "
+           << std::setprecision(3) << lowest << ")";
+    }
+    note << " among the RGBA values";
+    result.Note = note.str();
+  }
+}
+
+//------------------------------------------------------------------------------
+// EXR output.
+bool WriteExr(const std::string& file, vtkImageData* image, const std::string& integrator,
+  vtkCamera* camera)
+{
+  std::remove(file.c_str());
+  vtkNew<vtkOpenEXRWriter> writer;
+  writer->SetFileName(file.c_str());
+  writer->SetInputData(image);
+  writer->SetIntegratorName(integrator.c_str());
+  writer->SetCamera(camera);
+  writer->SetDataTypeToFloat();
+  writer->Write();
+  struct stat st;
+  return stat(file.c_str(), &st) == 0 && st.st_size > 0;
+}
+
+vtkSmartPointer<vtkImageData> MakeImage(int size, const std::vector<float>& values,
+  int components, const char* name)
+{
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetDimensions(size, size, 1);
+  vtkNew<vtkFloatArray> array;
+  array->SetName(name);
+  array->SetNumberOfComponents(components);
+  array->SetNumberOfTuples(vtkIdType(size) * size);
+  std::copy(values.begin(), values.end(), array->GetPointer(0));
+  image->GetPointData()->SetScalars(array);
+  return image;
+}
+
+//------------------------------------------------------------------------------
+// Chart. vtkChartXY has no per-point labels: this invisible plot draws one
+// label per point, in screen space, placed greedily so that labels do not
+// cover each other or the markers.
+class vtkBenchLabelPlot : public vtkPlotPoints
+{
+public:
+  static vtkBenchLabelPlot* New();
+  vtkTypeMacro(vtkBenchLabelPlot, vtkPlotPoints);
+
+  std::vector<std::string> Labels;
+  std::vector<vtkColor3ub> Colors;
+
+  bool Paint(vtkContext2D* painter) override
+  {
+    if (!this->Visible || !this->Points || this->Points->GetNumberOfPoints() == 0)
+    {
+      return false;
+    }
+    const vtkIdType n = this->Points->GetNumberOfPoints();
+    std::vector<float> screen(2 * n);
+    painter->GetTransform()->TransformPoints(
+      static_cast<float*>(this->Points->GetVoidPointer(0)), screen.data(), static_cast<int>(n));
+    // Plot area, in pixels, from the axes.
+    float area[4] = { this->XAxis->GetPoint1()[0], this->YAxis->GetPoint1()[1],
+      this->XAxis->GetPoint2()[0], this->YAxis->GetPoint2()[1] };
+
+    painter->PushMatrix();
+    vtkNew<vtkTransform2D> identity;
+    painter->SetTransform(identity);
+    vtkTextProperty* text = painter->GetTextProp();
+    text->SetFontSize(12);
+    text->SetBold(false);
+    text->SetJustificationToLeft();
+    text->SetVerticalJustificationToBottom();
+
+    struct Box
+    {
+      float X0, Y0, X1, Y1;
+    };
+    auto overlap = [](const Box& a, const Box& b) {
+      const float w = std::min(a.X1, b.X1) - std::max(a.X0, b.X0);
+      const float h = std::min(a.Y1, b.Y1) - std::max(a.Y0, b.Y0);
+      return w > 0 && h > 0 ? w * h : 0.0f;
+    };
+    std::vector<Box> taken;
+    for (vtkIdType i = 0; i < n; ++i) // the markers
+    {
+      taken.push_back({ screen[2 * i] - 6, screen[2 * i + 1] - 6, screen[2 * i] + 6,
+        screen[2 * i + 1] + 6 });
+    }
+    // Place labels of crowded points first (most neighbours within 60 px).
+    std::vector<vtkIdType> order(n);
+    std::vector<int> crowd(n, 0);
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      order[i] = i;
+      for (vtkIdType j = 0; j < n; ++j)
+      {
+        crowd[i] += std::hypot(screen[2 * i] - screen[2 * j], screen[2 * i + 1] - screen[2 * j + 1]) < 60;
+      }
+    }
+    std::stable_sort(order.begin(), order.end(), [&](vtkIdType a, vtkIdType b) { return crowd[a] > crowd[b]; });
+
+    for (vtkIdType i : order)
+    {
+      if (i >= static_cast<vtkIdType>(this->Labels.size()))
+      {
+        continue;
+      }
+      const std::string& label = this->Labels[i];
+      float bounds[4];
+      painter->ComputeStringBounds(label, bounds);
+      const float w = bounds[2], h = bounds[3];
+      const float px = screen[2 * i], py = screen[2 * i + 1];
+      // Candidate boxes around the marker, nearest first, then further out.
+      struct Candidate
+      {
+        float X, Y; // lower left corner
+        bool Leader;
+      };
+      std::vector<Candidate> candidates;
+      for (float r : { 8.0f, 20.0f, 34.0f, 50.0f })
+      {
+        const bool leader = r > 8.0f;
+        candidates.push_back({ px + r, py - h / 2, leader });           // right
+        candidates.push_back({ px - r - w, py - h / 2, leader });       // left
+        candidates.push_back({ px - w / 2, py + r - 2, leader });       // above
+        candidates.push_back({ px - w / 2, py - r - h + 2, leader });   // below
+        candidates.push_back({ px + r * 0.7f, py + r * 0.7f - 2, leader });         // upper right
+        candidates.push_back({ px + r * 0.7f, py - r * 0.7f - h + 2, leader });     // lower right
+        candidates.push_back({ px - r * 0.7f - w, py + r * 0.7f - 2, leader });     // upper left
+        candidates.push_back({ px - r * 0.7f - w, py - r * 0.7f - h + 2, leader }); // lower left
+      }
+      float best = -1.0f;
+      Candidate chosen = candidates[0];
+      for (size_t c = 0; c < candidates.size(); ++c)
+      {
+        const Box box = { candidates[c].X - 1, candidates[c].Y - 1, candidates[c].X + w + 1,
+          candidates[c].Y + h + 1 };
+        float cost = 0.0f;
+        for (const Box& t : taken)
+        {
+          cost += overlap(box, t);
+        }
+        // Outside the plot area: strongly discouraged.
+        const float outside = std::max(0.0f, area[0] - box.X0) + std::max(0.0f, box.X1 - area[2]) +
+          std::max(0.0f, area[1] - box.Y0) + std::max(0.0f, box.Y1 - area[3]);
+        cost += 1000.0f * outside + 0.5f * float(c); // prefer near candidates
+        if (best < 0 || cost < best)
+        {
+          best = cost;
+          chosen = candidates[c];
+        }
+      }
+      taken.push_back({ chosen.X - 1, chosen.Y - 1, chosen.X + w + 1, chosen.Y + h + 1 });
+      const vtkColor3ub color =
+        i < static_cast<vtkIdType>(this->Colors.size()) ? this->Colors[i] : vtkColor3ub(0, 0, 0);
+      if (chosen.Leader)
+      {
+        const float cx = std::min(std::max(px, chosen.X), chosen.X + w);
+        const float cy = std::min(std::max(py, chosen.Y), chosen.Y + h);
+        painter->GetPen()->SetColor(160, 160, 160, 255);
+        painter->GetPen()->SetWidth(1.0f);
+        painter->DrawLine(px, py, cx, cy);
+      }
+      text->SetColor(color[0] / 255.0, color[1] / 255.0, color[2] / 255.0);
+      painter->DrawString(chosen.X - bounds[0], chosen.Y - bounds[1], label);
+    }
+    painter->PopMatrix();
+    return true;
+  }
+
+protected:
+  vtkBenchLabelPlot() = default;
+  ~vtkBenchLabelPlot() override = default;
+
+private:
+  vtkBenchLabelPlot(const vtkBenchLabelPlot&) = delete;
+  void operator=(const vtkBenchLabelPlot&) = delete;
+};
+vtkStandardNewMacro(vtkBenchLabelPlot);
+
+double FloorPow10(double v)
+{
+  return std::pow(10.0, std::floor(std::log10(v)));
+}
+
+double CeilPow10(double v)
+{
+  return std::pow(10.0, std::ceil(std::log10(v)));
+}
+
+bool WriteChart(const std::string& file, const std::vector<Result>& results,
+  const std::string& title, std::string& note)
+{
+  // Points: finite time and error. Exact zeros (the reference) are drawn at a
+  // floor a decade below the smallest non-zero error, at most 1e-9.
+  double smallest = HUGE_VAL;
+  for (const Result& r : results)
+  {
+    if (std::isfinite(r.Relative) && r.Relative > 0.0)
+    {
+      smallest = std::min(smallest, r.Relative);
+    }
+  }
+  const double floor = std::isfinite(smallest) ? std::min(1e-9, FloorPow10(smallest) / 10) : 1e-9;
+  vtkNew<vtkTable> tables[2];
+  vtkNew<vtkTable> all;
+  vtkNew<vtkBenchLabelPlot> labels;
+  for (vtkTable* t : { tables[0].Get(), tables[1].Get(), all.Get() })
+  {
+    vtkNew<vtkFloatArray> x, y;
+    x->SetName("frame time [ms]");
+    y->SetName("relative RMS error");
+    t->AddColumn(x);
+    t->AddColumn(y);
+  }
+  const vtkColor3ub colors[2] = { vtkColor3ub(31, 100, 180), vtkColor3ub(205, 60, 20) };
+  double xr[2] = { HUGE_VAL, -HUGE_VAL }, yr[2] = { HUGE_VAL, -HUGE_VAL };
+  int plotted = 0;
+  std::string skipped;
+  for (const Result& r : results)
+  {
+    if (!(std::isfinite(r.FrameMs) && r.FrameMs > 0.0 && std::isfinite(r.Relative)))
+    {
+      skipped += (skipped.empty() ? "" : ", ") + r.Name;
+      continue;
+    }
+    const double x = r.FrameMs;
+    const double y = std::max(r.Relative, floor);
+    xr[0] = std::min(xr[0], x);
+    xr[1] = std::max(xr[1], x);
+    yr[0] = std::min(yr[0], y);
+    yr[1] = std::max(yr[1], y);
+    for (vtkTable* t : { tables[r.Vtk ? 1 : 0].Get(), all.Get() })
+    {
+      const vtkIdType row = t->InsertNextBlankRow();
+      t->SetValue(row, 0, vtkVariant(float(x)));
+      t->SetValue(row, 1, vtkVariant(float(y)));
+    }
+    std::string label = r.Name;
+    if (r.Name == ReferenceName)
+    {
+      label += " (ground truth)";
+    }
+    else if (r.Relative < floor)
+    {
+      label += r.Relative == 0.0 ? " (error 0)" : " (below floor)";
+    }
+    if (!r.Valid)
+    {
+      label += " (invalid)";
+    }
+    labels->Labels.push_back(label);
+    labels->Colors.push_back(colors[r.Vtk ? 1 : 0]);
+    ++plotted;
+  }
+  if (!skipped.empty())
+  {
+    note = "not in the chart (no finite error or time): " + skipped;
+  }
+
+  vtkNew<vtkContextView> view;
+  view->GetRenderWindow()->SetOffScreenRendering(1);
+  view->GetRenderWindow()->SetMultiSamples(0);
+  view->GetRenderWindow()->SetSize(900, 600);
+  view->GetRenderer()->SetBackground(1.0, 1.0, 1.0);
+  vtkNew<vtkChartXY> chart;
+  view->GetScene()->AddItem(chart);
+  chart->SetTitle(title);
+  chart->GetTitleProperties()->SetFontSize(15);
+  chart->GetTitleProperties()->SetBold(true);
+
+  const char* names[2] = { "Piecewise", "VTK" };
+  const int markers[2] = { vtkPlotPoints::CIRCLE, vtkPlotPoints::DIAMOND };
+  for (int f = 0; f < 2; ++f)
+  {
+    if (tables[f]->GetNumberOfRows() == 0)
+    {
+      continue;
+    }
+    auto* plot = vtkPlotPoints::SafeDownCast(chart->AddPlot(vtkChart::POINTS));
+    plot->SetInputData(tables[f], 0, 1);
+    plot->SetColor(colors[f][0], colors[f][1], colors[f][2], 255);
+    plot->SetMarkerStyle(markers[f]);
+    plot->SetMarkerSize(f ? 13.0f : 11.0f);
+    plot->SetLabel(names[f]);
+  }
+  if (plotted)
+  {
+    labels->SetInputData(all, 0, 1);
+    labels->SetMarkerStyle(vtkPlotPoints::NONE);
+    labels->SetLegendVisibility(false);
+    labels->SetTooltipLabelFormat("");
+    chart->AddPlot(labels);
+  }
+  chart->SetShowLegend(true);
+  chart->GetLegend()->SetHorizontalAlignment(vtkChartLegend::RIGHT);
+  chart->GetLegend()->SetVerticalAlignment(vtkChartLegend::TOP);
+  chart->GetLegend()->GetLabelProperties()->SetFontSize(13);
+
+  if (!std::isfinite(xr[0]))
+  {
+    xr[0] = 1.0;
+    xr[1] = 10.0;
+    yr[0] = floor;
+    yr[1] = 1.0;
+  }
+  vtkAxis* xAxis = chart->GetAxis(vtkAxis::BOTTOM);
+  vtkAxis* yAxis = chart->GetAxis(vtkAxis::LEFT);
+  xAxis->SetTitle("frame time in ms: median wall time of the whole render (log scale)");
+  std::ostringstream ytitle;
+  ytitle << "relative RMS error vs " << ReferenceName << " (log; 0 drawn at " << std::setprecision(1)
+         << floor << ")";
+  yAxis->SetTitle(ytitle.str());
+  for (vtkAxis* axis : { xAxis, yAxis })
+  {
+    axis->GetTitleProperties()->SetFontSize(13);
+    axis->GetLabelProperties()->SetFontSize(12);
+    axis->SetLogScale(true);
+    axis->SetBehavior(vtkAxis::FIXED);
+  }
+  // Room around the markers for the labels: a factor on the x axis, whole
+  // decades on the y axis.
+  const double xpad = std::max(1.6, std::pow(xr[1] / xr[0], 0.08));
+  xAxis->SetUnscaledRange(xr[0] / xpad, xr[1] * xpad * 1.3);
+  yAxis->SetUnscaledRange(FloorPow10(yr[0] / 1.5), CeilPow10(yr[1] * 3.0));
+
+  view->GetRenderWindow()->Render();
+  vtkNew<vtkWindowToImageFilter> grab;
+  grab->SetInput(view->GetRenderWindow());
+  grab->SetInputBufferTypeToRGB();
+  grab->ReadFrontBufferOff();
+  grab->Update();
+  vtkNew<vtkPNGWriter> png;
+  png->SetFileName(file.c_str());
+  png->SetInputConnection(grab->GetOutputPort());
+  png->Write();
+  struct stat st;
+  return stat(file.c_str(), &st) == 0 && st.st_size > 0;
+}
+
+std::string Number(double v, int precision, bool scientific)
+{
+  if (!std::isfinite(v))
+  {
+    return "nan";
+  }
+  std::ostringstream os;
+  if (scientific)
+  {
+    os << std::scientific;
+  }
+  else
+  {
+    os << std::fixed;
+  }
+  os << std::setprecision(precision) << v;
+  return os.str();
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+int main(int argc, char* argv[])
+{
+  // VTK's messages are collected, not printed: stderr carries only the
+  // progress bar, or one line saying what went wrong.
+  vtkNew<vtkStringOutputWindow> messages;
+  vtkOutputWindow::SetInstance(messages);
+  vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
+
+  std::string output, sceneFile, arrayName, list;
+  bool haveScene = false, haveArray = false;
+  int size = 256, repeats = 5;
+  for (int i = 1; i < argc; ++i)
+  {
+    const std::string arg = argv[i];
+    if (arg == "--help" || arg == "-h")
+    {
+      Usage(std::cout);
+      return 0;
+    }
+    const bool hasValue = i + 1 < argc;
+    if (arg == "--output" && hasValue)
+    {
+      output = argv[++i];
+    }
+    else if (arg == "--size" && hasValue)
+    {
+      if (!ParseInt(argv[++i], 1, 16384, size))
+      {
+        return UsageError(std::string("--size: expected an integer in [1, 16384], got '") +
+          argv[i] + "'");
+      }
+    }
+    else if (arg == "--repeats" && hasValue)
+    {
+      if (!ParseInt(argv[++i], 1, 1000, repeats))
+      {
+        return UsageError(std::string("--repeats: expected an integer in [1, 1000], got '") +
+          argv[i] + "'");
+      }
+    }
+    else if (arg == "--scene" && hasValue)
+    {
+      sceneFile = argv[++i];
+      haveScene = true;
+    }
+    else if (arg == "--array" && hasValue)
+    {
+      arrayName = argv[++i];
+      haveArray = true;
+    }
+    else if (arg == "--integrators" && hasValue)
+    {
+      list = argv[++i];
+    }
+    else if (arg.compare(0, 2, "--") == 0 && !hasValue &&
+      (arg == "--output" || arg == "--size" || arg == "--repeats" || arg == "--scene" ||
+        arg == "--array" || arg == "--integrators"))
+    {
+      return UsageError(arg + " needs a value");
+    }
+    else
+    {
+      return UsageError("unknown argument '" + arg + "'");
+    }
+  }
+  if (output.empty())
+  {
+    return UsageError("--output DIR is required");
+  }
+  if (haveScene != haveArray)
+  {
+    return UsageError(haveScene ? "--scene needs --array NAME" : "--array needs --scene FILE");
+  }
+  if (haveScene && (sceneFile.empty() || arrayName.empty()))
+  {
+    return UsageError("--scene and --array need non-empty values");
+  }
+
+  // Integrators: the reference first (it is the ground truth), then the list.
+  const std::vector<Entry> all = AllEntries();
+  std::vector<Entry> entries;
+  auto find = [&](const std::string& name) -> const Entry* {
+    for (const Entry& e : all)
+    {
+      if (e.Name == name)
+      {
+        return &e;
+      }
+    }
+    return nullptr;
+  };
+  entries.push_back(*find(ReferenceName));
+  if (list.empty())
+  {
+    for (const Entry& e : all)
+    {
+      if (e.Name != ReferenceName)
+      {
+        entries.push_back(e);
+      }
+    }
+  }
+  else
+  {
+    std::istringstream in(list);
+    std::string name;
+    while (std::getline(in, name, ','))
+    {
+      name.erase(0, name.find_first_not_of(" \t"));
+      name.erase(name.find_last_not_of(" \t") + 1);
+      if (name.empty())
+      {
+        continue;
+      }
+      const Entry* e = find(name);
+      if (!e)
+      {
+        std::string valid;
+        for (const Entry& v : all)
+        {
+          valid += (valid.empty() ? "" : ", ") + v.Name;
+        }
+        std::cerr << Program << ": unknown integrator '" << name << "'; valid names: " << valid
+                  << "\n";
+        return 2;
+      }
+      const bool duplicate = std::any_of(
+        entries.begin(), entries.end(), [&](const Entry& x) { return x.Name == name; });
+      if (!duplicate)
+      {
+        entries.push_back(*e);
+      }
+    }
+  }
+
+  // The scene.
+  Scene scene;
+  if (haveScene)
+  {
+    std::string error;
+    if (!LoadScene(sceneFile, arrayName, messages, scene, error))
+    {
+      std::cerr << Program << ": " << error << "\n";
+      return 2;
+    }
+  }
+  else
+  {
+    vtkNew<vtkPiecewiseSceneSource> source;
+    source->SetResolution(16);
+    source->Update();
+    scene.Data = source->GetOutput();
+    scene.Data->GetPointData()->GetArray("Field")->GetRange(scene.Range, 0);
+    scene.Data->GetPointData()->SetActiveScalars("Field");
+    scene.Description = "generated scene (vtkPiecewiseSceneSource, resolution 16, point array Field)";
+    arrayName = "Field";
+  }
+  double b[6];
+  scene.Data->GetBounds(b);
+  const double center[3] = { 0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), 0.5 * (b[4] + b[5]) };
+  const double diag = std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) +
+    (b[5] - b[4]) * (b[5] - b[4]));
+  if (!(diag > 0.0))
+  {
+    std::cerr << Program << ": the scene has an empty bounding box\n";
+    return 2;
+  }
+  vtkNew<vtkVolumeProperty> property;
+  vtkPiecewiseSceneSource::ConfigureProperty(property, scene.Range[0], scene.Range[1], diag / 10.0);
+  vtkNew<vtkCamera> camera;
+  camera->SetFocalPoint(center[0], center[1], center[2]);
+  camera->SetPosition(center[0] + 1.2 * diag, center[1] + 0.7 * diag, center[2] + 0.9 * diag);
+  camera->SetViewUp(0, 0, 1);
+  camera->SetViewAngle(30);
+  camera->SetClippingRange(0.01 * diag, 10.0 * diag);
+
+  // The output directory.
+  if (mkdir(output.c_str(), 0755) != 0 && errno != EEXIST)
+  {
+    std::cerr << Program << ": cannot create '" << output << "': " << std::strerror(errno) << "\n";
+    return 1;
+  }
+  struct stat st;
+  if (stat(output.c_str(), &st) != 0 || !S_ISDIR(st.st_mode))
+  {
+    std::cerr << Program << ": '" << output << "' is not a directory\n";
+    return 1;
+  }
+
+  vtkNew<vtkPiecewiseRayCastImageFilter> filter;
+  filter->SetInputData(scene.Data);
+  filter->SetInputArrayToProcess(0, 0, 0, scene.Association, arrayName.c_str());
+  filter->SetCamera(camera);
+  filter->SetImageSize(size, size);
+  filter->SetVolumeProperty(property);
+
+  // Render everything.
+  std::vector<Result> results(entries.size());
+  Progress progress(static_cast<int>(entries.size()));
+  for (size_t i = 0; i < entries.size(); ++i)
+  {
+    progress.Show(static_cast<int>(i), entries[i].Name);
+    Render(filter, entries[i], repeats, messages, results[i]);
+  }
+  progress.Show(static_cast<int>(entries.size()), "done");
+  progress.Finish();
+
+  const std::vector<float>& reference = results[0].Image;
+  double referenceRms = 0.0;
+  for (float v : reference)
+  {
+    referenceRms += double(v) * v;
+  }
+  referenceRms = reference.empty() ? 0.0 : std::sqrt(referenceRms / double(reference.size()));
+  if (reference.empty())
+  {
+    std::cerr << Program << ": the reference integrator produced no image ("
+              << results[0].Note << ")\n";
+    return 1;
+  }
+  for (Result& r : results)
+  {
+    Compare(reference, referenceRms, r);
+  }
+
+  // results.csv
+  const std::string csvFile = output + "/results.csv";
+  {
+    std::ofstream csv(csvFile);
+    csv << "# piecewise-bench: " << scene.Description << ", " << scene.Data->GetNumberOfCells()
+        << " cells, " << size << "x" << size << " pixels, " << repeats << " timed repeats, "
+        << vtkSMPTools::GetEstimatedNumberOfThreads() << " threads (" << vtkSMPTools::GetBackend()
+        << ")\n"
+        << "# frame_ms: median wall time of vtkPiecewiseRayCastImageFilter::Update() over the "
+           "repeats, after one untimed warm-up render; it is the whole render (tile binning, "
+           "ray-tetrahedron intersection, sorting and integration), not the integration alone\n"
+        << "# ns_per_segment = frame_ms / segments: whole-render cost per segment; segments = "
+           "segments handed to the integrator (fewer when rays stop early at opacity)\n"
+        << "# rms_error, max_error: over all RGBA values (premultiplied, linear) against "
+        << ReferenceName
+        << "; relative_rms = rms_error / RMS of the reference image; valid = 0: NaN, infinite or "
+           "negative pixels, an empty image or a failed render\n";
+    csv << "integrator,family,frame_ms,ns_per_segment,segments,rms_error,max_error,relative_rms,"
+           "valid\n";
+    for (const Result& r : results)
+    {
+      csv << r.Name << "," << (r.Vtk ? "VTK" : "Piecewise") << "," << Number(r.FrameMs, 3, false)
+          << "," << Number(r.NsPerSegment(), 2, false) << "," << r.Segments << ","
+          << Number(r.Rms, 6, true) << "," << Number(r.Max, 6, true) << ","
+          << Number(r.Relative, 6, true) << "," << (r.Valid ? 1 : 0) << "\n";
+    }
+    if (!csv.good())
+    {
+      std::cerr << Program << ": cannot write '" << csvFile << "'\n";
+      return 1;
+    }
+  }
+
+  // EXR images.
+  std::vector<std::string> written = { csvFile };
+  std::vector<std::string> failedWrites;
+  for (const Result& r : results)
+  {
+    if (r.Image.size() != reference.size())
+    {
+      continue;
+    }
+    const std::string file = output + "/" + r.Name + ".exr";
+    auto image = MakeImage(size, r.Image, 4, "RGBA");
+    (WriteExr(file, image, r.Name, camera) ? written : failedWrites).push_back(file);
+
+    std::vector<float> error(size_t(size) * size);
+    for (size_t p = 0; p < error.size(); ++p)
+    {
+      double s = 0.0;
+      for (int c = 0; c < 4; ++c)
+      {
+        const double d = double(r.Image[4 * p + c]) - double(reference[4 * p + c]);
+        s += d * d;
+      }
+      error[p] = static_cast<float>(std::sqrt(s / 4.0));
+    }
+    const std::string errorFile = output + "/" + r.Name + "-error.exr";
+    auto errorImage = MakeImage(size, error, 1, "error");
+    (WriteExr(errorFile, errorImage, r.Name, camera) ? written : failedWrites)
+      .push_back(errorFile);
+  }
+
+  // chart.png
+  const std::string chartFile = output + "/chart.png";
+  std::string chartNote;
+  std::ostringstream title;
+  title << "Speed vs accuracy: " << (haveScene ? scene.Description : std::string("generated scene"))
+        << ", " << size << "x" << size;
+  const bool chartOk = WriteChart(chartFile, results, title.str(), chartNote);
+  (chartOk ? written : failedWrites).push_back(chartFile);
+
+  // Summary on stdout.
+  std::cout << "Scene: " << scene.Description << ", " << scene.Data->GetNumberOfCells()
+            << " cells; " << size << "x" << size << " pixels; median of " << repeats
+            << " renders; " << vtkSMPTools::GetEstimatedNumberOfThreads() << " threads ("
+            << vtkSMPTools::GetBackend() << ")\n";
+  std::cout << std::left << std::setw(26) << "integrator" << std::right << std::setw(12)
+            << "frame [ms]" << std::setw(14) << "ns/segment" << std::setw(15) << "relative RMS"
+            << "   (error vs " << ReferenceName << "; time is the whole render)\n";
+  for (const Result& r : results)
+  {
+    std::cout << std::left << std::setw(26) << r.Name << std::right << std::setw(12)
+              << Number(r.FrameMs, 1, false) << std::setw(14) << Number(r.NsPerSegment(), 1, false)
+              << std::setw(15) << Number(r.Relative, 3, true)
+              << (r.Valid ? "" : "   INVALID: " + r.Note) << "\n";
+  }
+  if (!chartNote.empty())
+  {
+    std::cout << "Note: " << chartNote << "\n";
+  }
+  std::cout << "Wrote:\n";
+  for (const std::string& f : written)
+  {
+    std::cout << "  " << f << "\n";
+  }
+  int status = 0;
+  if (!failedWrites.empty())
+  {
+    std::string files;
+    for (const std::string& f : failedWrites)
+    {
+      files += " " + f;
+    }
+    std::cerr << Program << ": could not write" << files << "\n";
+    status = 1;
+  }
+  // VTK errors that did not fail a render outright are passed on.
+  const std::string vtkOutput = messages->GetOutput();
+  if (vtkOutput.find("ERROR") != std::string::npos)
+  {
+    std::cerr << Program << ": VTK reported: " << FirstLine(vtkOutput) << "\n";
+  }
+  return status;
+}
