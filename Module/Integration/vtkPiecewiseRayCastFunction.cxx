@@ -43,9 +43,13 @@ public:
   // clipping plane, 1 at the far one), for the iterator's Bounds.
   double Depth[2][4];
 
-  // The ray parameters [t0, t1] of the depths [b0, b1] on the ray of pixel
-  // (x, y); false if the range is empty.
-  bool DepthRange(int x, int y, const double bounds[2], double& t0, double& t1) const
+  // The camera's near clipping distance: where every ray starts.
+  double Near = 0.0;
+
+  // The ray parameters of the depths 0 (tStart: the near plane), b0 and b1
+  // on the ray of pixel (x, y); false if [t0, t1] is empty.
+  bool DepthRange(
+    int x, int y, const double bounds[2], double& tStart, double& t0, double& t1) const
   {
     double o[3], d[3];
     this->View.CameraRay(x, y, o, d);
@@ -60,7 +64,8 @@ public:
       const double den = b - depth * e;
       return den != 0.0 ? (depth * c - a) / den : std::numeric_limits<double>::infinity();
     };
-    t0 = std::max(0.0, at(bounds[0]));
+    tStart = std::max(0.0, at(0.0));
+    t0 = bounds[0] > 0.0 ? std::max(tStart, at(bounds[0])) : tStart;
     t1 = at(bounds[1]);
     return t1 > t0;
   }
@@ -98,8 +103,8 @@ protected:
   ~vtkPiecewiseRayCastFunctionIterator() override { this->SetFunction(nullptr); }
 
   vtkPiecewiseRayCastFunction* Function = nullptr;
-  Traversal::RaySegments Ray;
-  size_t Next = 0;
+  Traversal::Walk Walk;
+  Traversal::RaySegments Ray; // the current batch
 
 private:
   vtkPiecewiseRayCastFunctionIterator(const vtkPiecewiseRayCastFunctionIterator&) = delete;
@@ -112,19 +117,21 @@ vtkStandardNewMacro(vtkPiecewiseRayCastFunctionIterator);
 void vtkPiecewiseRayCastFunctionIterator::Initialize(int x, int y)
 {
   this->Ray.Clear();
-  this->Next = 0;
+  this->Walk.Starts.clear();
+  this->Walk.NextStart = 0;
+  this->Walk.Tetra = -1;
   const vtkPiecewiseRayCastFunction::vtkInternals* in =
     this->Function ? this->Function->Internals : nullptr;
   if (!in || !in->Valid)
   {
     return;
   }
-  double t0, t1;
-  if (!in->DepthRange(x, y, this->Bounds, t0, t1))
+  double tStart, t0, t1;
+  if (!in->DepthRange(x, y, this->Bounds, tStart, t0, t1))
   {
     return;
   }
-  in->Mesh3D.TracePixel(in->View, in->Bins, x, y, t0, t1, this->Ray);
+  in->Mesh3D.StartWalk(in->View, in->Bins, x, y, tStart, t0, t1, this->Walk);
 }
 
 //------------------------------------------------------------------------------
@@ -132,35 +139,32 @@ vtkIdType vtkPiecewiseRayCastFunctionIterator::GetNextIntersections(vtkIdList* i
   vtkDoubleArray* intersectionLengths, vtkDataArray* scalars, vtkDataArray* nearIntersections,
   vtkDataArray* farIntersections)
 {
-  const size_t total = this->Ray.Segments.size();
-  const size_t left = this->Next < total ? total - this->Next : 0;
-  const int count = static_cast<int>(
-    std::min<size_t>(left, static_cast<size_t>(std::max<vtkIdType>(0, this->MaxNumberOfIntersections))));
   const vtkPiecewiseRayCastFunction::vtkInternals* in =
     this->Function ? this->Function->Internals : nullptr;
   Traversal::Scalars source;
+  bool usable = in != nullptr;
   if (in && scalars && !in->CellScalars)
   {
     source.Values = in->Values.data();
     source.NComp = in->NComp;
-    if (scalars->GetNumberOfComponents() != in->NComp ||
-      static_cast<size_t>(scalars->GetNumberOfTuples()) * in->NComp != in->Values.size())
-    {
-      source.Values = nullptr; // not the array of Initialize(): nothing sensible to give
-    }
-  }
-  if (source.Values)
-  {
-    const int type = nearIntersections ? nearIntersections->GetDataType()
-                                       : (farIntersections ? farIntersections->GetDataType() : VTK_DOUBLE);
+    // Only the array of Initialize() (the mapper's) can be interpolated.
+    usable = scalars->GetNumberOfComponents() == in->NComp &&
+      static_cast<size_t>(scalars->GetNumberOfTuples()) * in->NComp == in->Values.size();
+    const int type = nearIntersections
+      ? nearIntersections->GetDataType()
+      : (farIntersections ? farIntersections->GetDataType() : VTK_DOUBLE);
     source.Round = type != VTK_FLOAT && type != VTK_DOUBLE;
   }
   else
   {
-    // Cell scalars (the mapper looks them up) or none: no values.
+    // Cell scalars (the mapper looks them up from the cells) or none.
     nearIntersections = farIntersections = nullptr;
   }
-  if (!in || count == 0 || (scalars && !source.Values && !in->CellScalars))
+  const int count = usable
+    ? in->Mesh3D.WalkSegments(this->Walk,
+        static_cast<int>(std::max<vtkIdType>(1, this->MaxNumberOfIntersections)), this->Ray)
+    : 0;
+  if (count == 0)
   {
     if (intersectedCells)
     {
@@ -172,9 +176,8 @@ vtkIdType vtkPiecewiseRayCastFunctionIterator::GetNextIntersections(vtkIdList* i
     }
     return 0;
   }
-  in->Mesh3D.Fill(this->Ray, this->Next, count, source, intersectionLengths, nearIntersections,
+  in->Mesh3D.Fill(this->Ray, 0, count, source, intersectionLengths, nearIntersections,
     farIntersections, intersectedCells);
-  this->Next += count;
   return count;
 }
 
@@ -294,7 +297,9 @@ void vtkPiecewiseRayCastFunction::Initialize(vtkRenderer* ren, vtkVolume* vol)
     in.Depth[1][c] = projection->GetElement(3, c);
   }
 
-  in.Bins.Build(in.Mesh3D, in.View, TileSize);
+  // Walks start at boundary cells or at those cut by the near plane.
+  in.Near = camera->GetClippingRange()[0];
+  in.Bins.Build(in.Mesh3D, in.View, TileSize, true, -in.Near);
   in.Valid = true;
 }
 

@@ -29,10 +29,17 @@
  *   agree on shared faces); 0-, 1- and 2-D cells and degenerate tetrahedra
  *   are ignored, silently. The split is cached until the mapper's input or its
  *   MTime changes (GetNumberOfTetrahedralizations() counts the rebuilds).
+ * - Traversal: each ray walks from cell to neighbour through the faces it
+ *   crosses, starting where it enters the mesh through a boundary face (or in
+ *   the cell cut by the near plane when the camera is inside), chains sorted
+ *   by depth; exactly the segments of a brute-force test of every cell (the
+ *   same predicates, the same bits), produced front to back only as far as
+ *   the mapper asks (it stops at alpha 0.99).
  * - Threads: Initialize() (on the mapper's thread) transforms and bins the
- *   tetrahedra by their projected pixel boxes into tiles; then the function
- *   is read-only, and each of the mapper's threads uses its own iterator
- *   (NewIterator()) with its own scratch memory.
+ *   boundary tetrahedra (and those cut by the near plane) by their projected
+ *   pixel boxes into tiles; then the function is read-only, and each of the
+ *   mapper's threads uses its own iterator (NewIterator()) with its own
+ *   scratch memory.
  *
  * Rays. The mapper shows its image as a texture stretched over the viewport
  * whose first and last texel centres sit on the viewport's edges, so pixel

@@ -50,8 +50,10 @@
  * perspective-correct), summed in point-id order, so neighbouring cells agree
  * bit for bit on the shared end point.
  *
- * Traversal. The tetrahedra are projected and binned by their pixel bounding
- * box (one pixel margin) into 8 x 8 pixel tiles; those crossing the eye plane
+ * Traversal (shared with vtkPiecewiseRayCastFunction, the front end for
+ * VTK's vtkUnstructuredGridVolumeRayCastMapper). The tetrahedra are projected
+ * and binned by their pixel bounding box (1e-6 pixel margin) into 8 x 8 pixel
+ * tiles; those crossing the eye plane
  * of a perspective camera get boxes unbounded towards where they cross it.
  * Each tile intersects its listed tetrahedra with the rays of the pixels
  * their box covers; per pixel the segments (clipped to t >= 0) are sorted by

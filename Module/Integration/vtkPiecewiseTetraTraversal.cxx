@@ -18,6 +18,12 @@
 #include <cmath>
 #include <utility>
 
+#if defined(__GNUC__)
+#define PIECEWISE_ALWAYS_INLINE inline __attribute__((always_inline))
+#else
+#define PIECEWISE_ALWAYS_INLINE inline
+#endif
+
 namespace
 {
 //------------------------------------------------------------------------------
@@ -56,7 +62,7 @@ int SignOfSum(const double (&v)[4])
 // value a x b in double, returned in `value`, and its sign, exact, with an
 // exact zero resolved by moving the ray to (eps, eps^2):
 // (a - p) x (b - p) = a x b - p x (b - a) = -eps dy + eps^2 dx.
-inline int EdgeSign(double ax, double ay, double bx, double by, double& value)
+PIECEWISE_ALWAYS_INLINE int EdgeSign(double ax, double ay, double bx, double by, double& value)
 {
   const double p = ax * by;
   const double q = ay * bx;
@@ -106,19 +112,97 @@ using FaceHit = vtkPiecewiseTetraTraversal::FaceHit;
 using RayFrame = vtkPiecewiseTetraTraversal::RayFrame;
 
 //------------------------------------------------------------------------------
+// The ray-frame coordinates of a point.
+PIECEWISE_ALWAYS_INLINE void ToFrame(const RayFrame& r, const double* p, double& x, double& y, double& z)
+{
+  const double a[3] = { p[0] - r.O[0], p[1] - r.O[1], p[2] - r.O[2] };
+  x = a[r.Kx] - r.Sx * a[r.Kz];
+  y = a[r.Ky] - r.Sy * a[r.Kz];
+  z = r.Sz * a[r.Kz];
+}
+
+// Edge e (i -> j) of a tetrahedron: value and sign in the canonical order
+// by point id, so the shared edge of two cells gives the same bits; the
+// other orientation is the exact negation.
+PIECEWISE_ALWAYS_INLINE void OrientedEdge(
+  int e, const vtkIdType* ids, const double* x, const double* y, double& value, int& sign)
+{
+  const int i = EdgeEnds[e][0], j = EdgeEnds[e][1];
+  if (ids[i] < ids[j])
+  {
+    sign = EdgeSign(x[i], y[i], x[j], y[j], value);
+  }
+  else
+  {
+    sign = -EdgeSign(x[j], y[j], x[i], y[i], value);
+    value = -value;
+  }
+}
+
+// Face k crossed (its three oriented edge signs agree)? Then its hit and the
+// common sign.
+PIECEWISE_ALWAYS_INLINE bool CrossedFace(int k, const double value[6], const int sign[6], const vtkIdType* ids,
+  const double z[4], FaceHit& h, int& common)
+{
+  const int(&f)[3] = Faces[k];
+  auto oriented = [&](int i, int j, double& v) {
+    const int e = EdgeIndex[i][j];
+    v = i < j ? value[e] : -value[e];
+    return i < j ? sign[e] : -sign[e];
+  };
+  double wa, wb, wc;
+  const int sc = oriented(f[0], f[1], wc); // weight of the opposite vertex
+  const int sa = oriented(f[1], f[2], wa);
+  const int sb = oriented(f[2], f[0], wb);
+  if (sa == 0 || sa != sb || sb != sc)
+  {
+    return false;
+  }
+  common = sa;
+  int v[3] = { f[0], f[1], f[2] };
+  double w[3] = { wa, wb, wc };
+  // Sort by point id so that both cells sum in the same order.
+  for (int s = 0; s < 2; ++s)
+  {
+    for (int u = 0; u < 2 - s; ++u)
+    {
+      if (ids[v[u]] > ids[v[u + 1]])
+      {
+        std::swap(v[u], v[u + 1]);
+        std::swap(w[u], w[u + 1]);
+      }
+    }
+  }
+  double sum = (w[0] + w[1]) + w[2];
+  if (!(sum != 0.0))
+  {
+    // Weights rounded to zero on a face seen edge-on within rounding: any
+    // point of it is as good.
+    w[0] = w[1] = w[2] = 1.0;
+    sum = 3.0;
+  }
+  for (int c = 0; c < 3; ++c)
+  {
+    h.V[c] = ids[v[c]];
+    h.W[c] = w[c];
+  }
+  h.Sum = sum;
+  h.T = ((w[0] * z[v[0]] + w[1] * z[v[1]]) + w[2] * z[v[2]]) / sum;
+  return true;
+}
+
+//------------------------------------------------------------------------------
 // Intersect the ray with one tetrahedron; true with entry and exit faces
-// (hits[0].T <= hits[1].T) when exactly two faces are crossed.
-inline bool IntersectTetra(
-  const RayFrame& r, const double* points, const vtkIdType* ids, FaceHit hits[2])
+// (hits[0].T <= hits[1].T) when exactly two faces are crossed. Optionally
+// with the local index of each hit's face (Faces[k] is opposite vertex k) and
+// the common sign of its oriented edge functions.
+inline bool IntersectTetra(const RayFrame& r, const double* points, const vtkIdType* ids,
+  FaceHit hits[2], int* faceIndex = nullptr, int* faceSign = nullptr)
 {
   double x[4], y[4], z[4];
   for (int k = 0; k < 4; ++k)
   {
-    const double* p = points + 3 * ids[k];
-    const double a[3] = { p[0] - r.O[0], p[1] - r.O[1], p[2] - r.O[2] };
-    x[k] = a[r.Kx] - r.Sx * a[r.Kz];
-    y[k] = a[r.Ky] - r.Sy * a[r.Kz];
-    z[k] = r.Sz * a[r.Kz];
+    ToFrame(r, points + 3 * ids[k], x[k], y[k], z[k]);
   }
   // Cheap rejection of the many binned cells the ray passes by: all vertices
   // strictly on one side of an axis through the ray (safe under the
@@ -134,32 +218,15 @@ inline bool IntersectTetra(
   int sign[6];
   for (int e = 0; e < 6; ++e)
   {
-    const int i = EdgeEnds[e][0], j = EdgeEnds[e][1];
-    // Canonical order by point id, so the shared edge of two cells gives the
-    // same bits; the other orientation is the exact negation.
-    if (ids[i] < ids[j])
-    {
-      sign[e] = EdgeSign(x[i], y[i], x[j], y[j], value[e]);
-    }
-    else
-    {
-      sign[e] = -EdgeSign(x[j], y[j], x[i], y[i], value[e]);
-      value[e] = -value[e];
-    }
+    OrientedEdge(e, ids, x, y, value[e], sign[e]);
   }
-  auto oriented = [&](int i, int j, double& v) {
-    const int e = EdgeIndex[i][j];
-    v = i < j ? value[e] : -value[e];
-    return i < j ? sign[e] : -sign[e];
-  };
   int found = 0;
-  for (const auto& f : Faces)
+  int hitFace[2] = { -1, -1 }, hitSign[2] = { 0, 0 };
+  for (int k = 0; k < 4; ++k)
   {
-    double wa, wb, wc;
-    const int sc = oriented(f[0], f[1], wc); // weight of the opposite vertex
-    const int sa = oriented(f[1], f[2], wa);
-    const int sb = oriented(f[2], f[0], wb);
-    if (sa == 0 || sa != sb || sb != sc)
+    FaceHit h;
+    int common;
+    if (!CrossedFace(k, value, sign, ids, z, h, common))
     {
       continue;
     }
@@ -167,36 +234,9 @@ inline bool IntersectTetra(
     {
       return false; // impossible with exact signs; be safe
     }
-    FaceHit& h = hits[found++];
-    int v[3] = { f[0], f[1], f[2] };
-    double w[3] = { wa, wb, wc };
-    // Sort by point id so that both cells sum in the same order.
-    for (int s = 0; s < 2; ++s)
-    {
-      for (int u = 0; u < 2 - s; ++u)
-      {
-        if (ids[v[u]] > ids[v[u + 1]])
-        {
-          std::swap(v[u], v[u + 1]);
-          std::swap(w[u], w[u + 1]);
-        }
-      }
-    }
-    double sum = (w[0] + w[1]) + w[2];
-    if (!(sum != 0.0))
-    {
-      // Weights rounded to zero on a face seen edge-on within rounding: any
-      // point of it is as good.
-      w[0] = w[1] = w[2] = 1.0;
-      sum = 3.0;
-    }
-    for (int c = 0; c < 3; ++c)
-    {
-      h.V[c] = ids[v[c]];
-      h.W[c] = w[c];
-    }
-    h.Sum = sum;
-    h.T = ((w[0] * z[v[0]] + w[1] * z[v[1]]) + w[2] * z[v[2]]) / sum;
+    hitFace[found] = k;
+    hitSign[found] = common;
+    hits[found++] = h;
   }
   if (found != 2)
   {
@@ -205,6 +245,18 @@ inline bool IntersectTetra(
   if (hits[1].T < hits[0].T)
   {
     std::swap(hits[0], hits[1]);
+    std::swap(hitFace[0], hitFace[1]);
+    std::swap(hitSign[0], hitSign[1]);
+  }
+  if (faceIndex)
+  {
+    faceIndex[0] = hitFace[0];
+    faceIndex[1] = hitFace[1];
+  }
+  if (faceSign)
+  {
+    faceSign[0] = hitSign[0];
+    faceSign[1] = hitSign[1];
   }
   return true;
 }
@@ -297,10 +349,12 @@ bool ProjectTetra(const View& v, const double* cam, const vtkIdType* ids, int ra
       }
     }
   }
-  // One pixel of margin for the difference between this projection and the
-  // rays, both rounded.
-  const double lo[2] = { v.PixelX(xmin) - 1.0, v.PixelY(ymin) - 1.0 };
-  const double hi[2] = { v.PixelX(xmax) + 1.0, v.PixelY(ymax) + 1.0 };
+  // The pixels whose ray positions fall in the box, with a margin (1e-6
+  // pixel, far above the rounding of this projection and of the rays) for
+  // rays that graze it.
+  constexpr double margin = 1e-6;
+  const double lo[2] = { v.PixelX(xmin) - margin, v.PixelY(ymin) - margin };
+  const double hi[2] = { v.PixelX(xmax) + margin, v.PixelY(ymax) + margin };
   const int size[2] = { v.W, v.H };
   for (int c = 0; c < 2; ++c)
   {
@@ -308,8 +362,12 @@ bool ProjectTetra(const View& v, const double* cam, const vtkIdType* ids, int ra
     {
       return false; // off screen (or NaN)
     }
-    range[2 * c] = lo[c] > 0.0 ? static_cast<int>(std::floor(lo[c])) : 0;
-    range[2 * c + 1] = hi[c] < size[c] - 1.0 ? static_cast<int>(std::ceil(hi[c])) : size[c] - 1;
+    range[2 * c] = lo[c] > 0.0 ? static_cast<int>(std::ceil(lo[c])) : 0;
+    range[2 * c + 1] = hi[c] < size[c] - 1.0 ? static_cast<int>(std::floor(hi[c])) : size[c] - 1;
+    if (range[2 * c] > range[2 * c + 1])
+    {
+      return false; // between pixel centres
+    }
   }
   return true;
 }
@@ -343,6 +401,9 @@ void vtkPiecewiseTetraTraversal::Reset()
   this->Points.clear();
   this->Tetra.clear();
   this->TetraCell.clear();
+  this->Orientation.clear();
+  this->Boundary.clear();
+  this->Neighbor.clear();
 }
 
 //------------------------------------------------------------------------------
@@ -362,6 +423,7 @@ bool vtkPiecewiseTetraTraversal::Update(vtkDataSet* input)
   ++this->Tetrahedralizations;
   this->Tetra.clear();
   this->TetraCell.clear();
+  this->Orientation.clear();
 
   const vtkIdType np = input->GetNumberOfPoints();
   this->Points.resize(3 * static_cast<size_t>(np));
@@ -412,6 +474,7 @@ bool vtkPiecewiseTetraTraversal::Update(vtkDataSet* input)
     }
     this->Tetra.insert(this->Tetra.end(), ids, ids + 4);
     this->TetraCell.push_back(cell);
+    this->Orientation.push_back(det > 0.0 ? 1 : -1);
   };
 
   const vtkIdType nc = input->GetNumberOfCells();
@@ -448,7 +511,76 @@ bool vtkPiecewiseTetraTraversal::Update(vtkDataSet* input)
       addTetra(tetIds->GetPointer(4 * t), c);
     }
   }
+  this->BuildAdjacency();
   return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkPiecewiseTetraTraversal::BuildAdjacency()
+{
+  const vtkIdType nt = this->GetNumberOfTetrahedra();
+  struct Face
+  {
+    vtkIdType V[3];
+    vtkIdType Code; // 4 t + k
+    bool operator<(const Face& o) const
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        if (this->V[c] != o.V[c])
+        {
+          return this->V[c] < o.V[c];
+        }
+      }
+      return this->Code < o.Code;
+    }
+    bool Same(const Face& o) const
+    {
+      return this->V[0] == o.V[0] && this->V[1] == o.V[1] && this->V[2] == o.V[2];
+    }
+  };
+  std::vector<Face> faces(4 * static_cast<size_t>(nt));
+  vtkSMPTools::For(0, nt, [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType t = begin; t < end; ++t)
+    {
+      const vtkIdType* ids = this->Tetra.data() + 4 * t;
+      for (int k = 0; k < 4; ++k)
+      {
+        Face& f = faces[4 * t + k];
+        for (int c = 0; c < 3; ++c)
+        {
+          f.V[c] = ids[Faces[k][c]];
+        }
+        std::sort(f.V, f.V + 3);
+        f.Code = 4 * t + k;
+      }
+    }
+  });
+  vtkSMPTools::Sort(faces.begin(), faces.end());
+  this->Neighbor.assign(4 * static_cast<size_t>(nt), -1);
+  this->Boundary.assign(nt, 0);
+  for (size_t a = 0; a < faces.size();)
+  {
+    size_t b = a + 1;
+    while (b < faces.size() && faces[b].Same(faces[a]))
+    {
+      ++b;
+    }
+    if (b - a == 2)
+    {
+      this->Neighbor[faces[a].Code] = faces[a + 1].Code;
+      this->Neighbor[faces[a + 1].Code] = faces[a].Code;
+    }
+    else
+    {
+      // On the boundary, or shared by three or more: chains end and start here.
+      for (size_t k = a; k < b; ++k)
+      {
+        this->Boundary[faces[k].Code / 4] = 1;
+      }
+    }
+    a = b;
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -641,8 +773,8 @@ void vtkPiecewiseTetraTraversal::View::Ray(int i, int j, double o[3], double d[3
 }
 
 //------------------------------------------------------------------------------
-void vtkPiecewiseTetraTraversal::Bins::Build(
-  const vtkPiecewiseTetraTraversal& mesh, const View& view, int tileSize)
+void vtkPiecewiseTetraTraversal::Bins::Build(const vtkPiecewiseTetraTraversal& mesh,
+  const View& view, int tileSize, bool starts, double startZ)
 {
   this->TileSize = std::max(1, tileSize);
   const int W = view.W, H = view.H, ts = this->TileSize;
@@ -674,6 +806,21 @@ void vtkPiecewiseTetraTraversal::Bins::Build(
     for (vtkIdType t = begin; t < end; ++t)
     {
       visible[t] = ProjectTetra(view, cam.data(), tetra + 4 * t, this->Ranges.data() + 4 * t);
+      if (visible[t] && starts && !mesh.IsBoundary(t))
+      {
+        // Crossing the start plane (conservatively)?
+        const vtkIdType* ids = tetra + 4 * t;
+        double zmin = cam[3 * ids[0] + 2], zmax = zmin, scale = std::abs(zmin);
+        for (int k = 1; k < 4; ++k)
+        {
+          const double z = cam[3 * ids[k] + 2];
+          zmin = std::min(zmin, z);
+          zmax = std::max(zmax, z);
+          scale = std::max(scale, std::abs(z));
+        }
+        const double eps = 1e-9 * std::max(scale, std::abs(startZ));
+        visible[t] = zmin <= startZ + eps && zmax >= startZ - eps;
+      }
     }
   });
   const int tilesX = this->TilesX;
@@ -731,6 +878,13 @@ bool vtkPiecewiseTetraTraversal::AddSegment(
   {
     return false;
   }
+  return this->Emit(hits, t, tMin, tMax, out);
+}
+
+//------------------------------------------------------------------------------
+bool vtkPiecewiseTetraTraversal::Emit(
+  const FaceHit hits[2], vtkIdType t, double tMin, double tMax, RaySegments& out) const
+{
   const double tIn = hits[0].T, tOut = hits[1].T;
   if (!(tOut > tIn) || !(tOut > tMin) || !(tIn < tMax))
   {
@@ -790,6 +944,187 @@ void vtkPiecewiseTetraTraversal::TraceRay(
     this->AddSegment(frame, t, tMin, tMax, out);
   }
   out.Sort();
+}
+
+//------------------------------------------------------------------------------
+// A face the ray crosses with edge sign `sign` in a tetrahedron of
+// orientation `orientation` is where the (perturbed) ray enters it.
+static inline bool Enters(int sign, int orientation)
+{
+  return sign * orientation < 0;
+}
+
+//------------------------------------------------------------------------------
+void vtkPiecewiseTetraTraversal::StartWalk(const View& view, const Bins& bins, int i, int j,
+  double tStart, double tMin, double tMax, Walk& walk) const
+{
+  walk.Starts.clear();
+  walk.NextStart = 0;
+  walk.Tetra = -1;
+  walk.Face = -1;
+  walk.Steps = 0;
+  walk.TMin = tMin;
+  walk.TMax = tMax;
+  if (i < 0 || j < 0 || i >= view.W || j >= view.H || bins.TilesX == 0 || !(tMax > tMin))
+  {
+    return;
+  }
+  const int tile = (j / bins.TileSize) * bins.TilesX + i / bins.TileSize;
+  const vtkIdType* begin = bins.Begin(tile);
+  const vtkIdType* end = bins.End(tile);
+  if (begin == end)
+  {
+    return;
+  }
+  double o[3], d[3];
+  view.Ray(i, j, o, d);
+  walk.Frame.Set(o, d);
+  FaceHit hits[2];
+  int faces[2], signs[2];
+  for (const vtkIdType* it = begin; it != end; ++it)
+  {
+    const vtkIdType t = *it;
+    if (!bins.Covers(t, i, j) ||
+      !IntersectTetra(walk.Frame, this->Points.data(), this->Tetra.data() + 4 * t, hits, faces,
+        signs))
+    {
+      continue;
+    }
+    if (hits[0].T < tStart && tStart <= hits[1].T)
+    {
+      // The ray starts inside: its chain starts here.
+      walk.Starts.push_back(Walk::Start{ tStart, t, faces[0] });
+      continue;
+    }
+    for (int h = 0; h < 2; ++h)
+    {
+      if (this->Neighbor[4 * t + faces[h]] < 0 && Enters(signs[h], this->Orientation[t]) &&
+        hits[h].T >= tStart && hits[h].T < tMax)
+      {
+        walk.Starts.push_back(Walk::Start{ hits[h].T, t, faces[h] });
+      }
+    }
+  }
+  std::sort(walk.Starts.begin(), walk.Starts.end());
+}
+
+//------------------------------------------------------------------------------
+int vtkPiecewiseTetraTraversal::WalkSegments(Walk& walk, int count, RaySegments& out) const
+{
+  out.Clear();
+  int n = 0;
+  FaceHit hits[2];
+  int faces[2];
+  // Consistent meshes cannot loop; inconsistent ones (duplicated cells) are
+  // cut off after as many steps as there are cells.
+  const vtkIdType maxSteps = this->GetNumberOfTetrahedra() + 1;
+  while (n < count)
+  {
+    if (walk.Tetra < 0)
+    {
+      if (walk.NextStart >= walk.Starts.size())
+      {
+        break;
+      }
+      const Walk::Start& s = walk.Starts[walk.NextStart++];
+      walk.Tetra = s.Tetra;
+      walk.Face = s.Face;
+      walk.Steps = 0;
+    }
+    const vtkIdType t = walk.Tetra;
+    if (walk.Steps == 0)
+    {
+      walk.Shared = 0; // a new chain: nothing known yet
+    }
+    const int exit = ++walk.Steps > maxSteps ? -1 : this->Step(walk, t, hits, faces);
+    if (exit < 0)
+    {
+      walk.Tetra = -1; // not entered where expected (inconsistent mesh)
+      continue;
+    }
+    n += this->Emit(hits, t, walk.TMin, walk.TMax, out) ? 1 : 0;
+    const vtkIdType next = this->Neighbor[4 * t + faces[exit]];
+    if (next < 0 || !(hits[exit].T < walk.TMax))
+    {
+      walk.Tetra = -1;
+      continue;
+    }
+    walk.Tetra = next / 4;
+    walk.Face = static_cast<int>(next % 4);
+  }
+  return n;
+}
+
+//------------------------------------------------------------------------------
+// The walk's step through tetrahedron t, entered through local face
+// walk.Face: the hits as IntersectTetra() gives them (same arithmetic, so the
+// same bits) and the index (0 or 1) of the exit hit, -1 if the ray does not
+// leave through exactly one other face. The entry face's vertices, edges and
+// hit are those the previous step left in the walk (walk.Shared).
+int vtkPiecewiseTetraTraversal::Step(Walk& walk, vtkIdType t, FaceHit hits[2], int faces[2]) const
+{
+  const vtkIdType* ids = this->Tetra.data() + 4 * t;
+  const int kin = walk.Face;
+  // Recomputed rather than looked up: the same arithmetic gives the same
+  // bits as in the previous cell, and costs less than matching ids.
+  double x[4], y[4], z[4];
+  for (int k = 0; k < 4; ++k)
+  {
+    ToFrame(walk.Frame, this->Points.data() + 3 * ids[k], x[k], y[k], z[k]);
+  }
+  double value[6];
+  int sign[6];
+  for (int e = 0; e < 6; ++e)
+  {
+    OrientedEdge(e, ids, x, y, value[e], sign[e]);
+  }
+  // The entry hit: the previous exit (same bits), or computed.
+  FaceHit hin;
+  int common;
+  if (walk.Shared == 3)
+  {
+    hin = walk.SharedHit;
+  }
+  else if (!CrossedFace(kin, value, sign, ids, z, hin, common))
+  {
+    return -1;
+  }
+  FaceHit hout;
+  int kout = -1;
+  for (int k = 0; k < 4; ++k)
+  {
+    FaceHit h;
+    if (k == kin || !CrossedFace(k, value, sign, ids, z, h, common))
+    {
+      continue;
+    }
+    if (kout >= 0)
+    {
+      return -1; // impossible with exact signs; be safe
+    }
+    kout = k;
+    hout = h;
+  }
+  if (kout < 0)
+  {
+    return -1;
+  }
+  // As IntersectTetra: in face order, then by T.
+  int exit = kin < kout ? 1 : 0;
+  hits[0] = exit == 1 ? hin : hout;
+  hits[1] = exit == 1 ? hout : hin;
+  faces[0] = exit == 1 ? kin : kout;
+  faces[1] = exit == 1 ? kout : kin;
+  if (hits[1].T < hits[0].T)
+  {
+    std::swap(hits[0], hits[1]);
+    std::swap(faces[0], faces[1]);
+    exit = 1 - exit;
+  }
+  // What the next cell shares: the exit face's hit.
+  walk.Shared = 3;
+  walk.SharedHit = hout;
+  return exit;
 }
 
 //------------------------------------------------------------------------------

@@ -23,7 +23,9 @@
  *   interpolated with the barycentric weights of the crossed faces (so
  *   perspective-correct, and bit-identical on a face shared by two cells).
  *   TracePixel() and TraceRay() are the per-ray front ends (binned / all
- *   tetrahedra).
+ *   tetrahedra); StartWalk() and WalkSegments() give the same segments by
+ *   walking through neighbours from the faces where the ray enters (face
+ *   adjacency built with the tetrahedra).
  *
  * All methods but Update() and Bins::Build() are const and thread-safe.
  */
@@ -70,6 +72,10 @@ public:
   const vtkIdType* GetTetraCell() const { return this->TetraCell.data(); }
   /// How many times Update() has (re)built the tetrahedra.
   vtkIdType GetNumberOfTetrahedralizations() const { return this->Tetrahedralizations; }
+  /// Tetrahedron t has a face shared with no other (or with more than one).
+  bool IsBoundary(vtkIdType t) const { return this->Boundary[t] != 0; }
+  /// 4 t + k of the tetrahedron and local face across face k of t, or -1.
+  vtkIdType GetNeighbor(vtkIdType t, int k) const { return this->Neighbor[4 * t + k]; }
 
   //----------------------------------------------------------------------------
   // Rays.
@@ -132,7 +138,7 @@ public:
     void CameraRay(int i, int j, double o[3], double d[3]) const;
   };
 
-  /// Tetrahedra binned by their pixel bounding box (one pixel margin) into
+  /// Tetrahedra binned by their pixel bounding box (1e-6 pixel margin) into
   /// square tiles of pixels.
   struct Bins
   {
@@ -141,7 +147,13 @@ public:
     std::vector<int> Ranges;          // i0, i1, j0, j1 per tetrahedron
     std::vector<vtkIdType> TileStart; // tiles + 1 offsets into TileList
     std::vector<vtkIdType> TileList;  // tetrahedra, increasing per tile
-    void Build(const vtkPiecewiseTetraTraversal& mesh, const View& view, int tileSize);
+    /**
+     * Bin the tetrahedra; with `starts`, only those where a walk may start:
+     * boundary tetrahedra and those that cross the camera-space plane
+     * z = startZ (where the rays start).
+     */
+    void Build(const vtkPiecewiseTetraTraversal& mesh, const View& view, int tileSize,
+      bool starts = false, double startZ = 0.0);
     const vtkIdType* Begin(int tile) const { return this->TileList.data() + this->TileStart[tile]; }
     const vtkIdType* End(int tile) const { return this->TileList.data() + this->TileStart[tile + 1]; }
     bool Covers(vtkIdType t, int i, int j) const
@@ -211,6 +223,50 @@ public:
   void TraceRay(const double o[3], const double d[3], double tMin, double tMax,
     RaySegments& out) const;
 
+  /**
+   * A walk along one ray from tetrahedron to neighbour through the crossed
+   * faces: the same segments as TracePixel() (every tetrahedron crossed on
+   * the ray is on exactly one chain of neighbours that starts at a boundary
+   * face the ray enters through, or at the tetrahedron where the ray starts),
+   * produced front to back and only as far as asked.
+   */
+  struct Walk
+  {
+    struct Start
+    {
+      double T;
+      vtkIdType Tetra;
+      int Face;
+      bool operator<(const Start& o) const
+      {
+        return this->T != o.T ? this->T < o.T : this->Tetra < o.Tetra;
+      }
+    };
+    RayFrame Frame;
+    double TMin = 0.0, TMax = 0.0;
+    std::vector<Start> Starts;
+    std::size_t NextStart = 0;
+    vtkIdType Tetra = -1; // current tetrahedron, entered through Face
+    int Face = -1;
+    vtkIdType Steps = 0;
+    // The entry face's hit as the previous cell computed it (Shared == 3).
+    int Shared = 0;
+    FaceHit SharedHit;
+  };
+
+  /**
+   * Set up the walk of pixel (i, j): its chains start where the ray enters
+   * the mesh at t >= tStart, or in the tetrahedron that holds t = tStart
+   * (tStart on the plane z = startZ the start bins were built with);
+   * segments are clipped to [tMin, tMax], tMin >= tStart.
+   */
+  void StartWalk(const View& view, const Bins& startBins, int i, int j, double tStart,
+    double tMin, double tMax, Walk& walk) const;
+
+  /// The next (up to) `count` segments of the walk, front to back, in `out`
+  /// (cleared first); 0 at the end of the ray.
+  int WalkSegments(Walk& walk, int count, RaySegments& out) const;
+
   /// Where the scalars of Fill() come from.
   struct Scalars
   {
@@ -240,6 +296,13 @@ private:
   std::vector<double> Points;
   std::vector<vtkIdType> Tetra;
   std::vector<vtkIdType> TetraCell;
+  std::vector<signed char> Orientation; // sign of the volume
+  std::vector<char> Boundary;
+  std::vector<vtkIdType> Neighbor;
+
+  void BuildAdjacency();
+  int Step(Walk& walk, vtkIdType t, FaceHit hits[2], int faces[2]) const;
+  bool Emit(const FaceHit hits[2], vtkIdType t, double tMin, double tMax, RaySegments& out) const;
 };
 
 #endif

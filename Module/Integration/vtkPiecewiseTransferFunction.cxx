@@ -12,6 +12,8 @@ namespace
 // like tau*l and the kernels' squares finite (opacity 1 in the per-unit model
 // would be +inf).
 constexpr double MaximumTau = 1e30;
+// Luminance cap: HDR is allowed, overflow to infinity is not.
+constexpr double MaximumLuminance = 1e30;
 // Bisection depth limit: a step (sharpness 1) is resolved to 2^-24 of its
 // node interval.
 constexpr int MaximumDepth = 24;
@@ -48,14 +50,16 @@ struct Source
     left[0] = right[0];
     left[1] = right[1];
     left[2] = right[2];
-    const double away = 1.0 + std::abs(s);
-    if (s == this->Range[0])
+    // The nearest doubles outside: any point outside gives the same value,
+    // and these stay finite (s +- |s| would overflow for huge nodes).
+    const double below = std::nextafter(s, -HUGE_VAL), above = std::nextafter(s, HUGE_VAL);
+    if (s == this->Range[0] && std::isfinite(below))
     {
-      this->Eval(s - away, left);
+      this->Eval(below, left);
     }
-    if (s == this->Range[1])
+    if (s == this->Range[1] && std::isfinite(above))
     {
-      this->Eval(s + away, right);
+      this->Eval(above, right);
     }
   }
 };
@@ -83,8 +87,9 @@ struct Builder
     for (int c = 0; c < 3; ++c)
     {
       // Negative colour (Lab/Diverging round-off, bad nodes) would emit
-      // negative light; clamp to zero.
-      v.L[c] = rgb[c] > 0.0 ? rgb[c] : 0.0;
+      // negative light: clamp to zero (NaN too). HDR colours are fine, but
+      // not so large that a composite overflows.
+      v.L[c] = rgb[c] > 0.0 ? (rgb[c] < MaximumLuminance ? rgb[c] : MaximumLuminance) : 0.0;
     }
     v.Tau = this->Tau(opacity[0]);
     return v;
@@ -193,6 +198,23 @@ bool vtkPiecewiseTransferFunction::Build(vtkColorTransferFunction* color,
   if (!color && !gray && !opacity)
   {
     return fail("the transfer functions are missing or have no nodes");
+  }
+  if (color && color->GetColorSpace() == VTK_CTF_LAB_CIEDE2000)
+  {
+    // VTK 9.1 crashes evaluating a CIEDE2000 function whose node colours
+    // leave the RGB cube (found by the fuzzer): refuse rather than crash.
+    for (int i = 0; i < color->GetSize(); ++i)
+    {
+      double v[6];
+      color->GetNodeValue(i, v);
+      for (int c = 1; c <= 3; ++c)
+      {
+        if (!(v[c] >= 0.0 && v[c] <= 1.0))
+        {
+          return fail("a CIEDE2000 colour transfer function needs node colours in [0, 1]");
+        }
+      }
+    }
   }
   if (!(unitDistance > 0.0) || !std::isfinite(unitDistance))
   {

@@ -3,7 +3,8 @@
 //   1. baseline image of the generated scene;
 //   2. watertightness: a tetrahedralised grid with a constant field seen along
 //      an axis, rays exactly through grid lines, edges and vertices: no line;
-//   3. agreement of the mapper's 8-bit image with vtkPiecewiseRayCastImageFilter;
+//   3. agreement of the mapper's 8-bit image with vtkPiecewiseRayCastImageFilter
+//      (point scalars, and cell scalars the mapper looks up by cell);
 //   4. hexahedra: split once per input change, not per render, silently;
 //   5. intermixed opaque geometry: an actor in front hides the volume, one
 //      cutting through it ends the rays at its depth.
@@ -49,6 +50,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
+#include <ctime>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -102,14 +104,26 @@ vtkSmartPointer<vtkUnstructuredGrid> ConstantScene(int n)
   return grid;
 }
 
-// A mapper + volume + renderer + window around a dataset.
+// One window (one X connection, one context) for every render of the test.
+vtkRenderWindow* SharedWindow()
+{
+  static vtkSmartPointer<vtkRenderWindow> window;
+  if (!window)
+  {
+    window = vtkSmartPointer<vtkRenderWindow>::New();
+    window->SetMultiSamples(0);
+  }
+  return window;
+}
+
+// A mapper + volume + renderer around a dataset, in the shared window.
 struct Scene
 {
   vtkNew<vtkUnstructuredGridVolumeRayCastMapper> Mapper;
   vtkNew<vtkPiecewiseLinearIntegrator> Integrator;
   vtkNew<vtkVolume> Volume;
   vtkNew<vtkRenderer> Renderer;
-  vtkNew<vtkRenderWindow> Window;
+  vtkRenderWindow* Window = SharedWindow();
   vtkNew<EventCounter> Events;
 
   Scene(vtkDataSet* data, vtkVolumeProperty* property, int w, int h)
@@ -129,9 +143,11 @@ struct Scene
     this->Renderer->AddVolume(this->Volume);
     this->Renderer->SetBackground(0, 0, 0);
     this->Window->SetSize(w, h);
-    this->Window->SetMultiSamples(0);
     this->Window->AddRenderer(this->Renderer);
   }
+  ~Scene() { this->Window->RemoveRenderer(this->Renderer); }
+  Scene(const Scene&) = delete;
+  void operator=(const Scene&) = delete;
   void Use(vtkUnstructuredGridVolumeRayCastFunction* f)
   {
     f->AddObserver(vtkCommand::ErrorEvent, this->Events);
@@ -343,6 +359,29 @@ void TestAgainstFilter()
       Check(scene.Events->Count == 0, "no error or warning against the filter");
     }
   }
+}
+
+// 3b. Cell scalars: the mapper looks the values up from the returned cells.
+void TestCellScalars()
+{
+  vtkNew<vtkPiecewiseSceneSource> source;
+  source->SetResolution(6);
+  source->CellScalarsOn();
+  source->Update();
+  vtkNew<vtkVolumeProperty> property;
+  vtkPiecewiseSceneSource::ConfigureProperty(property);
+  const int n = 120;
+  Scene scene(source->GetOutput(), property, n, n);
+  vtkNew<vtkPiecewiseRayCastFunction> function;
+  scene.Use(function);
+  DefaultView(scene.Renderer);
+  const std::vector<float> img = scene.Render();
+  const double mean =
+    MeanRGBDifference(img, FilterImage(source->GetOutput(), property, scene.Camera(), n, n));
+  std::cout << "Piecewise with cell scalars vs float filter: mean |RGB| " << mean * 255.0
+            << "/255\n";
+  Check(mean <= 1.0 / 255.0, "cell scalars: within 1/255 mean of the filter, " + Num(mean * 255.0));
+  Check(scene.Events->Count == 0, "cell scalars: no error or warning");
 }
 
 //------------------------------------------------------------------------------
@@ -565,20 +604,24 @@ void Benchmark(vtkDataSet* data, vtkVolumeProperty* property, const std::string&
     scene.Use(function);
     view(scene.Renderer, data);
     std::vector<float> img = scene.Render(); // warm-up: set-up, tetrahedra, tables
-    std::vector<double> ms;
+    std::vector<double> ms, cpu;
     for (int run = 0; run < 5; ++run)
     {
       scene.Mapper->Modified();
       const auto t0 = std::chrono::steady_clock::now();
+      const std::clock_t c0 = std::clock();
       scene.Window->Render();
+      cpu.push_back(1e3 * double(std::clock() - c0) / CLOCKS_PER_SEC);
       ms.push_back(
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
     }
     std::sort(ms.begin(), ms.end());
+    std::sort(cpu.begin(), cpu.end());
     const double mean = MeanRGBDifference(img, FilterImage(data, property, scene.Camera(), n, n));
     std::cout << "benchmark " << name << " " << n << "x" << n << " "
               << (bunyk ? "Bunyk    " : "Piecewise") << ": " << ms[2] << " ms per frame (min "
-              << ms[0] << ", max " << ms[4] << "), mean |RGB| vs float filter " << mean * 255.0
+              << ms[0] << ", max " << ms[4] << "; CPU " << cpu[2]
+              << " ms), mean |RGB| vs float filter " << mean * 255.0
               << "/255, " << scene.Events->Count << " errors/warnings, "
               << scene.Mapper->GetNumberOfThreads() << " mapper threads\n";
   }
@@ -667,6 +710,7 @@ int TestPiecewiseRayCastFunction(int argc, char* argv[])
   const int baseline = TestBaseline(argc, argv);
   TestWatertight();
   TestAgainstFilter();
+  TestCellScalars();
   TestHexahedra();
   TestIntermixed();
   if (baseline == vtkRegressionTester::NOT_RUN)

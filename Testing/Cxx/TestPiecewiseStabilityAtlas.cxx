@@ -1,0 +1,74 @@
+// The stability atlas as a test: every integrator through every regime of
+// Module/Tools/PiecewiseAtlasSweep.h (the sweep piecewise-atlas charts in
+// Documentation/stability.md).
+//
+// Asserted, for each Piecewise integrator and regime: no crash; no NaN,
+// infinite or negative output and alpha in [0, 1]; the error events and
+// warning events the documentation defines (and no message printed instead);
+// the defined answer to bad input (transparent, clamped, "contributes
+// nothing", the same as an equivalent input); and the documented bound
+// against vtkPiecewiseReferenceIntegrator:
+// - Linear: relative 1e-6 in alpha and every channel;
+// - Homogeneous: alpha 1e-6, colour sum_i T_i (t_i/12) alpha_i |dL_i| over
+//   the pieces (computed from the analytic transfer function; exact for
+//   constant pieces);
+// - PartialPre: alpha 1e-6, colour 1e-4 of the light (alpha * L_max);
+// - Adaptive (tolerance 1/1024): absolute 1/1024 in every channel;
+// - Pre and Quadrature (4 samples): sane only, their error is reported.
+// VTK's four integrators run the same sweep in forked children and are only
+// reported (a crash is recorded, never fatal).
+//
+// Errors and warnings are observed as events (the sweep's MessageCounter, a
+// PiecewiseTest::EventCounter that also keeps the first message), so nothing
+// is printed that ctest would take for a failure.
+#include "PiecewiseTestUtilities.h"
+
+#include "../../Module/Tools/PiecewiseAtlasSweep.h"
+
+#include <iostream>
+#include <string>
+
+int TestPiecewiseStabilityAtlas(int argc, char* argv[])
+{
+  bool verbose = false;
+  for (int i = 1; i < argc; ++i)
+  {
+    verbose = verbose || std::string(argv[i]) == "--verbose";
+  }
+  PiecewiseAtlas::Options options;
+  options.ChartPointsPerDecade = 2; // the tool draws 4 per decade
+  options.TimeoutSeconds = 60;
+  if (verbose)
+  {
+    options.Progress = &std::cout;
+  }
+  const PiecewiseAtlas::Atlas atlas = PiecewiseAtlas::Run(options);
+
+  // The table, as the atlas shows it (VTK's columns are reports).
+  std::cout << "stability atlas: " << atlas.Rows.size() << " regimes x " << atlas.Columns.size()
+            << " integrators in " << atlas.Seconds << " s\n";
+  for (const PiecewiseAtlas::Row& row : atlas.Rows)
+  {
+    std::cout << "- " << PiecewiseAtlas::Printable(row.Name) << "\n";
+    for (size_t k = 0; k < row.Cells.size(); ++k)
+    {
+      std::cout << "    " << atlas.Columns[k].Name << ": "
+                << PiecewiseAtlas::Printable(row.Cells[k]) << "\n";
+    }
+  }
+
+  PiecewiseTest::Check(atlas.Rows.size() >= 50, "the sweep covers every regime");
+  size_t vtkColumns = 0;
+  for (const PiecewiseAtlas::Integrator& c : atlas.Columns)
+  {
+    vtkColumns += c.Vtk;
+  }
+  PiecewiseTest::Check(atlas.Columns.size() == 11 && vtkColumns == 4, "7 Piecewise + 4 VTK integrators");
+  PiecewiseTest::Check(atlas.Chart[0].size() == 10 && atlas.Chart[1].size() == 10,
+    "the chart sweeps ran for every integrator but the reference");
+  for (const std::string& failure : atlas.Failures)
+  {
+    PiecewiseTest::Check(false, PiecewiseAtlas::Printable(failure));
+  }
+  return PiecewiseTest::Result();
+}
