@@ -1,10 +1,19 @@
 # Executables built on the Piecewise modules; installed with the package.
+
+# Scene files and default views, shared by the tools and the tests.
+add_library(PiecewiseToolsScene STATIC PiecewiseScene.cxx)
+target_include_directories(PiecewiseToolsScene PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(PiecewiseToolsScene PUBLIC
+  Piecewise::Integration VTK::CommonCore VTK::CommonDataModel VTK::IOExodus VTK::IOLegacy
+  VTK::IOXML VTK::RenderingCore)
+set_target_properties(PiecewiseToolsScene PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
 # Micro-benchmark (Google Benchmark, Debian's libbenchmark-dev).
 find_package(benchmark QUIET)
 if (benchmark_FOUND)
   add_executable(piecewise-bench-integrators piecewiseBenchIntegrators.cxx)
   target_link_libraries(piecewise-bench-integrators PRIVATE
-    Piecewise::Integration benchmark::benchmark
+    Piecewise::Integration PiecewiseToolsScene benchmark::benchmark
     VTK::CommonCore VTK::CommonDataModel VTK::FiltersGeneral VTK::IOExodus VTK::IOLegacy
     VTK::RenderingCore
     VTK::InteractionStyle VTK::RenderingOpenGL2 VTK::RenderingVolume VTK::RenderingVolumeOpenGL2)
@@ -20,7 +29,7 @@ endif ()
 # piecewise-bench: speed against accuracy, CSV + chart + EXR images.
 add_executable(piecewise-bench piecewiseBench.cxx)
 target_link_libraries(piecewise-bench PRIVATE
-  Piecewise::Integration Piecewise::IOOpenEXR
+  Piecewise::Integration Piecewise::IOOpenEXR PiecewiseToolsScene
   VTK::ChartsCore VTK::CommonCore VTK::CommonDataModel VTK::IOExodus VTK::IOImage VTK::IOLegacy
   VTK::IOXML VTK::InteractionStyle VTK::RenderingContext2D VTK::RenderingContextOpenGL2
   VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingVolume VTK::RenderingVolumeOpenGL2

@@ -331,24 +331,6 @@ struct LinearTF
     r[3] = std::min(1.0, std::max(0.0, o)) / Unit;
     return r;
   }
-  /// The same function with its node values clamped (colour >= 0, opacity
-  /// in [0, 1]) and linear in between.
-  std::shared_ptr<LinearTF> NodeClamped() const
-  {
-    auto out = std::make_shared<LinearTF>(*this);
-    for (auto& rgb : out->C)
-    {
-      for (double& v : rgb)
-      {
-        v = std::max(0.0, v);
-      }
-    }
-    for (double& v : out->O)
-    {
-      v = std::min(1.0, std::max(0.0, v));
-    }
-    return out;
-  }
   double Lmax() const
   {
     double m = 0.0;
@@ -998,7 +980,7 @@ inline std::string Describe(const Outcome& o, const Flags& f, double maxError, i
   {
     parts.push_back("n/a (no such model)");
   }
-  else if (compared > 0)
+  else if (compared > 0 && !std::isnan(maxError))
   {
     parts.push_back(Sci(maxError));
   }
@@ -1668,7 +1650,9 @@ inline std::vector<SegmentCase> SegmentCases(int chartPerDecade)
     c.Name = "opacity values 3 and −0.5 (outside [0, 1])";
     c.Defined = "clamped into [0, 1] (≡ clamped function); bound";
     c.Property = ApplyTF(raw);
-    c.Analytic = raw->NodeClamped(); // what the bound is about: the model's pieces
+    // Which pieces the model integrates here is the open question (see the
+    // twin), so no analytic homogeneous bound.
+    c.Analytic = nullptr;
     c.Rays = mixedRays;
     auto twin = std::make_shared<SegmentCase>(c);
     twin->Property = ApplyTF(ClampedCopy(*raw)); // VTK's evaluation, clamped
@@ -1682,7 +1666,7 @@ inline std::vector<SegmentCase> SegmentCases(int chartPerDecade)
     d.Name = "negative colour values (−0.4 … −0.8)";
     d.Defined = "clamped to 0 (≡ clamped function); bound";
     d.Property = ApplyTF(neg);
-    d.Analytic = neg->NodeClamped();
+    d.Analytic = nullptr;
     auto twin2 = std::make_shared<SegmentCase>(d);
     twin2->Property = ApplyTF(ClampedCopy(*neg));
     twin2->Twin = nullptr;

@@ -6,12 +6,10 @@
 //    replayed through each Piecewise integrator and each of VTK's four.
 // 2. ms per frame of the mapper with each integrator on the same scene.
 // Counters: "ns/segment" (per segment, all batches) and "ms/frame".
+#include "PiecewiseScene.h"
+
 #include "vtkCamera.h"
-#include "vtkCompositeDataIterator.h"
-#include "vtkDataSetReader.h"
 #include "vtkDataSetTriangleFilter.h"
-#include "vtkExodusIIReader.h"
-#include "vtkMultiBlockDataSet.h"
 #include "vtkDoubleArray.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
@@ -131,66 +129,43 @@ Factory Make()
 
 void SetupScene(Scene& s, const std::string& file, const std::string& array, int size)
 {
-  vtkNew<vtkPiecewiseSceneSource> generated;
   s.Property = vtkSmartPointer<vtkVolumeProperty>::New();
-  vtkPiecewiseSceneSource::ConfigureProperty(s.Property);
+  vtkNew<vtkCamera> camera;
   if (file.empty())
   {
+    vtkNew<vtkPiecewiseSceneSource> generated;
     generated->Update();
     s.Data = generated->GetOutput();
     s.Name = "generated";
+    vtkPiecewiseSceneSource::ConfigureProperty(s.Property);
+    camera->SetPosition(3, 2, 4);
+    camera->SetViewAngle(30);
   }
   else
   {
-    if (file.size() > 4 && file.substr(file.size() - 4) == ".ex2")
+    PiecewiseScene::Scene scene;
+    std::string error;
+    if (!PiecewiseScene::Load(file, array, nullptr, scene, error) ||
+      !PiecewiseScene::DefaultView(scene, s.Property, camera))
     {
-      vtkNew<vtkExodusIIReader> reader;
-      reader->SetFileName(file.c_str());
-      reader->UpdateInformation();
-      reader->SetAllArrayStatus(vtkExodusIIReader::NODAL, 1);
-      reader->Update();
-      vtkSmartPointer<vtkCompositeDataIterator> it;
-      it.TakeReference(vtkMultiBlockDataSet::SafeDownCast(reader->GetOutput())->NewIterator());
-      it->InitTraversal();
-      s.Data = it->IsDoneWithTraversal() ? nullptr : vtkDataSet::SafeDownCast(it->GetCurrentDataObject());
+      std::cerr << "piecewise-bench-integrators: " << error << "\n";
+      std::exit(2);
     }
-    else
-    {
-      vtkNew<vtkDataSetReader> reader;
-      reader->SetFileName(file.c_str());
-      reader->ReadAllScalarsOn();
-      reader->Update();
-      s.Data = reader->GetOutput();
-    }
+    s.Data = scene.Data;
+    s.Name = scene.Description;
     // VTK's ray-cast mapper (Bunyk) takes tetrahedra only.
-    bool tets = s.Data != nullptr;
+    bool tets = true;
     for (vtkIdType c = 0; tets && c < s.Data->GetNumberOfCells(); ++c)
     {
       tets = s.Data->GetCellType(c) == VTK_TETRA;
     }
-    if (s.Data && !tets)
+    if (!tets)
     {
       vtkNew<vtkDataSetTriangleFilter> tetra;
       tetra->SetInputData(s.Data);
       tetra->Update();
       s.Data = tetra->GetOutput();
     }
-    vtkDataArray* a = s.Data ? s.Data->GetPointData()->GetArray(array.c_str()) : nullptr;
-    if (!a)
-    {
-      std::cerr << "piecewise-bench-integrators: no point array '" << array << "' in " << file
-                << "\n";
-      std::exit(2);
-    }
-    s.Data->GetPointData()->SetScalars(a);
-    double range[2], bounds[6];
-    a->GetRange(range);
-    s.Data->GetBounds(bounds);
-    const double diag = std::sqrt((bounds[1] - bounds[0]) * (bounds[1] - bounds[0]) +
-      (bounds[3] - bounds[2]) * (bounds[3] - bounds[2]) +
-      (bounds[5] - bounds[4]) * (bounds[5] - bounds[4]));
-    vtkPiecewiseSceneSource::ConfigureProperty(s.Property, range[0], range[1], diag / 10.0);
-    s.Name = file;
   }
   s.Mapper = vtkSmartPointer<vtkUnstructuredGridVolumeRayCastMapper>::New();
   s.Mapper->SetInputData(s.Data);
@@ -199,10 +174,7 @@ void SetupScene(Scene& s, const std::string& file, const std::string& array, int
   s.Volume->SetProperty(s.Property);
   vtkNew<vtkRenderer> renderer;
   renderer->AddVolume(s.Volume);
-  renderer->ResetCamera();
-  renderer->GetActiveCamera()->Azimuth(30);
-  renderer->GetActiveCamera()->Elevation(20);
-  renderer->GetActiveCamera()->Zoom(1.3);
+  renderer->SetActiveCamera(camera);
   renderer->ResetCameraClippingRange();
   s.Window = vtkSmartPointer<vtkRenderWindow>::New();
   s.Window->SetOffScreenRendering(1);

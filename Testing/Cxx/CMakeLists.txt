@@ -32,3 +32,5 @@ vtk_add_test_cxx(PiecewiseIntegrationCxxTests tests
   TestPiecewiseRayCastFunction.cxx)
 vtk_test_cxx_executable(PiecewiseIntegrationCxxTests tests
   RENDERING_FACTORY DISABLE_FLOATING_POINT_EXCEPTIONS)
+# Scene files and default views (Module/Tools/PiecewiseScene.h).
+target_link_libraries(PiecewiseIntegrationCxxTests PRIVATE PiecewiseToolsScene)

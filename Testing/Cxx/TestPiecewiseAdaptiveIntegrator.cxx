@@ -3,11 +3,11 @@
 // generated scene with its default transfer function and with a densely
 // noded one (where the simplified model must drop breakpoints), for several
 // tolerances; and on post.vtk when the real data is present.
+#include "PiecewiseScene.h"
 #include "PiecewiseTestUtilities.h"
 
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
-#include "vtkDataSetReader.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
@@ -123,26 +123,19 @@ int TestPiecewiseAdaptiveIntegrator(int argc, char* argv[])
   const std::string post = dir + "/post.vtk";
   if (!dir.empty() && std::ifstream(post).good())
   {
-    vtkNew<vtkDataSetReader> reader;
-    reader->SetFileName(post.c_str());
-    reader->Update();
-    vtkDataSet* data = reader->GetOutput();
-    data->GetPointData()->SetActiveScalars("Pressure");
-    double range[2], b[6];
-    data->GetPointData()->GetScalars()->GetRange(range);
-    data->GetBounds(b);
-    const double diag = std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) +
-      (b[5] - b[4]) * (b[5] - b[4]));
+    PiecewiseScene::Scene real;
+    std::string error;
     vtkNew<vtkVolumeProperty> p;
-    vtkPiecewiseSceneSource::ConfigureProperty(p, range[0], range[1], diag / 10.0);
     vtkNew<vtkCamera> c;
-    const double center[3] = { 0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), 0.5 * (b[4] + b[5]) };
-    c->SetFocalPoint(center);
-    c->SetPosition(center[0] + 1.2 * diag, center[1] + 0.7 * diag, center[2] + 0.9 * diag);
-    c->SetViewUp(0, 0, 1);
-    c->SetViewAngle(30);
+    const bool loaded = PiecewiseScene::Load(post, "Pressure", nullptr, real, error) &&
+      PiecewiseScene::DefaultView(real, p, c);
+    Check(loaded, "post.vtk loads: " + error);
+    vtkDataSet* data = real.Data;
     int unused = 0;
-    CheckScene("post.vtk", data, p, c, &unused);
+    if (loaded)
+    {
+      CheckScene("post.vtk", data, p, c, &unused);
+    }
   }
   else
   {

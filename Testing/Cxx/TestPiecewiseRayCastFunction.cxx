@@ -12,9 +12,11 @@
 // With --benchmark [--data-dir DIR]: ms per frame (median of 5 after a
 // warm-up) of both functions on the generated scene and on DIR/post.vtk, and
 // their mean 8-bit difference to the float filter.
+#include "PiecewiseScene.h"
 #include "PiecewiseTestUtilities.h"
 #include "vtkActor.h"
 #include "vtkCamera.h"
+#include "vtkDataSetTriangleFilter.h"
 #include "vtkCellArray.h"
 #include "vtkColorTransferFunction.h"
 #include "vtkCommand.h"
@@ -632,18 +634,14 @@ void SceneView(vtkRenderer* renderer, vtkDataSet*)
   DefaultView(renderer);
 }
 
-void RealView(vtkRenderer* renderer, vtkDataSet* data)
+// The real scenes' camera (PiecewiseScene::DefaultView), set by RunBenchmarks.
+vtkCamera* BenchmarkCamera = nullptr;
+void RealView(vtkRenderer* renderer, vtkDataSet*)
 {
-  double b[6];
-  data->GetBounds(b);
-  const double center[3] = { 0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), 0.5 * (b[4] + b[5]) };
-  const double diag = std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) +
-    (b[5] - b[4]) * (b[5] - b[4]));
-  vtkCamera* camera = renderer->GetActiveCamera();
-  camera->SetFocalPoint(center);
-  camera->SetPosition(center[0] + 1.2 * diag, center[1] + 0.7 * diag, center[2] + 0.9 * diag);
-  camera->SetViewUp(0, 0, 1);
-  camera->SetViewAngle(30);
+  if (BenchmarkCamera)
+  {
+    renderer->GetActiveCamera()->DeepCopy(BenchmarkCamera);
+  }
   renderer->ResetCameraClippingRange();
 }
 
@@ -656,33 +654,30 @@ void RunBenchmarks(const std::string& dir)
   vtkPiecewiseSceneSource::ConfigureProperty(property);
   Benchmark(source->GetOutput(), property, "scene(16)", SceneView);
 
-  const std::string path = dir + "/post.vtk";
-  if (dir.empty() || !std::ifstream(path).good())
+  // Real scenes, tetrahedralised so that Bunyk's function can render them too.
+  const std::pair<const char*, const char*> files[] = { { "post.vtk", "Pressure" },
+    { "disk_out_ref.ex2", "Temp" } };
+  for (const auto& file : files)
   {
-    std::cout << "benchmark post.vtk skipped: not found in '" << dir << "'\n";
-    return;
+    PiecewiseScene::Scene scene;
+    std::string error;
+    vtkNew<vtkVolumeProperty> realProperty;
+    vtkNew<vtkCamera> camera;
+    if (dir.empty() ||
+      !PiecewiseScene::Load(dir + "/" + file.first, file.second, nullptr, scene, error) ||
+      !PiecewiseScene::DefaultView(scene, realProperty, camera))
+    {
+      std::cout << "benchmark " << file.first << " skipped: " << error << "\n";
+      continue;
+    }
+    vtkNew<vtkDataSetTriangleFilter> tetra;
+    tetra->SetInputData(scene.Data);
+    tetra->Update();
+    std::cout << file.first << ": " << tetra->GetOutput()->GetNumberOfCells() << " tetrahedra\n";
+    BenchmarkCamera = camera;
+    Benchmark(tetra->GetOutput(), realProperty, file.first, RealView);
+    BenchmarkCamera = nullptr;
   }
-  vtkNew<vtkDataSetReader> reader;
-  reader->SetFileName(path.c_str());
-  reader->ReadAllScalarsOn();
-  reader->Update();
-  vtkDataSet* data = reader->GetOutput();
-  vtkDataArray* pressure = data ? data->GetPointData()->GetArray("Pressure") : nullptr;
-  if (!pressure)
-  {
-    std::cout << "benchmark post.vtk skipped: no point array Pressure\n";
-    return;
-  }
-  data->GetPointData()->SetActiveScalars("Pressure");
-  double range[2], b[6];
-  pressure->GetRange(range);
-  data->GetBounds(b);
-  const double diag = std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) +
-    (b[5] - b[4]) * (b[5] - b[4]));
-  vtkNew<vtkVolumeProperty> realProperty;
-  vtkPiecewiseSceneSource::ConfigureProperty(realProperty, range[0], range[1], diag / 10.0);
-  std::cout << "post.vtk: " << data->GetNumberOfCells() << " cells\n";
-  Benchmark(data, realProperty, "post.vtk", RealView);
 }
 } // namespace
 

@@ -7,20 +7,17 @@
 //   linear <= 1e-5, partial pre-integration <= 1e-4, pre-integration <= 1e-3,
 // and no NaN or negative pixel. VTK's four built-ins on the same segments are
 // printed, not asserted. Skips (exit 125) when the data is absent.
+#include "PiecewiseScene.h"
+
 #include "vtkCamera.h"
-#include "vtkCompositeDataIterator.h"
-#include "vtkDataSetReader.h"
-#include "vtkExodusIIReader.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
-#include "vtkMultiBlockDataSet.h"
 #include "vtkNew.h"
 #include "vtkPiecewiseLinearIntegrator.h"
 #include "vtkPiecewisePartialPreIntegrator.h"
 #include "vtkPiecewisePreIntegrator.h"
 #include "vtkPiecewiseRayCastImageFilter.h"
 #include "vtkPiecewiseReferenceIntegrator.h"
-#include "vtkPiecewiseSceneSource.h"
 #include "vtkPointData.h"
 #include "vtkSmartPointer.h"
 #include "vtkUnstructuredGrid.h"
@@ -41,43 +38,6 @@
 
 namespace
 {
-vtkSmartPointer<vtkDataSet> Load(const std::string& path, const char* array)
-{
-  vtkSmartPointer<vtkDataSet> data;
-  if (path.size() > 4 && path.substr(path.size() - 4) == ".ex2")
-  {
-    vtkNew<vtkExodusIIReader> reader;
-    reader->SetFileName(path.c_str());
-    reader->UpdateInformation();
-    reader->SetAllArrayStatus(vtkExodusIIReader::NODAL, 1);
-    reader->Update();
-    vtkSmartPointer<vtkCompositeDataIterator> it;
-    it.TakeReference(vtkMultiBlockDataSet::SafeDownCast(reader->GetOutput())->NewIterator());
-    for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
-    {
-      data = vtkDataSet::SafeDownCast(it->GetCurrentDataObject());
-      if (data)
-      {
-        break;
-      }
-    }
-  }
-  else
-  {
-    vtkNew<vtkDataSetReader> reader;
-    reader->SetFileName(path.c_str());
-    reader->ReadAllScalarsOn();
-    reader->Update();
-    data = reader->GetOutput();
-  }
-  if (!data || !data->GetPointData()->GetArray(array))
-  {
-    return nullptr;
-  }
-  data->GetPointData()->SetActiveScalars(array);
-  return data;
-}
-
 std::vector<float> Render(vtkDataSet* data, vtkVolumeProperty* property, vtkCamera* camera,
   vtkUnstructuredGridVolumeRayIntegrator* integrator, int size)
 {
@@ -130,27 +90,19 @@ int TestPiecewiseRealScenes(int argc, char* argv[])
                 << "' (set PIECEWISE_DATA_DIR to the real datasets)\n";
       continue;
     }
-    auto data = Load(path, c.Array);
-    if (!data)
+    PiecewiseScene::Scene scene;
+    std::string error;
+    vtkNew<vtkVolumeProperty> property;
+    vtkNew<vtkCamera> camera;
+    if (!PiecewiseScene::Load(path, c.Array, nullptr, scene, error) ||
+      !PiecewiseScene::DefaultView(scene, property, camera))
     {
-      std::cerr << "FAIL: " << c.File << " has no point array " << c.Array << "\n";
+      std::cerr << "FAIL: " << c.File << ": " << error << "\n";
       ++failures;
       continue;
     }
+    vtkDataSet* data = scene.Data;
     ++ran;
-    double range[2], b[6];
-    data->GetPointData()->GetArray(c.Array)->GetRange(range);
-    data->GetBounds(b);
-    const double center[3] = { 0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), 0.5 * (b[4] + b[5]) };
-    const double diag = std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) +
-      (b[5] - b[4]) * (b[5] - b[4]));
-    vtkNew<vtkVolumeProperty> property;
-    vtkPiecewiseSceneSource::ConfigureProperty(property, range[0], range[1], diag / 10.0);
-    vtkNew<vtkCamera> camera;
-    camera->SetFocalPoint(center);
-    camera->SetPosition(center[0] + 1.2 * diag, center[1] + 0.7 * diag, center[2] + 0.9 * diag);
-    camera->SetViewUp(0, 0, 1);
-    camera->SetViewAngle(30);
 
     vtkNew<vtkPiecewiseReferenceIntegrator> reference;
     const std::vector<float> ref = Render(data, property, camera, reference, size);
