@@ -32,6 +32,7 @@ set(piecewise_vtk_components
   ViewsContext2D
   RenderingContext2D
   RenderingContextOpenGL2
+  RenderingFreeType
   ImagingCore
   IOImage
   IOLegacy

@@ -15,6 +15,7 @@
 #include "vtkPiecewiseLinearKernel.h"
 #include "vtkPiecewiseTransferFunction.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace vtkPiecewiseKernels
@@ -38,7 +39,7 @@ struct Homogeneous
 {
   void operator()(double l, const Value& f, const Value& b, double rgba[4]) const
   {
-    const double a = f.Tau * l, c = b.Tau * l, s = a + c;
+    const double a = std::max(f.Tau * l, 0.0), c = std::max(b.Tau * l, 0.0), s = a + c;
     if (!(s > 0.0))
     {
       rgba[0] = rgba[1] = rgba[2] = rgba[3] = 0.0;

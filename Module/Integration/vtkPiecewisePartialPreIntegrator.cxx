@@ -94,7 +94,7 @@ struct PsiTableKernel
   void operator()(
     double l, const vtkPiecewiseKernels::Value& f, const vtkPiecewiseKernels::Value& b, double rgba[4]) const
   {
-    const double a = f.Tau * l, c = b.Tau * l;
+    const double a = std::max(f.Tau * l, 0.0), c = std::max(b.Tau * l, 0.0);
     if (!(a + c > 0.0))
     {
       rgba[0] = rgba[1] = rgba[2] = rgba[3] = 0.0;
@@ -140,6 +140,8 @@ size_t vtkPiecewisePartialPreIntegrator::GetTableMemory() const
 //------------------------------------------------------------------------------
 double vtkPiecewisePartialPreIntegrator::LookupBeta(double a, double b) const
 {
+  a = std::max(a, 0.0);
+  b = std::max(b, 0.0);
   if (!this->Table || !(a + b > 0.0))
   {
     return 0.0;

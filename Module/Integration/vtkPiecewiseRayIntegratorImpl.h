@@ -229,6 +229,13 @@ inline vtkPiecewiseTransferFunction::Value vtkPiecewiseRayIntegrator::Combine(
   {
     out = perChannel[0];
   }
+  // Piece ends recomputed from u can sit an ulp outside their interval;
+  // never let the extrapolation go negative.
+  out.Tau = out.Tau > 0.0 ? out.Tau : 0.0;
+  for (int c = 0; c < 3; ++c)
+  {
+    out.L[c] = out.L[c] > 0.0 ? out.L[c] : 0.0;
+  }
   return out;
 }
 

@@ -3,6 +3,7 @@
 #include "vtkColorTransferFunction.h"
 #include "vtkPiecewiseFunction.h"
 
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -252,8 +253,10 @@ bool vtkPiecewiseTransferFunction::Build(vtkColorTransferFunction* color,
   std::sort(nodes.begin(), nodes.end());
   nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
 
-  // Breakpoint values, one-sided where a range ends without clamping.
+  // Breakpoint values, one-sided where a range ends without clamping; the
+  // raw (unclamped) values too, for the clamping cuts below.
   std::vector<Value> left(nodes.size()), right(nodes.size());
+  std::vector<std::array<double, 4>> rawLeft(nodes.size()), rawRight(nodes.size());
   for (size_t j = 0; j < nodes.size(); ++j)
   {
     double cl[3], cr[3], ol[3], orr[3];
@@ -261,6 +264,63 @@ bool vtkPiecewiseTransferFunction::Build(vtkColorTransferFunction* color,
     b.OpacitySource.Limits(nodes[j], ol, orr);
     left[j] = b.Make(cl, ol);
     right[j] = b.Make(cr, orr);
+    rawLeft[j] = { cl[0], cl[1], cl[2], ol[0] };
+    rawRight[j] = { cr[0], cr[1], cr[2], orr[0] };
+  }
+  if (b.KnownLinear())
+  {
+    // VTK's functions are linear between the nodes, but clamping colours at
+    // 0 and opacities into [0, 1] puts a kink where a linear stretch crosses
+    // a limit: cut there exactly, so the model stays exact.
+    std::vector<double> nx;
+    std::vector<Value> nl, nr;
+    for (size_t j = 0; j < nodes.size(); ++j)
+    {
+      nx.push_back(nodes[j]);
+      nl.push_back(left[j]);
+      nr.push_back(right[j]);
+      if (j + 1 == nodes.size())
+      {
+        break;
+      }
+      std::vector<double> ts;
+      for (int ch = 0; ch < 4; ++ch)
+      {
+        for (double level : { 0.0, 1.0 })
+        {
+          if (ch < 3 && level == 1.0)
+          {
+            continue; // colours are only clamped at 0
+          }
+          const double p = rawRight[j][ch] - level, q = rawLeft[j + 1][ch] - level;
+          if ((p < 0.0 && q > 0.0) || (p > 0.0 && q < 0.0))
+          {
+            ts.push_back(p / (p - q));
+          }
+        }
+      }
+      std::sort(ts.begin(), ts.end());
+      for (double t : ts)
+      {
+        double rgb[3], o[3];
+        for (int ch = 0; ch < 3; ++ch)
+        {
+          rgb[ch] = rawRight[j][ch] + t * (rawLeft[j + 1][ch] - rawRight[j][ch]);
+        }
+        o[0] = o[1] = o[2] = rawRight[j][3] + t * (rawLeft[j + 1][3] - rawRight[j][3]);
+        const double x = nodes[j] + t * (nodes[j + 1] - nodes[j]);
+        if (x > nx.back() && x < nodes[j + 1])
+        {
+          const Value v = b.Make(rgb, o);
+          nx.push_back(x);
+          nl.push_back(v);
+          nr.push_back(v);
+        }
+      }
+    }
+    nodes.swap(nx);
+    left.swap(nl);
+    right.swap(nr);
   }
 
   // Refine each interval by bisection until the chord meets the tolerance.

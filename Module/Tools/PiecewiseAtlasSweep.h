@@ -1044,11 +1044,11 @@ inline Cell Evaluate(const SegmentCase& c, const Integrator& info, const Outcome
   const std::string where = c.Group + " / " + c.Name + " / " + info.Name;
   for (int i = 0; i < n; ++i)
   {
-    refZero = refZero && IsZero(ref.Colors[i]);
     if (o.Status[i] != 0)
     {
       continue;
     }
+    refZero = refZero && IsZero(ref.Colors[i]);
     const auto& x = o.Colors[i];
     Inspect(x, f);
     allZero = allZero && IsZero(x);
@@ -2129,8 +2129,8 @@ inline std::vector<MeshCase> MeshCases()
     setCamera(m, true, { 0.3, -0.4, 3 }, { 0, 0, 0 }, { 0, 1, 0 }, 1.0);
     cases.push_back(m);
     MeshCase g = m;
-    g.Name = "slivers seen edge-on (rays nearly in their plane)";
-    setCamera(g, true, { 0.2, -3, 0.0001 }, { 0, 0, 0 }, { 0, 0, 1 }, 1.0);
+    g.Name = "sliver of height 1e-3 seen edge-on (rays at 7e-5 rad to its plane)";
+    setCamera(g, true, { -1.0, -3.0, 0.0006 }, { -1.0, 0.0, 0.0004 }, { 0, 0, 1 }, 0.001);
     cases.push_back(g);
   }
   {
@@ -2343,11 +2343,11 @@ inline Cell EvaluateMesh(const MeshCase& m, const Integrator& info, const Outcom
   std::string firstOutside, firstAnalytic;
   for (int p = 0; p < n; ++p)
   {
-    refZero = refZero && IsZero(ref.Colors[p]);
     if (o.Status[p] != 0)
     {
       continue;
     }
+    refZero = refZero && IsZero(ref.Colors[p]);
     const auto& x = o.Colors[p];
     Inspect(x, f);
     allZero = allZero && IsZero(x);

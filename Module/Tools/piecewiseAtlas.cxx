@@ -98,7 +98,7 @@ bool WriteChart(const std::string& file, const PiecewiseAtlas::Atlas& atlas, std
     { 200, 40, 40 }, { 140, 90, 190 }, { 120, 80, 60 }, { 220, 100, 180 } };
   // Rows from the top: alpha equal ends, colour equal ends, alpha 2:1, colour 2:1.
   const char* quantity[2] = { "alpha", "colour" };
-  const char* sweep[2] = { "equal ends (τ_f = τ_b, L 1→0)", "2:1 (τ_f = 2 τ_b, L 0→1)" };
+  const char* sweep[2] = { "equal ends (tau_f = tau_b, L 1 -> 0)", "2:1 (tau_f = 2 tau_b, L 0 -> 1)" };
   std::vector<std::string> failedNames;
   for (int which = 0; which < 2; ++which)
   {
@@ -161,7 +161,7 @@ bool WriteChart(const std::string& file, const PiecewiseAtlas::Atlas& atlas, std
         chart->GetLegend()->GetLabelProperties()->SetFontSize(12);
         vtkAxis* xAxis = chart->GetAxis(vtkAxis::BOTTOM);
         vtkAxis* yAxis = chart->GetAxis(vtkAxis::LEFT);
-        xAxis->SetTitle("τ_f ℓ, front optical depth (log)");
+        xAxis->SetTitle("tau_f * l, front optical depth (log)");
         yAxis->SetTitle("relative error (log; 0 at 1e-17, NaN/crash at 1e9)");
         for (vtkAxis* axis : { xAxis, yAxis })
         {
@@ -232,7 +232,11 @@ bool WriteMarkdown(const std::string& file, const PiecewiseAtlas::Atlas& atlas,
         "`timeout`, and the error/warning events the integrator raised over the regime "
         "(`+ 1 error`), `printed message` when something was printed instead of raised. "
         "`transparent` means every ray came back (0, 0, 0, 0). **FAIL** marks a Piecewise "
-        "cell whose asserted outcome did not hold (listed under Findings).\n\n"
+        "cell whose asserted outcome did not hold (listed under Findings). Relative colour "
+        "errors far above 1 for Homogeneous, Quadrature4 or VTK's integrators on thick "
+        "segments come from channels whose reference is tiny (light from the back of an "
+        "opaque piece): per channel, not per pixel, and still within Homogeneous's absolute "
+        "bound (t/12)·α·|ΔL|.\n\n"
      << "**Asserted for Piecewise** (Documentation/integrators.md, optical-model.md, "
         "adaptive.md): never NaN, inf, negative colour, alpha outside [0, 1] or a crash; the "
         "error and warning events the documentation defines; the defined answer of the "
@@ -376,9 +380,26 @@ bool WriteMarkdown(const std::string& file, const PiecewiseAtlas::Atlas& atlas,
   {
     md << "None.\n";
   }
+  // "integrator: message" lines, grouped by message.
+  std::vector<std::pair<std::string, std::string>> byMessage;
   for (const std::string& m : atlas.Messages)
   {
-    md << "- " << Escape(m) << "\n";
+    const size_t colon = m.find(": ");
+    const std::string who = m.substr(0, colon), what = m.substr(colon + 2);
+    auto it = std::find_if(byMessage.begin(), byMessage.end(),
+      [&](const std::pair<std::string, std::string>& p) { return p.first == what; });
+    if (it == byMessage.end())
+    {
+      byMessage.emplace_back(what, who);
+    }
+    else
+    {
+      it->second += ", " + who;
+    }
+  }
+  for (const auto& m : byMessage)
+  {
+    md << "- \"" << Escape(m.first) << "\" (" << m.second << ")\n";
   }
   md << "\nThe sweep took " << std::fixed << std::setprecision(1) << atlas.Seconds << " s.\n";
   md.close();
@@ -446,7 +467,13 @@ int main(int argc, char* argv[])
   }
   if (command.empty())
   {
-    command = std::string(Program) + " --output " + output;
+    // How Documentation/stability.md is made, from the source tree's root.
+    command = "cmake --build build --target piecewise-atlas && \\\n"
+              "  xvfb-run -a ./build/bin/piecewise-atlas --output build/atlas "
+              "--chart-link images/stability-chart.png && \\\n"
+              "  cp build/atlas/stability.md Documentation/ && \\\n"
+              "  mkdir -p Documentation/images && cp build/atlas/stability-chart.png "
+              "Documentation/images/";
   }
   if (mkdir(output.c_str(), 0755) != 0 && errno != EEXIST)
   {

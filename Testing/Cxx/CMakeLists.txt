@@ -7,7 +7,8 @@ vtk_add_test_cxx(PiecewiseIntegrationCxxTests tests
   TestPiecewiseIntegratorConcurrency.cxx
   TestPiecewisePreIntegrator.cxx
   TestPiecewiseRayCastImageFilter.cxx
-  TestOpenEXRReaderWriter.cxx)
+  TestOpenEXRReaderWriter.cxx
+  TestPiecewiseStabilityAtlas.cxx)
 vtk_add_test_cxx(PiecewiseIntegrationCxxTests tests
   NO_DATA NO_VALID NO_OUTPUT DISABLE_FLOATING_POINT_EXCEPTIONS
   TestPiecewiseZSweepMapper.cxx)

@@ -18,8 +18,9 @@
 // VTK's four integrators run the same sweep in forked children and are only
 // reported (a crash is recorded, never fatal).
 //
-// Errors and warnings are observed as events (the sweep's MessageCounter, a
-// PiecewiseTest::EventCounter that also keeps the first message), so nothing
+// Errors and warnings are observed as events (the sweep's MessageCounter:
+// PiecewiseTest::EventCounter plus the first message, since the tool shares
+// it and cannot include the test utilities), so nothing
 // is printed that ctest would take for a failure.
 #include "PiecewiseTestUtilities.h"
 

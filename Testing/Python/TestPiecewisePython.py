@@ -30,6 +30,7 @@ integrators = [
     piecewise.vtkPiecewisePreIntegrator,
     piecewise.vtkPiecewiseQuadratureIntegrator,
     piecewise.vtkPiecewiseReferenceIntegrator,
+    piecewise.vtkPiecewiseAdaptiveIntegrator,
 ]
 for cls in integrators:
     obj = cls()
@@ -94,6 +95,34 @@ if rgba is not None:
     center = rgba.GetTuple4(8 * 24 + 12)
     check(center[3] > 0.05, "the centre pixel sees the volume")
 check(render.GetNumberOfSegments() > 0, "segments counted")
+
+# The float image through OpenEXR and back, with the header attributes.
+import os
+import tempfile
+
+from vtkmodules.vtkRenderingVolume import vtkUnstructuredGridVolumeRayCastFunction
+
+check(isinstance(piecewise.vtkPiecewiseRayCastFunction(), vtkUnstructuredGridVolumeRayCastFunction),
+      "the ray-cast function is a vtkUnstructuredGridVolumeRayCastFunction")
+path = os.path.join(tempfile.gettempdir(), "piecewise-python-%d.exr" % os.getpid())
+writer = piecewise.vtkOpenEXRWriter()
+writer.SetInputConnection(render.GetOutputPort())
+writer.SetFileName(path)
+writer.SetIntegratorName("PiecewisePartialPre")
+writer.SetCamera(camera)
+writer.Write()
+reader = piecewise.vtkOpenEXRReader()
+check(reader.CanReadFile(path) > 0, "the reader recognises the file")
+reader.SetFileName(path)
+reader.Update()
+back = reader.GetOutput().GetPointData().GetArray("RGBA")
+check(back is not None and back.GetNumberOfTuples() == 24 * 16, "EXR round trip size")
+if back is not None and rgba is not None:
+    check(all(back.GetComponent(i, c) == rgba.GetComponent(i, c)
+              for i in range(back.GetNumberOfTuples()) for c in range(4)),
+          "float EXR round trip is exact")
+check(reader.GetIntegratorName() == "PiecewisePartialPre", "integrator name attribute")
+os.remove(path)
 
 if failures:
     print(len(failures), "failure(s)", file=sys.stderr)
