@@ -2,6 +2,7 @@
 
 #include "vtkObjectFactory.h"
 #include "vtkPiecewiseKernels.h"
+#include "vtkPiecewisePartialPreIntegrator.h"
 #include "vtkPiecewiseRayIntegratorImpl.h"
 
 #include <cmath>
@@ -34,6 +35,11 @@ bool vtkPiecewiseAdaptiveIntegrator::InitializeKernel(vtkVolume*, bool modelChan
     this->Coarse = this->Functions[0].Simplified(tol, tol / std::max(lmax, 1e-300));
     this->CoarseTolerance = this->Tolerance;
   }
+  if (!this->Table)
+  {
+    this->Table = vtkPiecewisePartialPreIntegrator::GetSharedTable(
+      this->TableSize[0], this->TableSize[1]);
+  }
   return true;
 }
 
@@ -42,22 +48,37 @@ void vtkPiecewiseAdaptiveIntegrator::Integrate(
   vtkDoubleArray* lengths, vtkDataArray* nearScalars, vtkDataArray* farScalars, float color[4])
 {
   using Value = vtkPiecewiseTransferFunction::Value;
+  if (!this->Valid || !this->Table)
+  {
+    return; // a failed Initialize (reported there): add nothing
+  }
   const double tol = this->Tolerance;
   // The tail behind is negligible once T * max(1, Lmax) < tol / 2.
   const double tailT = 0.5 * tol / std::max(1.0, this->MaximumLuminance);
-  auto piece = [tol](double l, const Value& f, const Value& b, double acc[4]) {
+  // Kernels from cheapest to exact; each is used where its bound fits the
+  // per-piece budget (Documentation/adaptive.md), with T the transmittance
+  // in front of the piece and dl the largest colour change along it:
+  // homogeneous errs by (t/12) alpha dl: fits when (t dl)^2 T <= tol^2;
+  // the Psi table by 1e-4 alpha dl: fits when (1e-4 dl * 12)^2 T <= tol^2.
+  const vtkPiecewiseKernels::PsiTable table{ this->Table->data(), this->TableSize[0],
+    this->TableSize[1] };
+  const double tol2 = tol * tol;
+  auto piece = [tol2, &table](double l, const Value& f, const Value& b, double acc[4]) {
     const double t = 0.5 * (f.Tau + b.Tau) * l;
     double dl = 0.0;
     for (int c = 0; c < 3; ++c)
     {
       dl = std::max(dl, std::abs(b.L[c] - f.L[c]));
     }
+    const double T = 1.0 - acc[3];
     double rgba[4];
-    // Homogeneous errs by at most (t/12) alpha |dL|: within budget when
-    // t |dL| sqrt(T) <= tol (Documentation/adaptive.md).
-    if (t * dl * std::sqrt(1.0 - acc[3]) <= tol)
+    if (t * t * dl * dl * T <= tol2)
     {
       vtkPiecewiseKernels::Homogeneous()(l, f, b, rgba);
+    }
+    else if (1.44e-6 * dl * dl * T <= tol2)
+    {
+      table(l, f, b, rgba);
     }
     else
     {

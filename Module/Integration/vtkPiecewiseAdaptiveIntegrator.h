@@ -15,9 +15,12 @@
  * - half of that per-piece budget goes to a simplified transfer-function
  *   model (breakpoints removed while L stays within Tolerance / 16 and tau
  *   within a relative Tolerance / (16 L_max): the piece error is then at most
- *   alpha Tolerance / 8), the rest to the kernel: homogeneous where its
- *   bound (t/12) alpha |L_b - L_f| fits, i.e. t |L_b - L_f| sqrt(T) <= Tolerance
- *   (t the piece's mean optical depth), the exact linear kernel otherwise;
+ *   alpha Tolerance / 8), the rest to the kernel, the cheapest that fits:
+ *   homogeneous where its bound (t/12) alpha |L_b - L_f| fits, i.e.
+ *   t |L_b - L_f| sqrt(T) <= Tolerance (t the piece's mean optical depth);
+ *   else the Psi table of vtkPiecewisePartialPreIntegrator (bound
+ *   1e-4 alpha |L_b - L_f|) where 1.2e-3 |L_b - L_f| sqrt(T) <= Tolerance;
+ *   else the exact linear kernel;
  * - transparent pieces are skipped without work (the shared core does that).
  * Multi-component layouts use the full model with the same kernel choice.
  *
@@ -29,6 +32,9 @@
 
 #include "PiecewiseIntegrationModule.h" // For export macro
 #include "vtkPiecewiseRayIntegrator.h"
+
+#include <memory> // For the shared table
+#include <vector> // For the shared table
 
 class PIECEWISEINTEGRATION_EXPORT vtkPiecewiseAdaptiveIntegrator : public vtkPiecewiseRayIntegrator
 {
@@ -60,6 +66,9 @@ protected:
 
   double Tolerance;
   vtkPiecewiseTransferFunction Coarse;
+  // The partial pre-integration table (default resolution), shared.
+  std::shared_ptr<const std::vector<float>> Table;
+  int TableSize[2] = { 512, 128 };
   double MaximumLuminance;
   double CoarseTolerance; // the Tolerance Coarse was built for
 

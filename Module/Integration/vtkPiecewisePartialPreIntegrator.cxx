@@ -64,48 +64,14 @@ std::shared_ptr<const std::vector<float>> SharedTable(int ng, int nr)
   return table;
 }
 
-struct PsiTableKernel
-{
-  const float* Beta;
-  int NG, NR;
-
-  double BetaAt(double a, double b, double& alpha) const
-  {
-    const double s = a + b, t = 0.5 * s;
-    if (!(t < HUGE_VAL))
-    {
-      alpha = 1.0;
-      return 0.0;
-    }
-    alpha = -std::expm1(-t);
-    const double w = 1.0 - 1.0 / std::sqrt(1.0 + t);
-    const double q = std::sqrt(a / s);
-    const double gi = w * (this->NG - 1), qj = q * (this->NR - 1);
-    const int i = std::min(static_cast<int>(gi), this->NG - 2);
-    const int j = std::min(static_cast<int>(qj), this->NR - 2);
-    const double fg = gi - i, fq = qj - j;
-    const float* row0 = this->Beta + static_cast<size_t>(i) * this->NR + j;
-    const float* row1 = row0 + this->NR;
-    const double lo = row0[0] + fq * (row0[1] - row0[0]);
-    const double hi = row1[0] + fq * (row1[1] - row1[0]);
-    return lo + fg * (hi - lo);
-  }
-
-  void operator()(
-    double l, const vtkPiecewiseKernels::Value& f, const vtkPiecewiseKernels::Value& b, double rgba[4]) const
-  {
-    const double a = std::max(f.Tau * l, 0.0), c = std::max(b.Tau * l, 0.0);
-    if (!(a + c > 0.0))
-    {
-      rgba[0] = rgba[1] = rgba[2] = rgba[3] = 0.0;
-      return;
-    }
-    double alpha;
-    const double beta = this->BetaAt(a, c, alpha);
-    vtkPiecewiseKernels::Emit(f, b, alpha * (1.0 - beta), alpha * beta, alpha, rgba);
-  }
-};
 } // namespace
+
+//------------------------------------------------------------------------------
+std::shared_ptr<const std::vector<float>> vtkPiecewisePartialPreIntegrator::GetSharedTable(
+  int ng, int nr)
+{
+  return SharedTable(std::max(2, std::min(ng, 8192)), std::max(2, std::min(nr, 8192)));
+}
 
 //------------------------------------------------------------------------------
 vtkPiecewisePartialPreIntegrator::vtkPiecewisePartialPreIntegrator()
@@ -146,7 +112,7 @@ double vtkPiecewisePartialPreIntegrator::LookupBeta(double a, double b) const
   {
     return 0.0;
   }
-  const PsiTableKernel k{ this->Table->data(), this->TableInUse[0], this->TableInUse[1] };
+  const vtkPiecewiseKernels::PsiTable k{ this->Table->data(), this->TableInUse[0], this->TableInUse[1] };
   double alpha;
   return k.BetaAt(a, b, alpha);
 }
@@ -159,7 +125,7 @@ void vtkPiecewisePartialPreIntegrator::Integrate(
   {
     return;
   }
-  const PsiTableKernel kernel{ this->Table->data(), this->TableInUse[0], this->TableInUse[1] };
+  const vtkPiecewiseKernels::PsiTable kernel{ this->Table->data(), this->TableInUse[0], this->TableInUse[1] };
   this->IntegratePieces(kernel, lengths, nearScalars, farScalars, color);
 }
 

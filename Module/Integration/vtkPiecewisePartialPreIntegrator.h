@@ -61,6 +61,11 @@ public:
   vtkGetVector2Macro(TableSize, int);
   ///@}
 
+#ifndef __VTK_WRAP__
+  /// The process-wide table of the given resolution (built on first use).
+  static std::shared_ptr<const std::vector<float>> GetSharedTable(int ng, int nr);
+#endif
+
   /// Bytes held by the table in use (0 before Initialize).
   size_t GetTableMemory() const;
 
