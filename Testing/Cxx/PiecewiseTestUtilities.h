@@ -40,6 +40,24 @@ inline int Result()
   return EXIT_SUCCESS;
 }
 
+/// The directory of the optional real datasets: $PIECEWISE_DATA_DIR, else the
+/// value after --data-dir (ctest passes ../shared/data), else empty.
+inline std::string DataDirectory(int argc, char* argv[])
+{
+  if (const char* env = std::getenv("PIECEWISE_DATA_DIR"))
+  {
+    return env;
+  }
+  for (int i = 1; i + 1 < argc; ++i)
+  {
+    if (std::string(argv[i]) == "--data-dir")
+    {
+      return argv[i + 1];
+    }
+  }
+  return std::string();
+}
+
 /// Counts the events it observes (vtkCommand::ErrorEvent, WarningEvent, ...).
 class EventCounter : public vtkCommand
 {

@@ -108,18 +108,7 @@ int TestPiecewiseAdaptiveIntegrator(int argc, char* argv[])
   Check(fewer >= 1, "loose tolerances simplify a densely noded transfer function");
 
   // The real scene, when present.
-  std::string dir;
-  if (const char* env = std::getenv("PIECEWISE_DATA_DIR"))
-  {
-    dir = env;
-  }
-  for (int i = 1; i < argc; ++i)
-  {
-    if (!std::strcmp(argv[i], "--data-dir") && i + 1 < argc && dir.empty())
-    {
-      dir = argv[++i];
-    }
-  }
+  const std::string dir = PiecewiseTest::DataDirectory(argc, argv);
   const std::string post = dir + "/post.vtk";
   if (!dir.empty() && std::ifstream(post).good())
   {

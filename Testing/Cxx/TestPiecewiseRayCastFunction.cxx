@@ -684,18 +684,10 @@ void RunBenchmarks(const std::string& dir)
 int TestPiecewiseRayCastFunction(int argc, char* argv[])
 {
   bool benchmark = false;
-  std::string dir;
-  if (const char* env = std::getenv("PIECEWISE_DATA_DIR"))
-  {
-    dir = env;
-  }
+  const std::string dir = PiecewiseTest::DataDirectory(argc, argv);
   for (int i = 1; i < argc; ++i)
   {
     benchmark = benchmark || !std::strcmp(argv[i], "--benchmark");
-    if (!std::strcmp(argv[i], "--data-dir") && i + 1 < argc)
-    {
-      dir = argv[++i];
-    }
   }
   if (benchmark)
   {

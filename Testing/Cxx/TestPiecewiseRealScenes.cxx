@@ -8,6 +8,7 @@
 // and no NaN or negative pixel. VTK's four built-ins on the same segments are
 // printed, not asserted. Skips (exit 125) when the data is absent.
 #include "PiecewiseScene.h"
+#include "PiecewiseTestUtilities.h"
 
 #include "vtkCamera.h"
 #include "vtkFloatArray.h"
@@ -60,18 +61,7 @@ std::vector<float> Render(vtkDataSet* data, vtkVolumeProperty* property, vtkCame
 
 int TestPiecewiseRealScenes(int argc, char* argv[])
 {
-  std::string dir;
-  if (const char* env = std::getenv("PIECEWISE_DATA_DIR"))
-  {
-    dir = env;
-  }
-  for (int i = 1; i < argc; ++i)
-  {
-    if (!std::strcmp(argv[i], "--data-dir") && i + 1 < argc && dir.empty())
-    {
-      dir = argv[++i];
-    }
-  }
+  const std::string dir = PiecewiseTest::DataDirectory(argc, argv);
   struct Case
   {
     const char* File;
