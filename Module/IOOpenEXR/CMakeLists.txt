@@ -6,7 +6,6 @@ set(classes
   vtkOpenEXRWriter)
 
 vtk_module_add_module(Piecewise::IOOpenEXR
-  CLASSES ${classes})
+  CLASSES ${classes}
+  PRIVATE_HEADERS vtkOpenEXRInternals.h)
 vtk_module_link(Piecewise::IOOpenEXR PRIVATE OpenEXR::OpenEXR)
-# vtkCamera (writer SetCamera, reader GetCamera). Until VTK::RenderingCore is
-# listed in vtk.module, link it here so its headers are found.

@@ -1,4 +1,5 @@
 #include "vtkOpenEXRReader.h"
+#include "vtkOpenEXRInternals.h"
 
 #include "vtkCamera.h"
 #include "vtkDataObject.h"
@@ -37,23 +38,7 @@
 
 namespace
 {
-// The message of the exception being handled: OpenEXR throws Iex::BaseExc
-// (a std::exception), but nothing may leave the reader or writer.
-std::string CurrentExceptionMessage()
-{
-  try
-  {
-    throw;
-  }
-  catch (const std::exception& e)
-  {
-    return e.what();
-  }
-  catch (...)
-  {
-    return "unknown exception";
-  }
-}
+using vtkOpenEXRInternals::CurrentExceptionMessage;
 
 // 0 if fname cannot be opened, 1 if it is not OpenEXR, 2 if it is.
 int ProbeFile(const char* fname)

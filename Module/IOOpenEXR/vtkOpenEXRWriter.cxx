@@ -1,4 +1,5 @@
 #include "vtkOpenEXRWriter.h"
+#include "vtkOpenEXRInternals.h"
 
 #include "vtkCamera.h"
 #include "vtkDataArray.h"
@@ -32,23 +33,7 @@
 
 namespace
 {
-// The message of the exception being handled: OpenEXR throws Iex::BaseExc
-// (a std::exception), but nothing may leave the reader or writer.
-std::string CurrentExceptionMessage()
-{
-  try
-  {
-    throw;
-  }
-  catch (const std::exception& e)
-  {
-    return e.what();
-  }
-  catch (...)
-  {
-    return "unknown exception";
-  }
-}
+using vtkOpenEXRInternals::CurrentExceptionMessage;
 
 // One EXR channel: where its values come from.
 struct ChannelSource

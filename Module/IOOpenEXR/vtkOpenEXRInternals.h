@@ -1,0 +1,33 @@
+/**
+ * @file   vtkOpenEXRInternals.h
+ * @brief  What the OpenEXR reader and writer share (private, not installed).
+ */
+#ifndef vtkOpenEXRInternals_h
+#define vtkOpenEXRInternals_h
+
+#include <exception>
+#include <string>
+
+namespace vtkOpenEXRInternals
+{
+/// The message of the exception being handled: OpenEXR throws Iex::BaseExc
+/// (a std::exception), but nothing may leave the reader or writer.
+inline std::string CurrentExceptionMessage()
+{
+  try
+  {
+    throw;
+  }
+  catch (const std::exception& e)
+  {
+    return e.what();
+  }
+  catch (...)
+  {
+    return "unknown exception";
+  }
+}
+} // namespace vtkOpenEXRInternals
+
+#endif
+// VTK-HeaderTest-Exclude: vtkOpenEXRInternals.h
