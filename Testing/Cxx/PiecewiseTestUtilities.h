@@ -5,10 +5,19 @@
 #define PiecewiseTestUtilities_h
 
 #include "vtkCommand.h"
+#include "vtkPiecewiseAdaptiveIntegrator.h"
+#include "vtkPiecewiseHomogeneousIntegrator.h"
+#include "vtkPiecewiseLinearIntegrator.h"
+#include "vtkPiecewisePartialPreIntegrator.h"
+#include "vtkPiecewisePreIntegrator.h"
+#include "vtkPiecewiseQuadratureIntegrator.h"
+#include "vtkPiecewiseReferenceIntegrator.h"
+#include "vtkSmartPointer.h"
 
 #include <cstdlib>
 #include <iostream>
 #include <string>
+#include <vector>
 
 namespace PiecewiseTest
 {
@@ -56,6 +65,19 @@ inline std::string DataDirectory(int argc, char* argv[])
     }
   }
   return std::string();
+}
+
+/// One new instance of every Piecewise integrator, for tests that must cover
+/// them all (adding an integrator means adding it here).
+inline std::vector<vtkSmartPointer<vtkUnstructuredGridVolumeRayIntegrator>> AllIntegrators()
+{
+  return { vtkSmartPointer<vtkPiecewiseAdaptiveIntegrator>::New(),
+    vtkSmartPointer<vtkPiecewiseHomogeneousIntegrator>::New(),
+    vtkSmartPointer<vtkPiecewiseLinearIntegrator>::New(),
+    vtkSmartPointer<vtkPiecewisePartialPreIntegrator>::New(),
+    vtkSmartPointer<vtkPiecewisePreIntegrator>::New(),
+    vtkSmartPointer<vtkPiecewiseQuadratureIntegrator>::New(),
+    vtkSmartPointer<vtkPiecewiseReferenceIntegrator>::New() };
 }
 
 /// Counts the events it observes (vtkCommand::ErrorEvent, WarningEvent, ...).

@@ -1,14 +1,10 @@
 // One integrator instance, many threads (as VTK's mappers use it): every
 // thread's results must equal the serial ones bit for bit. Run under
 // ThreadSanitizer this is also the data-race check of Integrate().
+#include "PiecewiseTestUtilities.h"
+
 #include "vtkDoubleArray.h"
 #include "vtkNew.h"
-#include "vtkPiecewiseHomogeneousIntegrator.h"
-#include "vtkPiecewiseLinearIntegrator.h"
-#include "vtkPiecewisePartialPreIntegrator.h"
-#include "vtkPiecewisePreIntegrator.h"
-#include "vtkPiecewiseQuadratureIntegrator.h"
-#include "vtkPiecewiseReferenceIntegrator.h"
 #include "vtkPiecewiseSceneSource.h"
 #include "vtkSmartPointer.h"
 #include "vtkVolume.h"
@@ -71,14 +67,7 @@ int TestPiecewiseIntegratorConcurrency(int, char*[])
     }
   }
 
-  std::vector<vtkSmartPointer<vtkUnstructuredGridVolumeRayIntegrator>> integrators = {
-    vtkSmartPointer<vtkPiecewiseHomogeneousIntegrator>::New(),
-    vtkSmartPointer<vtkPiecewiseLinearIntegrator>::New(),
-    vtkSmartPointer<vtkPiecewisePartialPreIntegrator>::New(),
-    vtkSmartPointer<vtkPiecewisePreIntegrator>::New(),
-    vtkSmartPointer<vtkPiecewiseQuadratureIntegrator>::New(),
-    vtkSmartPointer<vtkPiecewiseReferenceIntegrator>::New(),
-  };
+  const auto integrators = PiecewiseTest::AllIntegrators();
   int failures = 0;
   for (auto& integ : integrators)
   {

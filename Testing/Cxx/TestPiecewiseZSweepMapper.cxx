@@ -2,14 +2,10 @@
 // (which passes one-tuple double arrays) on the generated scene: the image
 // must not be empty and must agree with the ray-cast mapper's image with the
 // same integrator (both integrate the same segments up to rasterisation).
+#include "PiecewiseTestUtilities.h"
+
 #include "vtkCamera.h"
 #include "vtkNew.h"
-#include "vtkPiecewiseHomogeneousIntegrator.h"
-#include "vtkPiecewiseLinearIntegrator.h"
-#include "vtkPiecewisePartialPreIntegrator.h"
-#include "vtkPiecewisePreIntegrator.h"
-#include "vtkPiecewiseQuadratureIntegrator.h"
-#include "vtkPiecewiseReferenceIntegrator.h"
 #include "vtkPiecewiseSceneSource.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
@@ -75,14 +71,7 @@ int TestPiecewiseZSweepMapper(int, char*[])
   scene->SetResolution(8);
   vtkNew<vtkVolumeProperty> property;
   vtkPiecewiseSceneSource::ConfigureProperty(property);
-  std::vector<vtkSmartPointer<vtkUnstructuredGridVolumeRayIntegrator>> integrators = {
-    vtkSmartPointer<vtkPiecewiseHomogeneousIntegrator>::New(),
-    vtkSmartPointer<vtkPiecewiseLinearIntegrator>::New(),
-    vtkSmartPointer<vtkPiecewisePartialPreIntegrator>::New(),
-    vtkSmartPointer<vtkPiecewisePreIntegrator>::New(),
-    vtkSmartPointer<vtkPiecewiseQuadratureIntegrator>::New(),
-    vtkSmartPointer<vtkPiecewiseReferenceIntegrator>::New(),
-  };
+  const auto integrators = PiecewiseTest::AllIntegrators();
   int failures = 0;
   Viewer viewer(property);
   for (auto& integ : integrators)
