@@ -46,8 +46,10 @@ target_link_libraries(piecewise-atlas PRIVATE
   Piecewise::Integration
   VTK::ChartsCore VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::IOImage
   VTK::InteractionStyle VTK::RenderingContext2D VTK::RenderingContextOpenGL2 VTK::RenderingCore
-  VTK::RenderingFreeType VTK::RenderingOpenGL2 VTK::RenderingVolume VTK::ViewsContext2D)
+  VTK::RenderingFreeType VTK::RenderingOpenGL2 VTK::RenderingVolume VTK::RenderingVolumeOpenGL2
+  VTK::ViewsContext2D)
 vtk_module_autoinit(TARGETS piecewise-atlas MODULES
-  VTK::RenderingOpenGL2 VTK::RenderingContextOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle)
+  VTK::RenderingOpenGL2 VTK::RenderingContextOpenGL2 VTK::RenderingFreeType VTK::InteractionStyle
+  VTK::RenderingVolumeOpenGL2)
 set_target_properties(piecewise-atlas PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
 install(TARGETS piecewise-atlas RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")

@@ -42,10 +42,13 @@
 #include "vtkPiecewisePartialPreIntegrator.h"
 #include "vtkPiecewisePreIntegrator.h"
 #include "vtkPiecewiseQuadratureIntegrator.h"
+#include "vtkPiecewiseRayCastFunction.h"
 #include "vtkPiecewiseRayCastImageFilter.h"
 #include "vtkPiecewiseReferenceIntegrator.h"
 #include "vtkPiecewiseSceneSource.h"
 #include "vtkPointData.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
 #include "vtkPoints.h"
 #include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"
@@ -56,6 +59,8 @@
 #include "vtkUnstructuredGridPartialPreIntegration.h"
 #include "vtkUnstructuredGridPreIntegration.h"
 #include "vtkUnstructuredGridVolumeMapper.h"
+#include "vtkUnstructuredGridVolumeRayCastMapper.h"
+#include "vtkUnstructuredGridVolumeZSweepMapper.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
 
@@ -65,6 +70,7 @@
 #include <cmath>
 #include <cerrno>
 #include <cstdint>
+#include <cstdlib>
 #include <cstdio>
 #include <cstring>
 #include <fcntl.h>
@@ -1002,7 +1008,7 @@ inline std::string Describe(const Outcome& o, const Flags& f, double maxError, i
   }
   if (o.CrashSignal)
   {
-    parts.push_back("crash " + SignalName(o.CrashSignal) +
+    parts.push_back((o.CrashSignal == SIGALRM ? "" : "crash ") + SignalName(o.CrashSignal) +
       (o.CrashCount < total ? " " + std::to_string(o.CrashCount) + "/" + std::to_string(total) : ""));
   }
   if (o.Errors)
@@ -2295,19 +2301,18 @@ inline void RenderMeshBody(const MeshCase& m, vtkUnstructuredGrid* data, const I
   }
 }
 
-inline Outcome RunMesh(const MeshCase& m, vtkUnstructuredGrid* data, const Integrator& info,
-  int timeout)
+/// Runs a body that emits one record per pixel of the case's image in a child.
+inline Outcome RunPixels(const MeshCase& m,
+  const std::function<void(const Emit&, vtkStringOutputWindow*)>& body, int timeout)
 {
   Outcome o;
   const int n = m.Size * m.Size;
   o.Colors.assign(n, { 0, 0, 0, 0 });
   o.Status.assign(n, -1);
   std::vector<Record> records;
-  int sig = 0;
-  sig = RunInChild(
+  const int sig = RunInChild(
     [&](const Emit& emit) {
-      RenderMeshBody(m, data, info, emit,
-        vtkStringOutputWindow::SafeDownCast(vtkOutputWindow::GetInstance()));
+      body(emit, vtkStringOutputWindow::SafeDownCast(vtkOutputWindow::GetInstance()));
     },
     records, timeout);
   bool initialized = false;
@@ -2316,16 +2321,87 @@ inline Outcome RunMesh(const MeshCase& m, vtkUnstructuredGrid* data, const Integ
   {
     o.CrashSignal = sig;
     o.CrashCount = n;
-    o.CrashInInitialize = false;
     for (int p = 0; p < n; ++p)
     {
-      if (o.Status[p] != 0)
-      {
-        o.Status[p] = sig;
-      }
+      o.Status[p] = o.Status[p] != 0 ? sig : 0;
     }
   }
   return o;
+}
+
+inline Outcome RunMesh(const MeshCase& m, vtkUnstructuredGrid* data, const Integrator& info,
+  int timeout)
+{
+  return RunPixels(m,
+    [&](const Emit& emit, vtkStringOutputWindow* stray) {
+      RenderMeshBody(m, data, info, emit, stray);
+    },
+    timeout);
+}
+
+/// alpha = 1 - exp(-Tau * chord) of pixel p's ray through the case's boxes.
+inline double AnalyticAlpha(const MeshCase& m, int p, double& chord)
+{
+  double o3[3], d3[3];
+  PixelRay(m, p % m.Size, p / m.Size, o3, d3);
+  chord = 0.0;
+  for (const Box& b : m.Boxes)
+  {
+    chord += Chord(o3, d3, b);
+  }
+  return -std::expm1(-m.Tau * chord);
+}
+
+/// Pixels that broke one expectation: how many, and the first.
+struct Tally
+{
+  int Count = 0;
+  std::string First;
+  void Add(const std::string& what)
+  {
+    if (!this->Count++)
+    {
+      this->First = what;
+    }
+  }
+  void Report(std::vector<std::string>& fail, const std::string& where, const std::string& what) const
+  {
+    if (this->Count)
+    {
+      fail.push_back(where + ": " + std::to_string(this->Count) + " " + what +
+        (this->First.empty() ? "" : "; first " + this->First));
+    }
+  }
+};
+
+inline std::string PixelName(const MeshCase& m, int p)
+{
+  return "pixel (" + std::to_string(p % m.Size) + ", " + std::to_string(p / m.Size) + ")";
+}
+
+/// The failures every asserted outcome is checked for: a crash (unless
+/// excused), insane pixels, printed messages (unless excused) and the
+/// integrator's errors and warnings (warnings unless excused).
+inline void CommonFailures(const std::string& where, const Outcome& o, const Flags& f,
+  bool crashExcused, bool printExcused, bool warningExcused, std::vector<std::string>& fail)
+{
+  if (o.CrashSignal && !crashExcused)
+  {
+    fail.push_back(where + ": crash " + SignalName(o.CrashSignal));
+  }
+  if (f.Any())
+  {
+    fail.push_back(where + ": non-finite, negative or alpha > 1 pixels");
+  }
+  if (o.Stray && !printExcused)
+  {
+    fail.push_back(where + ": a message was printed: " + o.FirstMessage);
+  }
+  if (o.Errors || (o.Warnings && !warningExcused))
+  {
+    fail.push_back(where + ": integrator reported " + std::to_string(o.Errors) + " errors, " +
+      std::to_string(o.Warnings) + " warnings (" + o.FirstMessage + ")");
+  }
 }
 
 inline Cell EvaluateMesh(const MeshCase& m, const Integrator& info, const Outcome& o,
@@ -2337,10 +2413,7 @@ inline Cell EvaluateMesh(const MeshCase& m, const Integrator& info, const Outcom
   int compared = 0;
   bool allZero = true, refZero = true;
   const int n = m.Size * m.Size;
-  const std::string where = "mesh / " + m.Name + " / " + info.Name;
-  std::vector<std::string>& fail = cell.Failures;
-  int outside = 0, twinDiff = 0, analyticBad = 0;
-  std::string firstOutside, firstAnalytic;
+  Tally outside, twinDiff, analyticBad;
   for (int p = 0; p < n; ++p)
   {
     if (o.Status[p] != 0)
@@ -2364,7 +2437,7 @@ inline Cell EvaluateMesh(const MeshCase& m, const Integrator& info, const Outcom
     }
     if (m.ExpectZero && !IsZero(x))
     {
-      ++outside;
+      outside.Add(PixelName(m, p) + " is not transparent");
     }
     const BoundKind kind =
       (info.Bound == HOMOGENEOUS && m.ConstantPieces) ? EXACT : info.Bound;
@@ -2372,34 +2445,23 @@ inline Cell EvaluateMesh(const MeshCase& m, const Integrator& info, const Outcom
       m.ConstantPieces);
     if (!why.empty())
     {
-      if (!outside++)
-      {
-        firstOutside = "pixel " + std::to_string(p) + ": " + why;
-      }
+      outside.Add(PixelName(m, p) + ": " + why);
     }
     if (twin && twin->Status[p] == 0 && !Close(x, twin->Colors[p], 1e-6))
     {
-      ++twinDiff;
+      twinDiff.Add(PixelName(m, p));
     }
     if (!m.Boxes.empty())
     {
-      double o3[3], d3[3], chord = 0.0;
-      PixelRay(m, p % m.Size, p / m.Size, o3, d3);
-      for (const Box& b : m.Boxes)
-      {
-        chord += Chord(o3, d3, b);
-      }
-      const double expected = -std::expm1(-m.Tau * chord);
+      double chord;
+      const double expected = AnalyticAlpha(m, p, chord);
       const double tol = info.Bound == ADAPTIVE ? 1.0 / 1024 : 1e-5 * expected + 1e-7;
       if (!(std::abs(double(x[3]) - expected) <= tol))
       {
-        if (!analyticBad++)
-        {
-          std::ostringstream os;
-          os << "pixel (" << p % m.Size << ", " << p / m.Size << "): alpha " << x[3]
-             << ", expected " << expected << " (chord " << chord << ")";
-          firstAnalytic = os.str();
-        }
+        std::ostringstream os;
+        os << PixelName(m, p) << ": alpha " << x[3] << ", expected " << expected << " (chord "
+           << chord << ")";
+        analyticBad.Add(os.str());
       }
     }
   }
@@ -2413,43 +2475,347 @@ inline Cell EvaluateMesh(const MeshCase& m, const Integrator& info, const Outcom
   {
     return cell;
   }
-  if (o.CrashSignal)
-  {
-    fail.push_back(where + ": crash " + SignalName(o.CrashSignal));
-  }
-  if (f.Any())
-  {
-    fail.push_back(where + ": non-finite, negative or alpha > 1 pixels");
-  }
-  if (o.Stray)
-  {
-    fail.push_back(where + ": a message was printed: " + o.FirstMessage);
-  }
-  if (o.Errors || o.Warnings)
-  {
-    fail.push_back(where + ": integrator reported " + std::to_string(o.Errors) + " errors, " +
-      std::to_string(o.Warnings) + " warnings (" + o.FirstMessage + ")");
-  }
+  const std::string where = "mesh / " + m.Name + " / " + info.Name;
+  std::vector<std::string>& fail = cell.Failures;
+  CommonFailures(where, o, f, false, false, false, fail);
   if (o.FilterErrors != m.ExpectFilterErrors)
   {
     fail.push_back(where + ": " + std::to_string(o.FilterErrors) + " filter errors, expected " +
       std::to_string(m.ExpectFilterErrors));
   }
-  if (outside)
+  outside.Report(fail, where, "pixels outside the bound or not zero");
+  twinDiff.Report(fail, where, "pixels differ from the defined answer (" + m.TwinText + ")");
+  analyticBad.Report(fail, where, "pixels with alpha off the analytic chord");
+  if (!fail.empty())
   {
-    fail.push_back(where + ": " + std::to_string(outside) + " pixels outside the bound or not zero; " +
-      firstOutside);
+    cell.Text = "**FAIL** " + cell.Text;
   }
-  if (twinDiff)
+  return cell;
+}
+
+//------------------------------------------------------------------------------
+// The mesh regimes through VTK's mappers: vtkUnstructuredGridVolumeRayCastMapper
+// with vtkPiecewiseRayCastFunction or VTK's Bunyk function, and
+// vtkUnstructuredGridVolumeZSweepMapper. Each child process opens its own
+// (off-screen) render window; the mapper's own image is read, not the window,
+// so no texture filtering or blending stands between the rays and the pixels.
+
+/// The ray-cast mapper with its 8-bit image exposed.
+class vtkAtlasRayCastMapper : public vtkUnstructuredGridVolumeRayCastMapper
+{
+public:
+  static vtkAtlasRayCastMapper* New()
   {
-    fail.push_back(where + ": " + std::to_string(twinDiff) + " pixels differ from the defined answer (" +
-      m.TwinText + ")");
+    auto* o = new vtkAtlasRayCastMapper;
+    o->InitializeObjectBase();
+    return o;
   }
-  if (analyticBad)
+  vtkTypeMacro(vtkAtlasRayCastMapper, vtkUnstructuredGridVolumeRayCastMapper);
+  /// RGBA of pixel (i, j), row 0 at the bottom, in [0, 1] (premultiplied).
+  bool Pixel(int i, int j, float rgba[4]) const
   {
-    fail.push_back(where + ": " + std::to_string(analyticBad) +
-      " pixels with alpha off the analytic chord; first " + firstAnalytic);
+    if (!this->Image || i >= this->ImageInUseSize[0] || j >= this->ImageInUseSize[1])
+    {
+      return false;
+    }
+    const unsigned char* p = this->Image + 4 * (j * this->ImageMemorySize[0] + i);
+    for (int c = 0; c < 4; ++c)
+    {
+      rgba[c] = p[c] / 255.0f;
+    }
+    return true;
   }
+};
+
+/// ZSweep with its float image exposed (it composites in float, then rounds).
+class vtkAtlasZSweepMapper : public vtkUnstructuredGridVolumeZSweepMapper
+{
+public:
+  static vtkAtlasZSweepMapper* New()
+  {
+    auto* o = new vtkAtlasZSweepMapper;
+    o->InitializeObjectBase();
+    return o;
+  }
+  vtkTypeMacro(vtkAtlasZSweepMapper, vtkUnstructuredGridVolumeZSweepMapper);
+  bool Pixel(int i, int j, float rgba[4]) const
+  {
+    if (!this->RealRGBAImage || i >= this->ImageInUseSize[0] || j >= this->ImageInUseSize[1])
+    {
+      return false;
+    }
+    const float* p = this->RealRGBAImage + 4 * (j * this->ImageMemorySize[0] + i);
+    std::copy(p, p + 4, rgba);
+    return true;
+  }
+};
+
+enum FrontEndKind
+{
+  RAY_CAST_PIECEWISE, // vtkUnstructuredGridVolumeRayCastMapper + vtkPiecewiseRayCastFunction
+  RAY_CAST_BUNYK,     // vtkUnstructuredGridVolumeRayCastMapper + its default Bunyk function
+  ZSWEEP              // vtkUnstructuredGridVolumeZSweepMapper
+};
+
+/// A column of the mapper table: a front end and an integrator.
+struct FrontEnd
+{
+  std::string Name;
+  FrontEndKind Kind;
+  bool VtkIntegrator; // VTK's linear integrator (reported) or Piecewise's (asserted)
+};
+
+/// Piecewise's exact linear integrator in each front end (any difference to
+/// the reference is the front end's), and VTK's linear integrator in VTK's
+/// two front ends for comparison.
+inline std::vector<FrontEnd> FrontEnds()
+{
+  return {
+    { "ray cast + Piecewise function, Linear", RAY_CAST_PIECEWISE, false },
+    { "ray cast (Bunyk), Linear", RAY_CAST_BUNYK, false },
+    { "ZSweep, Linear", ZSWEEP, false },
+    { "ray cast (Bunyk), VTK Linear", RAY_CAST_BUNYK, true },
+    { "ZSweep, VTK Linear", ZSWEEP, true },
+  };
+}
+
+/// The mapper's camera for a mesh case, such that its rays are the filter's
+/// (which casts pixel i of a W-pixel image at normalised viewport coordinate
+/// (i + 0.5) / W). vtkPiecewiseRayCastFunction casts where the ray-cast
+/// mapper displays texel i, i / (W - 1) (the first and last rays on the
+/// viewport's edges), and ZSweep rasterises at the same places: a view narrowed
+/// by (W - 1) / W. VTK's Bunyk function casts at i / W, half a pixel from
+/// where the texel is displayed: the window centre moves by half a pixel
+/// (1 / W in normalised device coordinates). Both were measured: on the 4³
+/// grid with rays along grid lines any other choice moves a column of pixels
+/// off the cube's faces.
+inline void MapperCamera(const MeshCase& m, FrontEndKind kind, vtkCamera* camera)
+{
+  const double k = kind == RAY_CAST_BUNYK ? 1.0 : (m.Size - 1.0) / m.Size;
+  camera->SetPosition(m.Position);
+  camera->SetFocalPoint(m.Focal);
+  camera->SetViewUp(m.Up);
+  camera->SetParallelProjection(m.Parallel);
+  camera->SetParallelScale(m.Scale * k);
+  camera->SetViewAngle(360.0 / M_PI * std::atan(k * std::tan(m.Angle * M_PI / 360.0)));
+  if (kind == RAY_CAST_BUNYK)
+  {
+    camera->SetWindowCenter(1.0 / m.Size, 1.0 / m.Size);
+  }
+  // Rays start at the near plane: 1e-6 of the distance misses at most that
+  // much of the path when the eye is inside the mesh.
+  const double d = camera->GetDistance();
+  camera->SetClippingRange(1e-6 * d, 1e3 * d);
+}
+
+inline void RenderMapperBody(const MeshCase& m, vtkUnstructuredGrid* data, const FrontEnd& fe,
+  const Emit& emit, vtkStringOutputWindow* stray)
+{
+  vtkNew<vtkVolumeProperty> property;
+  m.Property(property);
+  vtkSmartPointer<vtkUnstructuredGridVolumeRayIntegrator> integrator;
+  if (fe.VtkIntegrator)
+  {
+    integrator = vtkSmartPointer<vtkUnstructuredGridLinearRayIntegrator>::New();
+  }
+  else
+  {
+    integrator = MakePiecewise<vtkPiecewiseLinearIntegrator>(vtkPiecewiseRayIntegrator::EXTINCTION);
+  }
+  vtkNew<MessageCounter> errors, warnings, mapperErrors;
+  integrator->AddObserver(vtkCommand::ErrorEvent, errors);
+  integrator->AddObserver(vtkCommand::WarningEvent, warnings);
+
+  vtkNew<vtkAtlasRayCastMapper> rayCast;
+  vtkNew<vtkAtlasZSweepMapper> zsweep;
+  vtkUnstructuredGridVolumeMapper* mapper = nullptr;
+  if (fe.Kind == ZSWEEP)
+  {
+    zsweep->SetRayIntegrator(integrator);
+    zsweep->SetAutoAdjustSampleDistances(0);
+    zsweep->SetImageSampleDistance(1.0f);
+    mapper = zsweep;
+  }
+  else
+  {
+    if (fe.Kind == RAY_CAST_PIECEWISE)
+    {
+      vtkNew<vtkPiecewiseRayCastFunction> function;
+      rayCast->SetRayCastFunction(function);
+    }
+    rayCast->SetRayIntegrator(integrator);
+    rayCast->SetAutoAdjustSampleDistances(0);
+    rayCast->SetImageSampleDistance(1.0f);
+    rayCast->SetNumberOfThreads(1);
+    mapper = rayCast;
+  }
+  mapper->SetInputData(data);
+  mapper->AddObserver(vtkCommand::ErrorEvent, mapperErrors);
+  mapper->AddObserver(vtkCommand::WarningEvent, mapperErrors);
+
+  vtkNew<vtkVolume> volume;
+  volume->SetMapper(mapper);
+  volume->SetProperty(property);
+  vtkNew<vtkRenderer> renderer;
+  renderer->SetBackground(0, 0, 0);
+  renderer->AddVolume(volume);
+  MapperCamera(m, fe.Kind, renderer->GetActiveCamera());
+  vtkNew<vtkRenderWindow> window;
+  window->SetOffScreenRendering(1);
+  window->SetMultiSamples(0);
+  window->SetSize(m.Size, m.Size);
+  window->AddRenderer(renderer);
+  emit(MakeRecord(1, -1, nullptr, errors, warnings, stray, mapperErrors));
+  window->Render();
+  for (int p = 0; p < m.Size * m.Size; ++p)
+  {
+    float px[4] = { 0, 0, 0, 0 };
+    const int i = p % m.Size, j = p / m.Size;
+    if (!(fe.Kind == ZSWEEP ? zsweep->Pixel(i, j, px) : rayCast->Pixel(i, j, px)))
+    {
+      std::fill(px, px + 4, 0.0f); // nothing rendered (e.g. no scalars)
+    }
+    emit(MakeRecord(2, p, px, errors, warnings, stray, mapperErrors));
+  }
+}
+
+inline Outcome RunMapper(const MeshCase& m, vtkUnstructuredGrid* data, const FrontEnd& fe,
+  int timeout)
+{
+  return RunPixels(m,
+    [&](const Emit& emit, vtkStringOutputWindow* stray) {
+      RenderMapperBody(m, data, fe, emit, stray);
+    },
+    timeout);
+}
+
+/// Largest absolute difference over the channels, in 1/255.
+inline double Absolute255(const std::array<float, 4>& a, const std::array<float, 4>& b)
+{
+  double d = 0.0;
+  for (int c = 0; c < 4; ++c)
+  {
+    const double e = std::abs(double(a[c]) - double(b[c]));
+    d = std::isnan(e) || std::isnan(d) ? NAN : std::max(d, e);
+  }
+  return 255.0 * d;
+}
+
+/// One cell of the mapper table. Asserted for the Piecewise integrator in
+/// every front end: no error from the integrator, finite non-negative pixels
+/// with alpha in [0, 1], a transparent image where the answer is
+/// transparent, and mapper errors exactly where VTK's mapper refuses the
+/// input (no scalars, no cells). With the Piecewise front end besides: no
+/// crash, no warning, no printed message, every pixel within 1/255 (the
+/// 8-bit image's rounding) of the reference and of the analytic chord, and
+/// the twin mesh's image identical. In VTK's front ends (their traversal is
+/// theirs) the integrator may warn only of the NaN scalars the front end hands
+/// it (the defined answer: those segments are transparent), their printed
+/// messages and errors are reported, and a crash counts against Piecewise
+/// only when the same front end survives the case with VTK's integrator
+/// (withVtkIntegrator). VTK's integrator is only reported.
+inline Cell EvaluateMapper(const MeshCase& m, const FrontEnd& fe, const Outcome& o,
+  const Outcome& ref, const Outcome* twin, const Outcome* withVtkIntegrator)
+{
+  Cell cell;
+  Flags f;
+  double worst = 0.0, sum = 0.0;
+  int compared = 0;
+  Tally beyond, analyticBad, twinDiff, notZero;
+  bool allZero = true, refZero = true;
+  const int n = m.Size * m.Size;
+  const bool exact = fe.Kind == RAY_CAST_PIECEWISE && !fe.VtkIntegrator;
+  const double bound = 1.0 + 1e-3; // in 1/255: the rounding to 8 bits, with float slack
+  for (int p = 0; p < n; ++p)
+  {
+    if (o.Status[p] != 0)
+    {
+      continue;
+    }
+    const auto& x = o.Colors[p];
+    Inspect(x, f);
+    allZero = allZero && IsZero(x);
+    refZero = refZero && IsZero(ref.Colors[p]);
+    if (m.ExpectZero && !IsZero(x))
+    {
+      notZero.Add(PixelName(m, p));
+    }
+    if (ref.Status[p] != 0)
+    {
+      continue;
+    }
+    const double e = Absolute255(x, ref.Colors[p]);
+    worst = std::isnan(e) || std::isnan(worst) ? NAN : std::max(worst, e);
+    sum += e;
+    ++compared;
+    if (!exact)
+    {
+      continue;
+    }
+    if (!(e <= bound))
+    {
+      beyond.Add(PixelName(m, p) + ": " + std::to_string(e) + "/255 from the reference");
+    }
+    if (twin && twin->Status[p] == 0 && Absolute255(x, twin->Colors[p]) != 0.0)
+    {
+      twinDiff.Add(PixelName(m, p));
+    }
+    if (!m.Boxes.empty())
+    {
+      double chord;
+      const double expected = AnalyticAlpha(m, p, chord);
+      if (!(255.0 * std::abs(double(x[3]) - expected) <= bound))
+      {
+        std::ostringstream os;
+        os << PixelName(m, p) << ": alpha " << x[3] << ", expected " << expected << " (chord "
+           << chord << ")";
+        analyticBad.Add(os.str());
+      }
+    }
+  }
+  cell.MaxError = worst;
+  {
+    Outcome shown = o;
+    shown.FilterErrors = 0; // the mapper's errors are named below
+    std::string text = Describe(shown, f, 0.0, 0, allZero, refZero, true, n);
+    if (!(allZero && n > 0) && compared > 0)
+    {
+      std::ostringstream os;
+      os << std::setprecision(2) << "max " << worst << ", mean " << sum / compared << " (/255)";
+      text = (text == "-" || text.empty()) ? os.str() : os.str() + ", " + text;
+    }
+    if (o.FilterErrors)
+    {
+      text += " + " + std::to_string(o.FilterErrors) + " mapper error" +
+        (o.FilterErrors == 1 ? "" : "s");
+    }
+    cell.Text = text;
+  }
+  if (fe.VtkIntegrator)
+  {
+    return cell;
+  }
+  const std::string where = "mapper / " + m.Name + " / " + fe.Name;
+  std::vector<std::string>& fail = cell.Failures;
+  const bool vtkFrontEnd = fe.Kind != RAY_CAST_PIECEWISE;
+  const bool survivesWithVtk = withVtkIntegrator && !withVtkIntegrator->CrashSignal;
+  const bool nanWarning = o.Errors == 0 && o.FirstMessage.find("NaN scalars") != std::string::npos;
+  CommonFailures(where, o, f, vtkFrontEnd && !survivesWithVtk, vtkFrontEnd,
+    vtkFrontEnd && nanWarning, fail);
+  const bool refused = m.ExpectFilterErrors > 0 || m.Data->GetNumberOfCells() == 0;
+  if ((o.FilterErrors > 0) != refused && !(vtkFrontEnd && o.CrashSignal))
+  {
+    fail.push_back(where + ": " + std::to_string(o.FilterErrors) + " mapper errors, expected " +
+      (refused ? "VTK's refusal" : "none"));
+  }
+  if (refused && !allZero)
+  {
+    notZero.Add("");
+  }
+  notZero.Report(fail, where, "pixels not transparent");
+  beyond.Report(fail, where, "pixels beyond 1/255 of the reference");
+  twinDiff.Report(fail, where, "pixels differ from the defined answer (" + m.TwinText + ")");
+  analyticBad.Report(fail, where, "pixels with alpha off the analytic chord by more than 1/255");
   if (!fail.empty())
   {
     cell.Text = "**FAIL** " + cell.Text;
@@ -2464,6 +2830,7 @@ struct Options
   int ChartPointsPerDecade = 4;
   int TimeoutSeconds = 120;
   std::ostream* Progress = nullptr; // one line per regime
+  bool Mappers = true;              // the mesh regimes through VTK's mappers (need a display)
 };
 
 struct Row
@@ -2487,6 +2854,9 @@ struct Atlas
   std::vector<std::string> Failures;
   std::vector<std::string> Messages; // distinct messages seen (integrator: text)
   std::vector<Series> Chart[2];      // [0] equal ends, [1] 2:1
+  std::vector<FrontEnd> MapperColumns;
+  std::vector<Row> MapperRows; // the mesh regimes through VTK's mappers
+  std::string MapperNote;      // why the mapper regimes did not run, if they did not
   double Seconds = 0.0;
 };
 
@@ -2582,6 +2952,19 @@ inline Atlas Run(const Options& options)
     }
   }
 
+  // The mappers need a display (xvfb-run in the tests).
+  const char* display = std::getenv("DISPLAY");
+  const bool mappers = options.Mappers && display && *display;
+  if (mappers)
+  {
+    atlas.MapperColumns = FrontEnds();
+  }
+  else
+  {
+    atlas.MapperNote = options.Mappers
+      ? "not run: no X display (DISPLAY is unset; run under xvfb-run)"
+      : "not run: disabled";
+  }
   for (const MeshCase& m : MeshCases())
   {
     std::vector<Outcome> outcomes(ni), twins(ni);
@@ -2607,6 +2990,42 @@ inline Atlas Run(const Options& options)
       NoteMessage(atlas, atlas.Columns[k].Name, outcomes[k].FirstMessage);
     }
     atlas.Rows.push_back(row);
+
+    // The same case through the mappers, against the filter's reference.
+    // A 16-pixel render takes well under a second: a longer one is a hang.
+    Row mapperRow{ "Meshes (VTK's mappers)", m.Name, m.Defined, {} };
+    const int mapperTimeout = std::min(options.TimeoutSeconds, 10);
+    const size_t nf = atlas.MapperColumns.size();
+    std::vector<Outcome> runs(nf);
+    for (size_t k = 0; k < nf; ++k)
+    {
+      runs[k] = RunMapper(m, m.Data, atlas.MapperColumns[k], mapperTimeout);
+    }
+    for (size_t k = 0; k < nf; ++k)
+    {
+      const FrontEnd& fe = atlas.MapperColumns[k];
+      Outcome twin;
+      const bool withTwin = m.Twin && fe.Kind == RAY_CAST_PIECEWISE && !fe.VtkIntegrator;
+      if (withTwin)
+      {
+        twin = RunMapper(m, m.Twin, fe, mapperTimeout);
+      }
+      const Outcome* withVtk = nullptr;
+      for (size_t v = 0; v < nf; ++v)
+      {
+        const FrontEnd& other = atlas.MapperColumns[v];
+        withVtk = other.Kind == fe.Kind && other.VtkIntegrator ? &runs[v] : withVtk;
+      }
+      Cell cell = EvaluateMapper(m, fe, runs[k], outcomes[refIndex], withTwin ? &twin : nullptr,
+        fe.VtkIntegrator ? nullptr : withVtk);
+      mapperRow.Cells.push_back(cell.Text);
+      atlas.Failures.insert(atlas.Failures.end(), cell.Failures.begin(), cell.Failures.end());
+      NoteMessage(atlas, fe.Name, runs[k].FirstMessage);
+    }
+    if (mappers)
+    {
+      atlas.MapperRows.push_back(mapperRow);
+    }
     if (options.Progress)
     {
       *options.Progress << "[" << std::fixed << std::setprecision(1) << elapsed() << " s] mesh / "

@@ -40,6 +40,7 @@
 #include <cstring>
 #include <fstream>
 #include <iostream>
+#include <initializer_list>
 #include <map>
 #include <sstream>
 #include <string>
@@ -198,6 +199,47 @@ bool WriteChart(const std::string& file, const PiecewiseAtlas::Atlas& atlas, std
 }
 
 //------------------------------------------------------------------------------
+/// One bullet of the findings: the regimes whose cell in column k names one
+/// of the kinds of failure.
+void WriteFailureKinds(std::ostream& md, const std::string& name,
+  const std::vector<PiecewiseAtlas::Row>& rows, size_t k, std::initializer_list<const char*> names,
+  const char* none)
+{
+  std::map<std::string, std::vector<std::string>> kinds;
+  for (const PiecewiseAtlas::Row& row : rows)
+  {
+    const std::string& cell = row.Cells[k];
+    for (const char* kind : names)
+    {
+      if (cell.find(kind) != std::string::npos)
+      {
+        kinds[kind].push_back(row.Name);
+      }
+    }
+    if (cell.find("transparent (reference is not)") != std::string::npos)
+    {
+      kinds["transparent where the reference is not"].push_back(row.Name);
+    }
+  }
+  md << "- **" << name << "**:";
+  if (kinds.empty())
+  {
+    md << " " << none << ".\n";
+    return;
+  }
+  md << "\n";
+  for (const auto& kv : kinds)
+  {
+    md << "  - " << kv.first << " (" << kv.second.size() << "): ";
+    for (size_t i = 0; i < kv.second.size(); ++i)
+    {
+      md << (i ? "; " : "") << kv.second[i];
+    }
+    md << "\n";
+  }
+}
+
+//------------------------------------------------------------------------------
 bool WriteMarkdown(const std::string& file, const PiecewiseAtlas::Atlas& atlas,
   const std::string& command, const std::string& chartLink, const std::string& chartNote,
   int perDecade)
@@ -220,7 +262,9 @@ bool WriteMarkdown(const std::string& file, const PiecewiseAtlas::Atlas& atlas,
      << "- **Mesh regimes** render a small image (7² to 16² pixels) with "
         "`vtkPiecewiseRayCastImageFilter`; VTK's integrators get a forwarding wrapper whose "
         "volume has a mapper on the mesh (the filter's own volume has none, and "
-        "`vtkUnstructuredGridPreIntegration` dereferences it).\n"
+        "`vtkUnstructuredGridPreIntegration` dereferences it); and again through VTK's "
+        "ray-cast mapper (with `vtkPiecewiseRayCastFunction` and with VTK's Bunyk function) "
+        "and ZSweep, with Piecewise's and VTK's Linear integrators (the last table).\n"
      << "- Every (regime, integrator) runs in a forked child process; a crash is recorded "
         "with the ray it happened on and the child restarted after it, so one crash does not "
         "hide the rest of the regime.\n\n"
@@ -293,42 +337,25 @@ bool WriteMarkdown(const std::string& file, const PiecewiseAtlas::Atlas& atlas,
   const size_t ni = atlas.Columns.size();
   for (size_t k = 0; k < ni; ++k)
   {
-    if (!atlas.Columns[k].Vtk)
+    if (atlas.Columns[k].Vtk)
     {
-      continue;
+      WriteFailureKinds(md, atlas.Columns[k].Name, atlas.Rows, k,
+        { "crash", "NaN", "inf", "negative", "alpha>1", "timeout" },
+        "no crash, NaN, negative or out-of-range alpha");
     }
-    std::map<std::string, std::vector<std::string>> kinds;
-    for (const PiecewiseAtlas::Row& row : atlas.Rows)
-    {
-      const std::string& cell = row.Cells[k];
-      for (const char* kind : { "crash", "NaN", "inf", "negative", "alpha>1", "timeout" })
-      {
-        if (cell.find(kind) != std::string::npos)
-        {
-          kinds[kind].push_back(row.Name);
-        }
-      }
-      if (cell.find("transparent (reference is not)") != std::string::npos)
-      {
-        kinds["transparent where the reference is not"].push_back(row.Name);
-      }
-    }
-    md << "- **" << atlas.Columns[k].Name << "**:";
-    if (kinds.empty())
-    {
-      md << " no crash, NaN, negative or out-of-range alpha.\n";
-      continue;
-    }
-    md << "\n";
-    for (const auto& kv : kinds)
-    {
-      md << "  - " << kv.first << " (" << kv.second.size() << "): ";
-      for (size_t i = 0; i < kv.second.size(); ++i)
-      {
-        md << (i ? "; " : "") << kv.second[i];
-      }
-      md << "\n";
-    }
+  }
+  md << "\n";
+
+  // The front ends, from the mapper table.
+  md << "### VTK's mappers: regimes with a failure of the front end\n\n";
+  for (size_t k = 0; k < atlas.MapperColumns.size(); ++k)
+  {
+    WriteFailureKinds(md, atlas.MapperColumns[k].Name, atlas.MapperRows, k,
+      { "crash", "timeout", "NaN", "negative", "warning", "printed message" }, "none");
+  }
+  if (atlas.MapperColumns.empty())
+  {
+    md << "Not in this run: " << atlas.MapperNote << ".\n";
   }
   md << "\n";
 
@@ -358,6 +385,60 @@ bool WriteMarkdown(const std::string& file, const PiecewiseAtlas::Atlas& atlas,
       md << " " << Escape(cell) << " |";
     }
     md << "\n";
+  }
+
+  // The mesh regimes through VTK's mappers.
+  md << "\n### Meshes through VTK's mappers\n\n"
+     << "The mesh regimes again, rendered by `vtkUnstructuredGridVolumeRayCastMapper` "
+        "(with `vtkPiecewiseRayCastFunction` or VTK's default Bunyk function) and by "
+        "`vtkUnstructuredGridVolumeZSweepMapper`, in an off-screen window of the same "
+        "size. Each front end gets the camera that makes its rays the filter's: the filter "
+        "casts pixel i of a W-pixel image at (i+½)/W of the viewport; "
+        "`vtkPiecewiseRayCastFunction` casts where the mapper displays texel i, i/(W−1), "
+        "and ZSweep rasterises there too (camera narrowed by (W−1)/W); VTK's Bunyk function "
+        "casts at i/W, half a pixel from where its texel is shown (window centre moved by "
+        "half a pixel). The mapper's own image is read (8-bit for the ray-cast mapper, "
+        "ZSweep's float image), not the window. **Cells**: the largest and the mean "
+        "absolute difference over pixels and channels to the filter's reference image, in "
+        "1/255, then the failures as above (`mapper error`: error events of the mapper). "
+        "With Piecewise's Linear integrator (exact, so any difference is the front end's) "
+        "every front end **asserts** no integrator error, finite non-negative pixels with "
+        "alpha in [0, 1], transparency where the answer is transparent, and mapper errors "
+        "exactly where VTK's mapper refuses the input (no cells, no scalars). With the "
+        "Piecewise ray-cast function also no crash, no warning, no printed message, every "
+        "pixel within 1/255 (the rounding to 8 bits) of the reference and of the analytic "
+        "chord, and the twin mesh's image identical. In VTK's front ends the integrator may "
+        "warn only of the NaN scalars the front end hands it (its defined answer: those "
+        "segments are transparent); their own printed messages and differences are "
+        "reported, and a crash or hang counts against Piecewise only if the same front end "
+        "survives the case with VTK's Linear integrator. VTK's Linear integrator is "
+        "reported.\n\n";
+  if (atlas.MapperColumns.empty())
+  {
+    md << "Not in this run: " << atlas.MapperNote << ".\n";
+  }
+  else
+  {
+    md << "| regime |";
+    for (const PiecewiseAtlas::FrontEnd& fe : atlas.MapperColumns)
+    {
+      md << " " << fe.Name << " |";
+    }
+    md << "\n|---|";
+    for (size_t k = 0; k < atlas.MapperColumns.size(); ++k)
+    {
+      md << "---|";
+    }
+    md << "\n";
+    for (const PiecewiseAtlas::Row& row : atlas.MapperRows)
+    {
+      md << "| " << Escape(row.Name) << " |";
+      for (const std::string& cell : row.Cells)
+      {
+        md << " " << Escape(cell) << " |";
+      }
+      md << "\n";
+    }
   }
 
   md << "\n## Error against optical depth\n\n![relative error of alpha and colour against "

@@ -18,6 +18,12 @@
 // VTK's four integrators run the same sweep in forked children and are only
 // reported (a crash is recorded, never fatal).
 //
+// The mesh regimes also run through VTK's ray-cast mapper (with
+// vtkPiecewiseRayCastFunction and with VTK's Bunyk function) and ZSweep, with
+// Piecewise's Linear integrator: asserted sane in every front end, and within
+// 1/255 of the reference (8-bit rounding) with the Piecewise function; VTK's
+// Linear integrator in VTK's front ends is reported.
+//
 // Errors and warnings are observed as events (the sweep's MessageCounter:
 // PiecewiseTest::EventCounter plus the first message, since the tool shares
 // it and cannot include the test utilities), so nothing
@@ -26,6 +32,7 @@
 
 #include "../../Module/Tools/PiecewiseAtlasSweep.h"
 
+#include <cstdlib>
 #include <iostream>
 #include <string>
 
@@ -39,6 +46,10 @@ int TestPiecewiseStabilityAtlas(int argc, char* argv[])
   PiecewiseAtlas::Options options;
   options.ChartPointsPerDecade = 2; // the tool draws 4 per decade
   options.TimeoutSeconds = 60;
+  // `./run harden` sets this: its sanitizer build runs without a display
+  // (Mesa is not instrumented). Everywhere else the mapper regimes must run.
+  const char* skip = std::getenv("PIECEWISE_ATLAS_SKIP_MAPPERS");
+  options.Mappers = !(skip && std::string(skip) == "1");
   if (verbose)
   {
     options.Progress = &std::cout;
@@ -58,7 +69,30 @@ int TestPiecewiseStabilityAtlas(int argc, char* argv[])
     }
   }
 
+  std::cout << "through VTK's mappers: " << atlas.MapperRows.size() << " mesh regimes x "
+            << atlas.MapperColumns.size() << " front ends\n";
+  for (const PiecewiseAtlas::Row& row : atlas.MapperRows)
+  {
+    std::cout << "- " << PiecewiseAtlas::Printable(row.Name) << "\n";
+    for (size_t k = 0; k < row.Cells.size(); ++k)
+    {
+      std::cout << "    " << atlas.MapperColumns[k].Name << ": "
+                << PiecewiseAtlas::Printable(row.Cells[k]) << "\n";
+    }
+  }
+
   PiecewiseTest::Check(atlas.Rows.size() >= 50, "the sweep covers every regime");
+  if (options.Mappers)
+  {
+    // ctest runs under xvfb-run: the mapper regimes must have run.
+    PiecewiseTest::Check(atlas.MapperNote.empty(), "mapper regimes ran: " + atlas.MapperNote);
+    PiecewiseTest::Check(atlas.MapperRows.size() >= 12 && atlas.MapperColumns.size() == 5,
+      "every mesh regime through 3 front ends (5 columns)");
+  }
+  else
+  {
+    std::cout << "mapper regimes skipped (PIECEWISE_ATLAS_SKIP_MAPPERS=1)\n";
+  }
   size_t vtkColumns = 0;
   for (const PiecewiseAtlas::Integrator& c : atlas.Columns)
   {
