@@ -5,6 +5,7 @@
 #include "vtkPiecewisePartialPreIntegrator.h"
 #include "vtkPiecewiseRayIntegratorImpl.h"
 
+#include <algorithm>
 #include <cmath>
 
 vtkStandardNewMacro(vtkPiecewiseAdaptiveIntegrator);
@@ -21,7 +22,7 @@ vtkPiecewiseAdaptiveIntegrator::vtkPiecewiseAdaptiveIntegrator()
 vtkPiecewiseAdaptiveIntegrator::~vtkPiecewiseAdaptiveIntegrator() = default;
 
 //------------------------------------------------------------------------------
-bool vtkPiecewiseAdaptiveIntegrator::InitializeKernel(vtkVolume*, bool modelChanged)
+bool vtkPiecewiseAdaptiveIntegrator::InitializeKernel(vtkVolume* volume, bool modelChanged)
 {
   if (modelChanged || this->CoarseTolerance != this->Tolerance)
   {
@@ -35,12 +36,33 @@ bool vtkPiecewiseAdaptiveIntegrator::InitializeKernel(vtkVolume*, bool modelChan
     this->Coarse = this->Functions[0].Simplified(tol, tol / std::max(lmax, 1e-300));
     this->CoarseTolerance = this->Tolerance;
   }
-  if (!this->Table)
+  // The table: accurate enough that any piece may use it (|L_b - L_f| <=
+  // L_max), over the optical depths this scene can produce.
+  double tauMax = 0.0;
+  for (const auto& f : this->Functions)
   {
-    this->Table = vtkPiecewisePartialPreIntegrator::GetSharedTable(
-      this->TableSize[0], this->TableSize[1]);
+    tauMax = std::max(tauMax, f.GetMaximumTau());
+  }
+  const double chord = this->GetLongestCellChord(volume);
+  const double depth = chord > 0.0 ? tauMax * chord : HUGE_VAL;
+  if (!this->Table || modelChanged || depth != this->TableDepth ||
+    this->CoarseTolerance != this->TableTolerance)
+  {
+    const double betaTolerance = this->Tolerance / (12.0 * std::max(this->MaximumLuminance, 1e-300));
+    this->TableError =
+      vtkPiecewisePartialPreIntegrator::ChooseTableSize(betaTolerance, depth, this->TableSize);
+    this->Table =
+      vtkPiecewisePartialPreIntegrator::GetSharedTable(this->TableSize[0], this->TableSize[1]);
+    this->TableDepth = depth;
+    this->TableTolerance = this->Tolerance;
   }
   return true;
+}
+
+//------------------------------------------------------------------------------
+size_t vtkPiecewiseAdaptiveIntegrator::GetTableMemory() const
+{
+  return this->Table ? this->Table->size() * sizeof(float) : 0;
 }
 
 //------------------------------------------------------------------------------
@@ -59,11 +81,13 @@ void vtkPiecewiseAdaptiveIntegrator::Integrate(
   // per-piece budget (Documentation/adaptive.md), with T the transmittance
   // in front of the piece and dl the largest colour change along it:
   // homogeneous errs by (t/12) alpha dl: fits when (t dl)^2 T <= tol^2;
-  // the Psi table by 1e-4 alpha dl: fits when (1e-4 dl * 12)^2 T <= tol^2.
+  // the Psi table by e alpha dl (e its measured beta error): fits when
+  // (12 e dl)^2 T <= tol^2.
   const vtkPiecewiseKernels::PsiTable table{ this->Table->data(), this->TableSize[0],
     this->TableSize[1] };
   const double tol2 = tol * tol;
-  auto piece = [tol2, &table](double l, const Value& f, const Value& b, double acc[4]) {
+  const double tableConstant = 144.0 * this->TableError * this->TableError;
+  auto piece = [tol2, tableConstant, &table](double l, const Value& f, const Value& b, double acc[4]) {
     const double t = 0.5 * (f.Tau + b.Tau) * l;
     double dl = 0.0;
     for (int c = 0; c < 3; ++c)
@@ -76,7 +100,7 @@ void vtkPiecewiseAdaptiveIntegrator::Integrate(
     {
       vtkPiecewiseKernels::Homogeneous()(l, f, b, rgba);
     }
-    else if (1.44e-6 * dl * dl * T <= tol2)
+    else if (tableConstant * dl * dl * T <= tol2)
     {
       table(l, f, b, rgba);
     }
@@ -110,4 +134,7 @@ void vtkPiecewiseAdaptiveIntegrator::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Tolerance: " << this->Tolerance << "\n";
   os << indent << "SimplifiedBreakpoints: " << this->Coarse.GetNumberOfBreakpoints() << "\n";
+  os << indent << "TableSize: " << this->TableSize[0] << " x " << this->TableSize[1] << "\n";
+  os << indent << "TableError: " << this->TableError << "\n";
+  os << indent << "TableMemory: " << this->GetTableMemory() << " bytes\n";
 }

@@ -19,8 +19,11 @@
  *   homogeneous where its bound (t/12) alpha |L_b - L_f| fits, i.e.
  *   t |L_b - L_f| sqrt(T) <= Tolerance (t the piece's mean optical depth);
  *   else the Psi table of vtkPiecewisePartialPreIntegrator (bound
- *   1e-4 alpha |L_b - L_f|) where 1.2e-3 |L_b - L_f| sqrt(T) <= Tolerance;
- *   else the exact linear kernel;
+ *   e alpha |L_b - L_f|, e its measured |beta error|) where
+ *   12 e |L_b - L_f| sqrt(T) <= Tolerance; else the exact linear kernel.
+ *   The table is the smallest with e <= Tolerance / (12 L_max) over the
+ *   scene's optical depths, so the exact kernel is needed only where no
+ *   table up to 4096 x 1024 is that accurate;
  * - transparent pieces are skipped without work (the shared core does that).
  * Multi-component layouts use the full model with the same kernel choice.
  *
@@ -33,8 +36,9 @@
 #include "PiecewiseIntegrationModule.h" // For export macro
 #include "vtkPiecewiseRayIntegrator.h"
 
-#include <memory> // For the shared table
-#include <vector> // For the shared table
+#include <cstddef> // For size_t
+#include <memory>  // For the shared table
+#include <vector>  // For the shared table
 
 class PIECEWISEINTEGRATION_EXPORT vtkPiecewiseAdaptiveIntegrator : public vtkPiecewiseRayIntegrator
 {
@@ -58,6 +62,17 @@ public:
   /// Breakpoints of the simplified model in use (single component), for reports.
   int GetNumberOfSimplifiedBreakpoints() const { return this->Coarse.GetNumberOfBreakpoints(); }
 
+  /**
+   * The Psi table in use, chosen at Initialize() from the tolerance and the
+   * scene (vtkPiecewisePartialPreIntegrator::ChooseTableSize with a beta
+   * tolerance of Tolerance / (12 L_max) over the optical depths the scene can
+   * produce): its resolution, its measured |beta error| (which the kernel
+   * choice uses) and its memory in bytes.
+   */
+  vtkGetVector2Macro(TableSize, int);
+  vtkGetMacro(TableError, double);
+  size_t GetTableMemory() const;
+
 protected:
   vtkPiecewiseAdaptiveIntegrator();
   ~vtkPiecewiseAdaptiveIntegrator() override;
@@ -66,9 +81,12 @@ protected:
 
   double Tolerance;
   vtkPiecewiseTransferFunction Coarse;
-  // The partial pre-integration table (default resolution), shared.
+  // The partial pre-integration table chosen for the tolerance, shared.
   std::shared_ptr<const std::vector<float>> Table;
-  int TableSize[2] = { 512, 128 };
+  int TableSize[2] = { 0, 0 };
+  double TableError = 0.0;
+  double TableDepth = -1.0;    // the optical depth range it was chosen for
+  double TableTolerance = 0.0; // the Tolerance it was chosen for
   double MaximumLuminance;
   double CoarseTolerance; // the Tolerance Coarse was built for
 

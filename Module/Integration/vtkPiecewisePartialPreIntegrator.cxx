@@ -5,6 +5,7 @@
 #include "vtkPiecewiseLinearKernel.h"
 #include "vtkPiecewiseRayIntegratorImpl.h"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <mutex>
@@ -14,6 +15,26 @@ vtkStandardNewMacro(vtkPiecewisePartialPreIntegrator);
 
 namespace
 {
+// The exact back-weight fraction at table coordinates (w, q), w in [0, 1]
+// (w = 1 - 1/sqrt(1+t), t the mean optical depth), q in [0, 1] (q^2 the
+// front's share of the optical depth).
+double ExactBeta(double w, double q)
+{
+  const double r = q * q;
+  if (w <= 0.0)
+  {
+    return (2.0 - r) / 3.0; // thin limit: w_b/alpha -> (a/3 + 2b/3)/(a+b)
+  }
+  if (w >= 1.0)
+  {
+    return 0.0; // opaque limit: all light comes from the front
+  }
+  const double t = 1.0 / ((1.0 - w) * (1.0 - w)) - 1.0; // inverse of w(t)
+  double wf, wb;
+  const double alpha = vtkPiecewiseLinearKernel::Weights(2.0 * t * r, 2.0 * t * (1.0 - r), wf, wb);
+  return alpha > 0.0 ? wb / alpha : (2.0 - r) / 3.0;
+}
+
 // beta(w_i, q_j), w_i = i/(ng-1), q_j = j/(nr-1), row-major in w, with
 // w = 1 - 1/sqrt(1+t) = 1 - sqrt(1 - gamma): beta ~ sqrt(1 - gamma) along
 // q = 0 as gamma -> 1, which is linear in w.
@@ -22,30 +43,42 @@ std::shared_ptr<const std::vector<float>> BuildTable(int ng, int nr)
   auto table = std::make_shared<std::vector<float>>(static_cast<size_t>(ng) * nr);
   for (int i = 0; i < ng; ++i)
   {
-    const double w = static_cast<double>(i) / (ng - 1);
+    const double w = i == ng - 1 ? 1.0 : static_cast<double>(i) / (ng - 1);
     for (int j = 0; j < nr; ++j)
     {
-      const double q = static_cast<double>(j) / (nr - 1), r = q * q;
-      double beta;
-      if (i == 0)
-      {
-        beta = (2.0 - r) / 3.0; // thin limit: w_b/alpha -> (a/3 + 2b/3)/(a+b)
-      }
-      else if (i == ng - 1)
-      {
-        beta = 0.0; // opaque limit: all light comes from the front
-      }
-      else
-      {
-        const double t = 1.0 / ((1.0 - w) * (1.0 - w)) - 1.0; // inverse of w(t)
-        double wf, wb;
-        const double alpha = vtkPiecewiseLinearKernel::Weights(2.0 * t * r, 2.0 * t * (1.0 - r), wf, wb);
-        beta = alpha > 0.0 ? wb / alpha : (2.0 - r) / 3.0;
-      }
-      (*table)[static_cast<size_t>(i) * nr + j] = static_cast<float>(beta);
+      (*table)[static_cast<size_t>(i) * nr + j] =
+        static_cast<float>(ExactBeta(w, static_cast<double>(j) / (nr - 1)));
     }
   }
   return table;
+}
+
+// Largest |interpolated - exact| of a table over the cells that mean optical
+// depths up to tMax reach, sampled where the bilinear error of a smooth
+// function peaks: each cell's centre and the midpoints of its edges. [0] is
+// the error along w (edge midpoints in w), [1] along q, [2] at the centres.
+void MeasureTable(const std::vector<float>& table, int ng, int nr, double tMax, double error[3])
+{
+  const double wMax = tMax < HUGE_VAL ? 1.0 - 1.0 / std::sqrt(1.0 + tMax) : 1.0;
+  const int lastCell = std::min(ng - 2, static_cast<int>(wMax * (ng - 1)));
+  auto at = [&](int i, int j) { return static_cast<double>(table[static_cast<size_t>(i) * nr + j]); };
+  error[0] = error[1] = error[2] = 0.0;
+  for (int i = 0; i <= lastCell; ++i)
+  {
+    const double w0 = static_cast<double>(i) / (ng - 1), w1 = static_cast<double>(i + 1) / (ng - 1);
+    const double wm = 0.5 * (w0 + w1);
+    for (int j = 0; j < nr - 1; ++j)
+    {
+      const double q0 = static_cast<double>(j) / (nr - 1), q1 = static_cast<double>(j + 1) / (nr - 1);
+      const double qm = 0.5 * (q0 + q1);
+      const double alongW = 0.5 * (at(i, j) + at(i + 1, j));
+      const double alongQ = 0.5 * (at(i, j) + at(i, j + 1));
+      const double centre = 0.25 * (at(i, j) + at(i + 1, j) + at(i, j + 1) + at(i + 1, j + 1));
+      error[0] = std::max(error[0], std::abs(alongW - ExactBeta(wm, q0)));
+      error[1] = std::max(error[1], std::abs(alongQ - ExactBeta(w0, qm)));
+      error[2] = std::max(error[2], std::abs(centre - ExactBeta(wm, qm)));
+    }
+  }
 }
 
 // One table per resolution for the whole process, built under a lock.
@@ -74,9 +107,55 @@ std::shared_ptr<const std::vector<float>> vtkPiecewisePartialPreIntegrator::GetS
 }
 
 //------------------------------------------------------------------------------
+double vtkPiecewisePartialPreIntegrator::MeasureTableError(int ng, int nr, double maxMeanDepth)
+{
+  ng = std::max(2, std::min(ng, 8192));
+  nr = std::max(2, std::min(nr, 8192));
+  double e[3];
+  MeasureTable(*SharedTable(ng, nr), ng, nr, maxMeanDepth, e);
+  return std::max(e[0], std::max(e[1], e[2]));
+}
+
+//------------------------------------------------------------------------------
+double vtkPiecewisePartialPreIntegrator::ChooseTableSize(
+  double betaTolerance, double maxMeanDepth, int size[2])
+{
+  // Start small and double the axis whose error dominates: the error is
+  // second order in each cell size, so each doubling quarters its share.
+  // At most 4096 x 1024 (16 MiB).
+  const int maxG = 4096, maxR = 1024;
+  int ng = 16, nr = 8;
+  double error;
+  for (;;)
+  {
+    double e[3];
+    MeasureTable(*SharedTable(ng, nr), ng, nr, maxMeanDepth, e);
+    error = std::max(e[0], std::max(e[1], e[2]));
+    const bool canG = ng < maxG, canR = nr < maxR;
+    if (error <= betaTolerance || !(canG || canR))
+    {
+      break;
+    }
+    if (canG && (e[0] >= e[1] || !canR))
+    {
+      ng *= 2;
+    }
+    else
+    {
+      nr *= 2;
+    }
+  }
+  size[0] = ng;
+  size[1] = nr;
+  return error;
+}
+
+//------------------------------------------------------------------------------
 vtkPiecewisePartialPreIntegrator::vtkPiecewisePartialPreIntegrator()
   : TableSize{ 512, 128 }
+  , TableTolerance(0.0)
   , TableInUse{ 0, 0 }
+  , TableError(0.0)
 {
 }
 
@@ -84,15 +163,35 @@ vtkPiecewisePartialPreIntegrator::vtkPiecewisePartialPreIntegrator()
 vtkPiecewisePartialPreIntegrator::~vtkPiecewisePartialPreIntegrator() = default;
 
 //------------------------------------------------------------------------------
-bool vtkPiecewisePartialPreIntegrator::InitializeKernel(vtkVolume*, bool)
+bool vtkPiecewisePartialPreIntegrator::InitializeKernel(vtkVolume* volume, bool)
 {
-  const int ng = std::max(2, std::min(this->TableSize[0], 8192));
-  const int nr = std::max(2, std::min(this->TableSize[1], 8192));
-  if (!this->Table || ng != this->TableInUse[0] || nr != this->TableInUse[1])
+  int size[2] = { std::max(2, std::min(this->TableSize[0], 8192)),
+    std::max(2, std::min(this->TableSize[1], 8192)) };
+  // The optical depths this scene can produce: tau_max times the longest
+  // chord of a cell (unknown without a mapper: the whole axis).
+  double tauMax = 0.0, lmax = 0.0;
+  for (const auto& f : this->Functions)
   {
-    this->Table = SharedTable(ng, nr);
-    this->TableInUse[0] = ng;
-    this->TableInUse[1] = nr;
+    tauMax = std::max(tauMax, f.GetMaximumTau());
+    lmax = std::max(lmax, f.GetMaximumLuminance());
+  }
+  const double chord = this->GetLongestCellChord(volume);
+  const double depth = chord > 0.0 ? tauMax * chord : HUGE_VAL;
+  if (this->TableTolerance > 0.0)
+  {
+    // Per ray, colour error <= L_max max|beta error| (sum_i T_i alpha_i <= 1).
+    this->TableError =
+      ChooseTableSize(this->TableTolerance / std::max(lmax, 1e-300), depth, size);
+  }
+  if (!this->Table || size[0] != this->TableInUse[0] || size[1] != this->TableInUse[1])
+  {
+    this->Table = SharedTable(size[0], size[1]);
+    this->TableInUse[0] = size[0];
+    this->TableInUse[1] = size[1];
+  }
+  if (!(this->TableTolerance > 0.0))
+  {
+    this->TableError = MeasureTableError(size[0], size[1], depth);
   }
   return true;
 }
@@ -134,5 +233,8 @@ void vtkPiecewisePartialPreIntegrator::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "TableSize: " << this->TableSize[0] << " x " << this->TableSize[1] << "\n";
+  os << indent << "TableTolerance: " << this->TableTolerance << "\n";
+  os << indent << "TableInUse: " << this->TableInUse[0] << " x " << this->TableInUse[1] << "\n";
+  os << indent << "TableError: " << this->TableError << "\n";
   os << indent << "TableMemory: " << this->GetTableMemory() << " bytes\n";
 }

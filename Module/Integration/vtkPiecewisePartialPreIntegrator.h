@@ -61,6 +61,44 @@ public:
   vtkGetVector2Macro(TableSize, int);
   ///@}
 
+  ///@{
+  /**
+   * Choose the table from the scene instead: when positive, Initialize()
+   * takes the smallest table (from 16 x 8, doubling the axis whose error
+   * dominates, at most 4096 x 1024) whose measured beta error over the
+   * optical depths the scene can produce (tau_max times the longest cell
+   * chord of the mapper's input; all of them without a mapper) is at most
+   * TableTolerance / L_max. Since sum_i T_i alpha_i <= 1 along a ray, every
+   * pixel's colour then errs by at most TableTolerance (alpha is exact).
+   * Absolute, in final colour units; default 0 (off: TableSize is used).
+   */
+  vtkSetClampMacro(TableTolerance, double, 0.0, 1.0);
+  vtkGetMacro(TableTolerance, double);
+  ///@}
+
+  /// The resolution of the table in use (0 x 0 before Initialize).
+  vtkGetVector2Macro(TableInUse, int);
+
+  /**
+   * Largest |beta error| of the table in use over the scene's optical depths,
+   * measured at Initialize() at every cell's centre and edge midpoints.
+   */
+  vtkGetMacro(TableError, double);
+
+  /**
+   * The largest |beta error| of a (ng x nr) table over mean optical depths
+   * up to maxMeanDepth (HUGE_VAL: all), at every cell's centre and edge
+   * midpoints, where bilinear interpolation of a smooth function errs most.
+   */
+  static double MeasureTableError(int ng, int nr, double maxMeanDepth);
+
+  /**
+   * The smallest table, as TableTolerance chooses it, whose error over mean
+   * optical depths up to maxMeanDepth is at most betaTolerance; writes its
+   * resolution to size and returns its measured error.
+   */
+  static double ChooseTableSize(double betaTolerance, double maxMeanDepth, int size[2]);
+
 #ifndef __VTK_WRAP__
   /// The process-wide table of the given resolution (built on first use).
   static std::shared_ptr<const std::vector<float>> GetSharedTable(int ng, int nr);
@@ -82,8 +120,10 @@ protected:
   bool InitializeKernel(vtkVolume* volume, bool modelChanged) override;
 
   int TableSize[2];
+  double TableTolerance;
   std::shared_ptr<const std::vector<float>> Table;
   int TableInUse[2];
+  double TableError;
 
 private:
   vtkPiecewisePartialPreIntegrator(const vtkPiecewisePartialPreIntegrator&) = delete;

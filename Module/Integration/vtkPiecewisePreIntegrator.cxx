@@ -1,9 +1,6 @@
 #include "vtkPiecewisePreIntegrator.h"
 
-#include "vtkAbstractVolumeMapper.h"
 #include "vtkCommand.h"
-#include "vtkDataSet.h"
-#include "vtkImageData.h"
 #include "vtkObjectFactory.h"
 #include "vtkPiecewiseKernels.h"
 #include "vtkPiecewiseRayIntegratorImpl.h"
@@ -74,9 +71,6 @@ vtkPiecewisePreIntegrator::vtkPiecewisePreIntegrator()
   , ScalarScale(0.0)
   , LogMinimumLength(0.0)
   , LogLengthScale(0.0)
-  , CachedDataSet(nullptr)
-  , CachedDataSetTime(0)
-  , CachedDiagonal(0.0)
 {
 }
 
@@ -113,32 +107,8 @@ void vtkPiecewisePreIntegrator::Initialize(vtkVolume* volume, vtkDataArray* scal
 //------------------------------------------------------------------------------
 double vtkPiecewisePreIntegrator::ComputeMaximumLength(vtkVolume* volume)
 {
-  vtkAbstractVolumeMapper* mapper = vtkAbstractVolumeMapper::SafeDownCast(volume->GetMapper());
-  vtkDataSet* data = mapper ? mapper->GetDataSetInput() : nullptr;
-  if (data && data->GetNumberOfCells() > 0)
-  {
-    if (data != this->CachedDataSet || data->GetMTime() != this->CachedDataSetTime)
-    {
-      // Image cells are all alike; other data sets need the full scan.
-      const vtkIdType n = vtkImageData::SafeDownCast(data) ? 1 : data->GetNumberOfCells();
-      double longest = 0.0;
-      double b[6];
-      for (vtkIdType i = 0; i < n; ++i)
-      {
-        data->GetCellBounds(i, b);
-        const double dx = b[1] - b[0], dy = b[3] - b[2], dz = b[5] - b[4];
-        longest = std::max(longest, dx * dx + dy * dy + dz * dz);
-      }
-      this->CachedDataSet = data;
-      this->CachedDataSetTime = data->GetMTime();
-      this->CachedDiagonal = std::sqrt(longest);
-    }
-    if (this->CachedDiagonal > 0.0 && this->CachedDiagonal < HUGE_VAL)
-    {
-      return this->CachedDiagonal;
-    }
-  }
-  return 4.0 * volume->GetProperty()->GetScalarOpacityUnitDistance(0);
+  const double longest = this->GetLongestCellChord(volume);
+  return longest > 0.0 ? longest : 4.0 * volume->GetProperty()->GetScalarOpacityUnitDistance(0);
 }
 
 //------------------------------------------------------------------------------

@@ -143,6 +143,25 @@ public:
     range[1] = this->TableMaximumScalar;
   }
 
+#ifndef __VTK_WRAP__
+  ///@{
+  /**
+   * Read-only view of the built tables, for GPU mappers (valid after
+   * Initialize(); empty, and resolutions 0, when no table is built): the mean
+   * attenuation T at [i * N + j] and C / alpha at [((i * N + j) * K + k) * 3 + c],
+   * i front, j back, k length, with N = GetTableScalarResolution() and
+   * K = GetTableLengthResolution(); the length axis is
+   * z = (ln l - GetTableLogMinimumLength()) * GetTableLogLengthScale().
+   */
+  const std::vector<float>& GetMeanTauTable() const { return this->MeanTau; }
+  const std::vector<float>& GetColorPerOpacityTable() const { return this->ColorPerOpacity; }
+  int GetTableScalarResolution() const { return this->HasTables ? this->TableScalarResolution : 0; }
+  int GetTableLengthResolution() const { return this->HasTables ? this->TableLengthResolution : 0; }
+  double GetTableLogMinimumLength() const { return this->LogMinimumLength; }
+  double GetTableLogLengthScale() const { return this->LogLengthScale; }
+  ///@}
+#endif
+
   /**
    * Bytes held by the tables: 4 N^2 (1 + 3 K) for N = ScalarResolution and
    * K = LengthResolution once built (25,427,968 at the defaults), 0 when no
@@ -193,11 +212,6 @@ protected:
   double LogLengthScale;              // (K - 1) / ln(MaximumLength / first sample)
   std::vector<float> MeanTau;         // T: [i * N + j], i front, j back
   std::vector<float> ColorPerOpacity; // C / alpha: [((i * N + j) * K + k) * 3 + c]
-
-  // Cache of the automatic maximum length.
-  const void* CachedDataSet;
-  vtkMTimeType CachedDataSetTime;
-  double CachedDiagonal;
 
 private:
   vtkPiecewisePreIntegrator(const vtkPiecewisePreIntegrator&) = delete;

@@ -1,7 +1,10 @@
 #include "vtkPiecewiseRayIntegrator.h"
 
+#include "vtkAbstractVolumeMapper.h"
 #include "vtkColorTransferFunction.h"
 #include "vtkDataArray.h"
+#include "vtkDataSet.h"
+#include "vtkImageData.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
@@ -227,4 +230,33 @@ void vtkPiecewiseRayIntegrator::PrintSelf(ostream& os, vtkIndent indent)
     os << indent << "Model " << k << ": " << this->Functions[k].GetNumberOfBreakpoints()
        << " breakpoints\n";
   }
+}
+
+//------------------------------------------------------------------------------
+double vtkPiecewiseRayIntegrator::GetLongestCellChord(vtkVolume* volume)
+{
+  vtkAbstractVolumeMapper* mapper =
+    volume ? vtkAbstractVolumeMapper::SafeDownCast(volume->GetMapper()) : nullptr;
+  vtkDataSet* data = mapper ? mapper->GetDataSetInput() : nullptr;
+  if (!data || data->GetNumberOfCells() == 0)
+  {
+    return 0.0;
+  }
+  if (data != this->ChordDataSet || data->GetMTime() != this->ChordDataSetTime)
+  {
+    // Image cells are all alike; other data sets need the full scan.
+    const vtkIdType n = vtkImageData::SafeDownCast(data) ? 1 : data->GetNumberOfCells();
+    double longest = 0.0;
+    double b[6];
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      data->GetCellBounds(i, b);
+      const double dx = b[1] - b[0], dy = b[3] - b[2], dz = b[5] - b[4];
+      longest = std::max(longest, dx * dx + dy * dy + dz * dz);
+    }
+    this->ChordDataSet = data;
+    this->ChordDataSetTime = data->GetMTime();
+    this->LongestChord = std::sqrt(longest);
+  }
+  return this->LongestChord < HUGE_VAL ? this->LongestChord : 0.0;
 }

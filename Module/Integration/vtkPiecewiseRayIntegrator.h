@@ -119,6 +119,14 @@ protected:
   /// Tolerance used to build the model; the reference integrator tightens it.
   virtual double GetBuildTolerance() { return this->TransferFunctionTolerance; }
 
+  /**
+   * An upper bound on the length of any segment of the volume's mapper
+   * input: its longest cell bounding-box diagonal (no chord of a cell is
+   * longer), cached on the data set and its MTime. 0 when the volume has no
+   * mapper or the input no cells (the length is then unknown).
+   */
+  double GetLongestCellChord(vtkVolume* volume);
+
   enum Layout
   {
     SINGLE,
@@ -194,6 +202,9 @@ private:
   bool BuildModel(vtkVolume* volume, vtkDataArray* scalars);
 
   std::atomic<bool> NaNWarned;
+  const void* ChordDataSet = nullptr; // identity only, never dereferenced
+  vtkMTimeType ChordDataSetTime = 0;
+  double LongestChord = 0.0;
   vtkMTimeType ModelKey;
   int ModelScalarType;
   int ModelComponents;

@@ -2,7 +2,14 @@
 // the reference (Documentation/adaptive.md derives the budget), on the
 // generated scene with its default transfer function and with a densely
 // noded one (where the simplified model must drop breakpoints), for several
-// tolerances; and on post.vtk when the real data is present.
+// tolerances; and on post.vtk when the real data is present. The same scenes
+// and tolerances check vtkPiecewisePartialPreIntegrator with TableTolerance
+// (the table chosen from the tolerance: colour error <= L_max |beta error|).
+// The table chooser itself: its measured error (cell centres and edge
+// midpoints) must bound a dense sampling of every cell (5 x 5 interior
+// points) within the requested tolerance, memory must shrink as the
+// tolerance loosens, and a volume with a mapper (the scene's longest chord
+// known) must not need a larger table than one without.
 #include "PiecewiseScene.h"
 #include "PiecewiseTestUtilities.h"
 
@@ -12,12 +19,17 @@
 #include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkPiecewiseAdaptiveIntegrator.h"
+#include "vtkPiecewiseKernels.h"
+#include "vtkPiecewiseLinearKernel.h"
+#include "vtkPiecewisePartialPreIntegrator.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPiecewiseRayCastImageFilter.h"
 #include "vtkPiecewiseReferenceIntegrator.h"
 #include "vtkPiecewiseSceneSource.h"
 #include "vtkPointData.h"
 #include "vtkUnstructuredGrid.h"
+#include "vtkUnstructuredGridVolumeRayCastMapper.h"
+#include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
 
 #include <cmath>
@@ -45,6 +57,16 @@ std::vector<float> Render(vtkDataSet* data, vtkVolumeProperty* property, vtkCame
   return std::vector<float>(rgba->GetPointer(0), rgba->GetPointer(0) + rgba->GetNumberOfValues());
 }
 
+double MaxDifference(const std::vector<float>& image, const std::vector<float>& reference)
+{
+  double worst = image.size() == reference.size() ? 0.0 : HUGE_VAL;
+  for (size_t i = 0; i < image.size() && i < reference.size(); ++i)
+  {
+    worst = std::max(worst, std::abs(double(image[i]) - reference[i]));
+  }
+  return worst;
+}
+
 void CheckScene(const char* name, vtkDataSet* data, vtkVolumeProperty* property, vtkCamera* camera,
   int* fewerBreakpoints)
 {
@@ -54,23 +76,106 @@ void CheckScene(const char* name, vtkDataSet* data, vtkVolumeProperty* property,
   {
     vtkNew<vtkPiecewiseAdaptiveIntegrator> adaptive;
     adaptive->SetTolerance(tol);
-    const std::vector<float> img = Render(data, property, camera, adaptive);
-    double worst = 0.0;
-    for (size_t i = 0; i < img.size(); ++i)
-    {
-      worst = std::max(worst, std::abs(double(img[i]) - ref[i]));
-    }
+    const double worst = MaxDifference(Render(data, property, camera, adaptive), ref);
     std::cout << name << ": tolerance " << tol << " max pixel error " << worst << " ("
               << adaptive->GetNumberOfSimplifiedBreakpoints() << " of "
               << adaptive->GetTransferFunctionModel(0)->GetNumberOfBreakpoints()
               << " breakpoints)\n";
     Check(worst <= tol, std::string(name) + ": within tolerance " + std::to_string(tol));
+    std::cout << "  adaptive table " << adaptive->GetTableSize()[0] << " x "
+              << adaptive->GetTableSize()[1] << " (" << adaptive->GetTableMemory()
+              << " bytes, |beta error| " << adaptive->GetTableError() << ")\n";
+
+    vtkNew<vtkPiecewisePartialPreIntegrator> partial;
+    partial->SetTableTolerance(tol);
+    const double pworst = MaxDifference(Render(data, property, camera, partial), ref);
+    std::cout << "  PartialPre, TableTolerance " << tol << ": table " << partial->GetTableInUse()[0]
+              << " x " << partial->GetTableInUse()[1] << " (" << partial->GetTableMemory()
+              << " bytes), max pixel error " << pworst << "\n";
+    Check(pworst <= tol, std::string(name) + ": PartialPre within TableTolerance " + std::to_string(tol));
     if (adaptive->GetNumberOfSimplifiedBreakpoints() <
       adaptive->GetTransferFunctionModel(0)->GetNumberOfBreakpoints())
     {
       ++*fewerBreakpoints;
     }
   }
+}
+// |beta(table) - beta(exact)| sampled densely (5 x 5 interior points of
+// every cell reached by mean optical depths up to tMax), through the same
+// lookup Integrate() uses.
+double DenseTableError(int ng, int nr, double tMax)
+{
+  const auto table = vtkPiecewisePartialPreIntegrator::GetSharedTable(ng, nr);
+  const vtkPiecewiseKernels::PsiTable kernel{ table->data(), ng, nr };
+  const double wMax = tMax < HUGE_VAL ? 1.0 - 1.0 / std::sqrt(1.0 + tMax) : 1.0;
+  double worst = 0.0;
+  for (int i = 0; i < ng - 1 && i <= wMax * (ng - 1); ++i)
+  {
+    for (int j = 0; j < nr - 1; ++j)
+    {
+      for (int u = 1; u <= 9; u += 2)
+      {
+        for (int v = 1; v <= 9; v += 2)
+        {
+          const double w = (i + 0.1 * u) / (ng - 1), q = (j + 0.1 * v) / (nr - 1);
+          const double t = 1.0 / ((1.0 - w) * (1.0 - w)) - 1.0;
+          const double a = 2.0 * t * q * q, b = 2.0 * t * (1.0 - q * q);
+          double wf, wb, alpha;
+          const double opacity = vtkPiecewiseLinearKernel::Weights(a, b, wf, wb);
+          const double exact = wb / opacity;
+          const double looked = kernel.BetaAt(a, b, alpha);
+          worst = std::max(worst, std::abs(looked - exact));
+        }
+      }
+    }
+  }
+  return worst;
+}
+
+void CheckTableChooser(vtkDataSet* data, vtkVolumeProperty* property)
+{
+  size_t previous = 0;
+  for (double betaTol : { 1e-4, 1e-3, 1e-2 })
+  {
+    for (double tMax : { 2.0, HUGE_VAL })
+    {
+      int size[2];
+      const double measured = vtkPiecewisePartialPreIntegrator::ChooseTableSize(betaTol, tMax, size);
+      const double dense = DenseTableError(size[0], size[1], tMax);
+      std::cout << "beta tolerance " << betaTol << ", mean optical depth <= " << tMax << ": "
+                << size[0] << " x " << size[1] << ", measured " << measured << ", dense " << dense
+                << "\n";
+      Check(measured <= betaTol, "chosen table meets its beta tolerance");
+      Check(dense <= betaTol, "a dense sampling of the chosen table stays within the tolerance");
+      if (tMax == HUGE_VAL)
+      {
+        const size_t bytes = sizeof(float) * size[0] * size[1];
+        Check(previous == 0 || bytes <= previous, "a looser tolerance never needs more memory");
+        previous = bytes;
+      }
+    }
+  }
+
+  // With a mapper the longest chord bounds the optical depth: never a larger table.
+  vtkNew<vtkUnstructuredGridVolumeRayCastMapper> mapper;
+  mapper->SetInputData(data);
+  vtkNew<vtkVolume> withMapper, without;
+  withMapper->SetMapper(mapper);
+  withMapper->SetProperty(property);
+  without->SetProperty(property);
+  vtkDataArray* scalars = data->GetPointData()->GetScalars();
+  vtkNew<vtkPiecewisePartialPreIntegrator> a, b;
+  a->SetTableTolerance(1.0 / 1024);
+  b->SetTableTolerance(1.0 / 1024);
+  a->Initialize(withMapper, scalars);
+  b->Initialize(without, scalars);
+  std::cout << "TableTolerance 1/1024: with the scene's chord " << a->GetTableInUse()[0] << " x "
+            << a->GetTableInUse()[1] << " (" << a->GetTableMemory() << " bytes), without "
+            << b->GetTableInUse()[0] << " x " << b->GetTableInUse()[1] << " ("
+            << b->GetTableMemory() << " bytes)\n";
+  Check(a->GetTableMemory() > 0 && a->GetTableMemory() <= b->GetTableMemory(),
+    "the scene's optical depth range never needs a larger table");
+  Check(a->GetTableError() <= 1.0 / 1024, "the table error is reported");
 }
 } // namespace
 
@@ -88,6 +193,7 @@ int TestPiecewiseAdaptiveIntegrator(int argc, char* argv[])
   vtkNew<vtkVolumeProperty> property;
   vtkPiecewiseSceneSource::ConfigureProperty(property);
   CheckScene("generated scene", scene->GetOutput(), property, camera, &fewer);
+  CheckTableChooser(scene->GetOutput(), property);
 
   // A densely noded, smooth transfer function (a preset sampled from smooth
   // curves): most nodes are redundant at loose tolerances.
