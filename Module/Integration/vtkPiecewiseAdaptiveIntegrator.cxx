@@ -10,6 +10,14 @@
 
 vtkStandardNewMacro(vtkPiecewiseAdaptiveIntegrator);
 
+// The per-piece choice must be inlined into the piece loop, as the single
+// kernel of the other integrators is: out of line it costs a call per piece.
+#if defined(__GNUC__)
+#define VTK_PIECEWISE_ALWAYS_INLINE __attribute__((always_inline))
+#else
+#define VTK_PIECEWISE_ALWAYS_INLINE
+#endif
+
 //------------------------------------------------------------------------------
 vtkPiecewiseAdaptiveIntegrator::vtkPiecewiseAdaptiveIntegrator()
   : Tolerance(1.0 / 1024.0)
@@ -87,7 +95,8 @@ void vtkPiecewiseAdaptiveIntegrator::Integrate(
     this->TableSize[1] };
   const double tol2 = tol * tol;
   const double tableConstant = 144.0 * this->TableError * this->TableError;
-  auto piece = [tol2, tableConstant, &table](double l, const Value& f, const Value& b, double acc[4]) {
+  auto piece = [tol2, tableConstant, &table](double l, const Value& f, const Value& b,
+                 double acc[4]) VTK_PIECEWISE_ALWAYS_INLINE {
     const double t = 0.5 * (f.Tau + b.Tau) * l;
     double dl = 0.0;
     for (int c = 0; c < 3; ++c)

@@ -14,6 +14,7 @@
 // Exit codes: 0 success, 2 usage error or unusable scene (missing or
 // unreadable file, missing array), 1 when the output cannot be written.
 #include "vtkAxis.h"
+#include "PiecewiseRecorder.h"
 #include "PiecewiseScene.h"
 
 #include "vtkCamera.h"
@@ -25,6 +26,7 @@
 #include "vtkContextScene.h"
 #include "vtkContextView.h"
 #include "vtkDataSetReader.h"
+#include "vtkDoubleArray.h"
 #include "vtkExodusIIReader.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
@@ -56,6 +58,8 @@
 #include "vtkTextProperty.h"
 #include "vtkTransform2D.h"
 #include "vtkUnstructuredGrid.h"
+#include "vtkVolume.h"
+#include "vtkUnstructuredGridVolumeRayCastMapper.h"
 #include "vtkUnstructuredGridHomogeneousRayIntegrator.h"
 #include "vtkUnstructuredGridLinearRayIntegrator.h"
 #include "vtkUnstructuredGridPartialPreIntegration.h"
@@ -228,7 +232,9 @@ struct Result
   std::string Name;
   bool Vtk = false;
   double FrameMs = std::nan("");
+  double IntegrateMs = std::nan(""); // replay of the recorded calls, one thread
   vtkIdType Segments = 0;
+  vtkIdType ReplayedSegments = 0;
   double Rms = std::nan("");
   double Max = std::nan("");
   double Relative = std::nan("");
@@ -238,6 +244,11 @@ struct Result
   double NsPerSegment() const
   {
     return this->Segments > 0 ? this->FrameMs * 1e6 / double(this->Segments) : std::nan("");
+  }
+  double IntegrateNsPerSegment() const
+  {
+    return this->ReplayedSegments > 0 ? this->IntegrateMs * 1e6 / double(this->ReplayedSegments)
+                                      : std::nan("");
   }
 };
 
@@ -249,6 +260,7 @@ double Median(std::vector<double> v)
 }
 
 void Render(vtkPiecewiseRayCastImageFilter* filter, const Entry& entry, int repeats,
+  PiecewiseTools::vtkCallRecorder* calls, vtkVolume* replayVolume, vtkDataArray* scalars,
   vtkStringOutputWindow* messages, Result& result)
 {
   result.Name = entry.Name;
@@ -283,6 +295,11 @@ void Render(vtkPiecewiseRayCastImageFilter* filter, const Entry& entry, int repe
     {
       result.Image.assign(rgba->GetPointer(0), rgba->GetPointer(0) + expected);
     }
+    // The integration alone: the recorded calls through a fresh instance.
+    auto replayed = entry.Make();
+    replayed->Initialize(replayVolume, scalars);
+    result.IntegrateMs = calls->TimeReplay(replayed, repeats);
+    result.ReplayedSegments = calls->NumberOfSegments();
   }
   catch (const std::exception& e)
   {
@@ -558,7 +575,7 @@ bool WriteChart(const std::string& file, const std::vector<Result>& results,
   for (vtkTable* t : { tables[0].Get(), tables[1].Get(), all.Get() })
   {
     vtkNew<vtkFloatArray> x, y;
-    x->SetName("frame time [ms]");
+    x->SetName("integration time [ms]");
     y->SetName("relative RMS error");
     t->AddColumn(x);
     t->AddColumn(y);
@@ -569,12 +586,12 @@ bool WriteChart(const std::string& file, const std::vector<Result>& results,
   std::string skipped;
   for (const Result& r : results)
   {
-    if (!(std::isfinite(r.FrameMs) && r.FrameMs > 0.0 && std::isfinite(r.Relative)))
+    if (!(std::isfinite(r.IntegrateMs) && r.IntegrateMs > 0.0 && std::isfinite(r.Relative)))
     {
       skipped += (skipped.empty() ? "" : ", ") + r.Name;
       continue;
     }
-    const double x = r.FrameMs;
+    const double x = r.IntegrateMs;
     const double y = std::max(r.Relative, floor);
     xr[0] = std::min(xr[0], x);
     xr[1] = std::max(xr[1], x);
@@ -656,7 +673,7 @@ bool WriteChart(const std::string& file, const std::vector<Result>& results,
   }
   vtkAxis* xAxis = chart->GetAxis(vtkAxis::BOTTOM);
   vtkAxis* yAxis = chart->GetAxis(vtkAxis::LEFT);
-  xAxis->SetTitle("frame time in ms: median wall time of the whole render (log scale)");
+  xAxis->SetTitle("integration time in ms: the frame's Integrate() calls replayed on one thread (log)");
   std::ostringstream ytitle;
   ytitle << "relative RMS error vs " << ReferenceName << " (log; 0 drawn at " << std::setprecision(1)
          << floor << ")";
@@ -894,13 +911,32 @@ int main(int argc, char* argv[])
   filter->SetImageSize(size, size);
   filter->SetVolumeProperty(property);
 
+  // The calls to replay, and a volume for the replayed integrators'
+  // Initialize (with a mapper on the scene: VTK's pre-integration reads it).
+  // Recorded through the exact integrator: rays stop where the real colour
+  // is opaque, and the replay carries colours within pixels.
+  vtkNew<PiecewiseTools::vtkCallRecorder> calls;
+  calls->Inner = vtkSmartPointer<vtkPiecewiseLinearIntegrator>::New();
+  filter->SetRayIntegrator(calls);
+  filter->Update();
+  filter->SetRayIntegrator(nullptr);
+  calls->Finish();
+  vtkNew<vtkUnstructuredGridVolumeRayCastMapper> replayMapper;
+  replayMapper->SetInputData(scene.Data);
+  vtkNew<vtkVolume> replayVolume;
+  replayVolume->SetMapper(replayMapper);
+  replayVolume->SetProperty(property);
+  vtkDataArray* replayScalars = scene.Association == vtkDataObject::FIELD_ASSOCIATION_CELLS
+    ? scene.Data->GetCellData()->GetArray(arrayName.c_str())
+    : scene.Data->GetPointData()->GetArray(arrayName.c_str());
+
   // Render everything.
   std::vector<Result> results(entries.size());
   Progress progress(static_cast<int>(entries.size()));
   for (size_t i = 0; i < entries.size(); ++i)
   {
     progress.Show(static_cast<int>(i), entries[i].Name);
-    Render(filter, entries[i], repeats, messages, results[i]);
+    Render(filter, entries[i], repeats, calls, replayVolume, replayScalars, messages, results[i]);
   }
   progress.Show(static_cast<int>(entries.size()), "done");
   progress.Finish();
@@ -936,18 +972,24 @@ int main(int argc, char* argv[])
            "ray-tetrahedron intersection, sorting and integration), not the integration alone\n"
         << "# ns_per_segment = frame_ms / segments: whole-render cost per segment; segments = "
            "segments handed to the integrator (fewer when rays stop early at opacity)\n"
+        << "# integrate_ms: median time of replaying, on one thread, every Integrate() call of one "
+           "render (recorded once through PiecewiseLinear) through a fresh instance: the "
+           "integration alone, the x axis of chart.png; integrate_ns_per_segment = integrate_ms / "
+           "the replayed segments\n"
         << "# rms_error, max_error: over all RGBA values (premultiplied, linear) against "
         << ReferenceName
         << "; relative_rms = rms_error / RMS of the reference image; valid = 0: NaN, infinite or "
            "negative pixels, an empty image or a failed render\n";
     csv << "integrator,family,frame_ms,ns_per_segment,segments,rms_error,max_error,relative_rms,"
-           "valid\n";
+           "valid,integrate_ms,integrate_ns_per_segment\n";
     for (const Result& r : results)
     {
       csv << r.Name << "," << (r.Vtk ? "VTK" : "Piecewise") << "," << Number(r.FrameMs, 3, false)
           << "," << Number(r.NsPerSegment(), 2, false) << "," << r.Segments << ","
           << Number(r.Rms, 6, true) << "," << Number(r.Max, 6, true) << ","
-          << Number(r.Relative, 6, true) << "," << (r.Valid ? 1 : 0) << "\n";
+          << Number(r.Relative, 6, true) << "," << (r.Valid ? 1 : 0) << ","
+          << Number(r.IntegrateMs, 3, false) << "," << Number(r.IntegrateNsPerSegment(), 2, false)
+          << "\n";
     }
     if (!csv.good())
     {
@@ -1001,13 +1043,17 @@ int main(int argc, char* argv[])
             << " renders; " << vtkSMPTools::GetEstimatedNumberOfThreads() << " threads ("
             << vtkSMPTools::GetBackend() << ")\n";
   std::cout << std::left << std::setw(26) << "integrator" << std::right << std::setw(12)
-            << "frame [ms]" << std::setw(14) << "ns/segment" << std::setw(15) << "relative RMS"
-            << "   (error vs " << ReferenceName << "; time is the whole render)\n";
+            << "frame [ms]" << std::setw(14) << "ns/segment" << std::setw(15) << "integrate [ms]"
+            << std::setw(14) << "ns/segment" << std::setw(15) << "relative RMS"
+            << "   (error vs " << ReferenceName
+            << "; frame: the whole render; integrate: its calls replayed, one thread)\n";
   for (const Result& r : results)
   {
     std::cout << std::left << std::setw(26) << r.Name << std::right << std::setw(12)
               << Number(r.FrameMs, 1, false) << std::setw(14) << Number(r.NsPerSegment(), 1, false)
-              << std::setw(15) << Number(r.Relative, 3, true)
+              << std::setw(15) << Number(r.IntegrateMs, 2, false) << std::setw(14)
+              << Number(r.IntegrateNsPerSegment(), 1, false) << std::setw(15)
+              << Number(r.Relative, 3, true)
               << (r.Valid ? "" : "   INVALID: " + r.Note) << "\n";
   }
   if (!chartNote.empty())

@@ -2,10 +2,14 @@
 //
 // 1. ns per segment inside Integrate(): the segments are recorded from a real
 //    render (vtkUnstructuredGridVolumeRayCastMapper on the generated scene,
-//    or on --scene FILE --array NAME), in the mapper's own batches, then
-//    replayed through each Piecewise integrator and each of VTK's four.
+//    or on --scene FILE --array NAME), in the mapper's own batches (through
+//    the exact integrator, so rays stop where the real colour is opaque),
+//    then replayed through each Piecewise integrator and each of VTK's four,
+//    the colour carried from batch to batch within a pixel
+//    (Module/Tools/PiecewiseRecorder.h).
 // 2. ms per frame of the mapper with each integrator on the same scene.
 // Counters: "ns/segment" (per segment, all batches) and "ms/frame".
+#include "PiecewiseRecorder.h"
 #include "PiecewiseScene.h"
 
 #include "vtkCamera.h"
@@ -36,77 +40,13 @@
 
 #include <benchmark/benchmark.h>
 
-#include <cstring>
 #include <functional>
 #include <iostream>
-#include <mutex>
 #include <string>
 #include <vector>
 
 namespace
 {
-// Records the batches a mapper passes (thread-safe), integrating nothing.
-// Replay copies each batch into the same three arrays, as a mapper thread
-// fills its own arrays before each Integrate call.
-class Recorder : public vtkUnstructuredGridVolumeRayIntegrator
-{
-public:
-  static Recorder* New();
-  vtkTypeMacro(Recorder, vtkUnstructuredGridVolumeRayIntegrator);
-  void Initialize(vtkVolume*, vtkDataArray*) override {}
-  void Integrate(vtkDoubleArray* l, vtkDataArray* n, vtkDataArray* f, float[4]) override
-  {
-    std::lock_guard<std::mutex> guard(this->Lock);
-    const vtkIdType count = l->GetNumberOfTuples();
-    const int nc = n->GetNumberOfComponents();
-    if (!this->Near)
-    {
-      this->Near.TakeReference(n->NewInstance());
-      this->Far.TakeReference(f->NewInstance());
-      this->Near->SetNumberOfComponents(nc);
-      this->Far->SetNumberOfComponents(nc);
-      this->ValueSize = n->GetDataTypeSize();
-    }
-    this->Offsets.push_back(this->Lengths.size());
-    for (vtkIdType i = 0; i < count; ++i)
-    {
-      this->Lengths.push_back(l->GetValue(i));
-    }
-    const size_t bytes = static_cast<size_t>(count) * nc * this->ValueSize;
-    const char* np = static_cast<const char*>(n->GetVoidPointer(0));
-    const char* fp = static_cast<const char*>(f->GetVoidPointer(0));
-    this->NearBytes.insert(this->NearBytes.end(), np, np + bytes);
-    this->FarBytes.insert(this->FarBytes.end(), fp, fp + bytes);
-    this->Segments += count;
-  }
-  size_t NumberOfBatches() const { return this->Offsets.size(); }
-  // Fill the replay arrays with batch b.
-  void Load(size_t b)
-  {
-    const size_t begin = this->Offsets[b];
-    const size_t end = b + 1 < this->Offsets.size() ? this->Offsets[b + 1] : this->Lengths.size();
-    const vtkIdType count = static_cast<vtkIdType>(end - begin);
-    const size_t stride = this->Near->GetNumberOfComponents() * this->ValueSize;
-    this->L->SetNumberOfTuples(count);
-    this->Near->SetNumberOfTuples(count);
-    this->Far->SetNumberOfTuples(count);
-    std::memcpy(this->L->GetPointer(0), &this->Lengths[begin], count * sizeof(double));
-    std::memcpy(this->Near->GetVoidPointer(0), &this->NearBytes[begin * stride], count * stride);
-    std::memcpy(this->Far->GetVoidPointer(0), &this->FarBytes[begin * stride], count * stride);
-  }
-  vtkNew<vtkDoubleArray> L;
-  vtkSmartPointer<vtkDataArray> Near, Far;
-  vtkIdType Segments = 0;
-
-private:
-  std::vector<size_t> Offsets;
-  std::vector<double> Lengths;
-  std::vector<char> NearBytes, FarBytes;
-  int ValueSize = 8;
-  std::mutex Lock;
-};
-vtkStandardNewMacro(Recorder);
-
 struct Scene
 {
   vtkSmartPointer<vtkDataSet> Data;
@@ -114,7 +54,7 @@ struct Scene
   vtkSmartPointer<vtkVolume> Volume;
   vtkSmartPointer<vtkUnstructuredGridVolumeRayCastMapper> Mapper;
   vtkSmartPointer<vtkRenderWindow> Window;
-  vtkSmartPointer<Recorder> Record;
+  vtkSmartPointer<PiecewiseTools::vtkCallRecorder> Record;
   std::string Name;
 };
 
@@ -180,9 +120,13 @@ void SetupScene(Scene& s, const std::string& file, const std::string& array, int
   s.Window->SetOffScreenRendering(1);
   s.Window->SetSize(size, size);
   s.Window->AddRenderer(renderer);
-  s.Record = vtkSmartPointer<Recorder>::New();
+  // Recorded through the exact integrator: the mapper stops rays where the
+  // real colour is opaque, and the replay carries colours within pixels.
+  s.Record = vtkSmartPointer<PiecewiseTools::vtkCallRecorder>::New();
+  s.Record->Inner = vtkSmartPointer<vtkPiecewiseLinearIntegrator>::New();
   s.Mapper->SetRayIntegrator(s.Record);
   s.Window->Render();
+  s.Record->Finish();
 }
 
 void BM_Segments(benchmark::State& state, Factory make)
@@ -192,16 +136,10 @@ void BM_Segments(benchmark::State& state, Factory make)
   integ->Initialize(s.Volume, s.Data->GetPointData()->GetScalars());
   for (auto _ : state)
   {
-    for (size_t b = 0; b < s.Record->NumberOfBatches(); ++b)
-    {
-      s.Record->Load(b);
-      float color[4] = { 0, 0, 0, 0 };
-      integ->Integrate(s.Record->L, s.Record->Near, s.Record->Far, color);
-      benchmark::DoNotOptimize(color);
-    }
+    benchmark::DoNotOptimize(s.Record->Replay(integ));
   }
   state.counters["ns/segment"] = benchmark::Counter(
-    static_cast<double>(s.Record->Segments) * state.iterations(),
+    static_cast<double>(s.Record->NumberOfSegments()) * state.iterations(),
     benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
@@ -211,14 +149,14 @@ void BM_Load(benchmark::State& state)
   Scene& s = *TheScene;
   for (auto _ : state)
   {
-    for (size_t b = 0; b < s.Record->NumberOfBatches(); ++b)
+    for (size_t b = 0; b < s.Record->NumberOfCalls(); ++b)
     {
       s.Record->Load(b);
       benchmark::DoNotOptimize(s.Record->L->GetPointer(0));
     }
   }
   state.counters["ns/segment"] = benchmark::Counter(
-    static_cast<double>(s.Record->Segments) * state.iterations(),
+    static_cast<double>(s.Record->NumberOfSegments()) * state.iterations(),
     benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
@@ -264,8 +202,8 @@ int main(int argc, char** argv)
   SetupScene(scene, file, array, size);
   TheScene = &scene;
   std::cout << "scene " << scene.Name << ": " << scene.Data->GetNumberOfCells() << " cells, "
-            << size << "x" << size << ", " << scene.Record->Segments << " segments in "
-            << scene.Record->NumberOfBatches() << " batches\n";
+            << size << "x" << size << ", " << scene.Record->NumberOfSegments() << " segments in "
+            << scene.Record->NumberOfCalls() << " batches\n";
 
   const std::vector<std::pair<std::string, Factory>> integrators = {
     { "PiecewiseAdaptive", Make<vtkPiecewiseAdaptiveIntegrator>() },
