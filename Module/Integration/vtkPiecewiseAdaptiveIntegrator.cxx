@@ -87,17 +87,19 @@ void vtkPiecewiseAdaptiveIntegrator::Integrate(
   const double tailT = 0.5 * tol / std::max(1.0, this->MaximumLuminance);
   // Kernels from cheapest to exact; each is used where its bound fits the
   // per-piece budget (Documentation/adaptive.md), with T the transmittance
-  // in front of the piece and dl the largest colour change along it:
-  // homogeneous errs by (t/12) alpha dl: fits when (t dl)^2 T <= tol^2;
-  // the Psi table by e alpha dl (e its measured beta error): fits when
-  // (12 e dl)^2 T <= tol^2.
+  // in front of the piece, s its optical depth and dl the largest colour
+  // change along it: the thin-piece expansion errs by K s^2 alpha dl (for
+  // s <= 2): fits when (12 K s^2 dl)^2 T <= tol^2; the Psi table by
+  // e alpha dl (e its measured beta error): fits when (12 e dl)^2 T <= tol^2.
   const vtkPiecewiseKernels::PsiTable table{ this->Table->data(), this->TableSize[0],
     this->TableSize[1] };
   const double tol2 = tol * tol;
   const double tableConstant = 144.0 * this->TableError * this->TableError;
-  auto piece = [tol2, tableConstant, &table](double l, const Value& f, const Value& b,
-                 double acc[4]) VTK_PIECEWISE_ALWAYS_INLINE {
-    const double t = 0.5 * (f.Tau + b.Tau) * l;
+  using Thin = vtkPiecewiseKernels::Thin;
+  const double thinConstant = 144.0 * Thin::RemainderConstant * Thin::RemainderConstant;
+  auto piece = [tol2, tableConstant, thinConstant, &table](double l, const Value& f,
+                 const Value& b, double acc[4]) VTK_PIECEWISE_ALWAYS_INLINE {
+    const double s = (f.Tau + b.Tau) * l;
     double dl = 0.0;
     for (int c = 0; c < 3; ++c)
     {
@@ -105,9 +107,9 @@ void vtkPiecewiseAdaptiveIntegrator::Integrate(
     }
     const double T = 1.0 - acc[3];
     double rgba[4];
-    if (t * t * dl * dl * T <= tol2)
+    if (s <= Thin::MaximumDepth && thinConstant * s * s * s * s * dl * dl * T <= tol2)
     {
-      vtkPiecewiseKernels::Homogeneous()(l, f, b, rgba);
+      Thin()(l, f, b, rgba);
     }
     else if (tableConstant * dl * dl * T <= tol2)
     {

@@ -16,9 +16,10 @@
  *   model (breakpoints removed while L stays within Tolerance / 16 and tau
  *   within a relative Tolerance / (16 L_max): the piece error is then at most
  *   alpha Tolerance / 8), the rest to the kernel, the cheapest that fits:
- *   homogeneous where its bound (t/12) alpha |L_b - L_f| fits, i.e.
- *   t |L_b - L_f| sqrt(T) <= Tolerance (t the piece's mean optical depth);
- *   else the Psi table of vtkPiecewisePartialPreIntegrator (bound
+ *   the thin-piece expansion (vtkPiecewiseKernels::Thin, the homogeneous
+ *   kernel plus its first-order correction) where its bound
+ *   K s^2 alpha |L_b - L_f| (K = 1e-3, s = a + b <= 2 the piece's optical
+ *   depth) fits, i.e. 12 K s^2 |L_b - L_f| sqrt(T) <= Tolerance; else the Psi table of vtkPiecewisePartialPreIntegrator (bound
  *   e alpha |L_b - L_f|, e its measured |beta error|) where
  *   12 e |L_b - L_f| sqrt(T) <= Tolerance; else the exact linear kernel.
  *   The table is the smallest with e <= Tolerance / (12 L_max) over the

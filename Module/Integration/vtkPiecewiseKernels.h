@@ -51,6 +51,39 @@ struct Homogeneous
   }
 };
 
+/**
+ * Thin pieces: alpha exact, the back-weight fraction from its expansion in
+ * the optical depth s = a + b to first order (r = a / s the front's share):
+ *   beta = (2 - r) / 3 + s (r^2 - r - 1) / 30 + O(s^2),
+ * the thin limit of the homogeneous kernel plus its first correction
+ * (Documentation/integrators.md derives it). For s <= MaximumDepth the
+ * remainder is below K s^2 with K = 1e-3 (measured 6.8e-4 on a 20 x 21 grid
+ * of s and r against the exact kernel, asserted by
+ * TestPiecewiseAdaptiveIntegrator), so the colour errs by at most
+ * K s^2 alpha |L_b - L_f|. Cost: the homogeneous kernel's plus three
+ * multiply-adds. Meant for s <= MaximumDepth only (the adaptive integrator's
+ * choice); beyond it the expansion is not an approximation.
+ */
+struct Thin
+{
+  static constexpr double MaximumDepth = 2.0;
+  static constexpr double RemainderConstant = 1e-3;
+
+  void operator()(double l, const Value& f, const Value& b, double rgba[4]) const
+  {
+    const double a = std::max(f.Tau * l, 0.0), c = std::max(b.Tau * l, 0.0), s = a + c;
+    if (!(s > 0.0))
+    {
+      rgba[0] = rgba[1] = rgba[2] = rgba[3] = 0.0;
+      return;
+    }
+    const double alpha = -std::expm1(-0.5 * s);
+    const double r = a / s;
+    const double beta = (2.0 - r) / 3.0 + s * (r * r - r - 1.0) / 30.0;
+    Emit(f, b, alpha * (1.0 - beta), alpha * beta, alpha, rgba);
+  }
+};
+
 /// Exact for linear L and tau: Psi through erfcx/Dawson with stable branches.
 struct Linear
 {

@@ -132,6 +132,38 @@ double DenseTableError(int ng, int nr, double tMax)
   return worst;
 }
 
+// The thin-piece kernel's remainder: |beta - expansion| <= K s^2 for
+// s = a + b <= MaximumDepth, against the exact kernel on a fine grid.
+void CheckThinKernel()
+{
+  using Thin = vtkPiecewiseKernels::Thin;
+  double worst = 0.0;
+  for (int i = 1; i <= 200; ++i)
+  {
+    const double s = Thin::MaximumDepth * i / 200.0;
+    for (int k = 0; k <= 100; ++k)
+    {
+      const double r = k / 100.0, a = r * s, b = s - a;
+      double wf, wb;
+      const double alpha = vtkPiecewiseLinearKernel::Weights(a, b, wf, wb);
+      const double exact = wb / alpha;
+      const double series = (2.0 - r) / 3.0 + s * (r * r - r - 1.0) / 30.0;
+      worst = std::max(worst, std::abs(exact - series) / (s * s));
+    }
+  }
+  std::cout << "thin-piece kernel: max |beta remainder| / s^2 = " << worst << " (bound "
+            << Thin::RemainderConstant << ")\n";
+  Check(worst <= Thin::RemainderConstant, "the thin-piece remainder is within K s^2");
+  // And through the kernel itself: one piece of colour 0 -> 1.
+  vtkPiecewiseKernels::Value f{ { 0, 0, 0 }, 0.3 }, b{ { 1, 1, 1 }, 0.9 };
+  double thin[4], exact[4];
+  vtkPiecewiseKernels::Thin()(1.0, f, b, thin);
+  vtkPiecewiseKernels::Linear()(1.0, f, b, exact);
+  const double s = 1.2;
+  Check(std::abs(thin[3] - exact[3]) <= 1e-15 && std::abs(thin[0] - exact[0]) <= Thin::RemainderConstant * s * s * exact[3],
+    "the thin-piece kernel: exact alpha, colour within K s^2 alpha |dL|");
+}
+
 void CheckTableChooser(vtkDataSet* data, vtkVolumeProperty* property)
 {
   size_t previous = 0;
@@ -194,6 +226,7 @@ int TestPiecewiseAdaptiveIntegrator(int argc, char* argv[])
   vtkPiecewiseSceneSource::ConfigureProperty(property);
   CheckScene("generated scene", scene->GetOutput(), property, camera, &fewer);
   CheckTableChooser(scene->GetOutput(), property);
+  CheckThinKernel();
 
   // A densely noded, smooth transfer function (a preset sampled from smooth
   // curves): most nodes are redundant at loose tolerances.
