@@ -61,7 +61,7 @@ set(ExternalData_OBJECT_STORES "${CMAKE_BINARY_DIR}/ExternalData/Objects")
 vtk_module_find_modules(piecewise_module_files "${CMAKE_CURRENT_SOURCE_DIR}/Module")
 vtk_module_scan(
   MODULE_FILES        ${piecewise_module_files}
-  REQUEST_MODULES     Piecewise::Integration Piecewise::IOOpenEXR
+  REQUEST_MODULES     Piecewise::Integration Piecewise::IOOpenEXR Piecewise::RenderingOpenGL
   PROVIDES_MODULES    piecewise_modules
   ENABLE_TESTS        "${BUILD_TESTING}")
 
@@ -69,6 +69,9 @@ vtk_module_scan(
 # (vtk_module_build adds <module>/<TEST_DIRECTORY_NAME> per module), so every
 # test lives with Piecewise::Integration's, whose TEST_DEPENDS name the other
 # modules; those are built first, without a test directory.
+# Piecewise::RenderingOpenGL is built with Integration (it depends on it,
+# Integration's tests on it) and lives one level deeper (Module/Rendering/OpenGL)
+# so that its own ../../Testing does not exist: Testing/ is still entered once.
 set(piecewise_build_args
   ARCHIVE_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
   HEADERS_DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/piecewise"
@@ -84,7 +87,7 @@ vtk_module_build(
   ${piecewise_build_args}
   TEST_DIRECTORY_NAME NONE)
 vtk_module_build(
-  MODULES             Piecewise::Integration
+  MODULES             Piecewise::Integration Piecewise::RenderingOpenGL
   PACKAGE             Piecewise
   INSTALL_EXPORT      Piecewise
   ${piecewise_build_args}

@@ -9,8 +9,10 @@ import vtkmodules.vtkCommonCore  # noqa: F401
 import vtkmodules.vtkIOImage  # noqa: F401
 import vtkmodules.vtkRenderingCore  # noqa: F401
 import vtkmodules.vtkRenderingVolume  # noqa: F401
+import vtkmodules.vtkRenderingOpenGL2  # noqa: F401  (the projected-tetrahedra mapper's backend)
 
 from .PiecewiseIntegration import *  # noqa: F401,F403
 from .PiecewiseIOOpenEXR import *  # noqa: F401,F403
+from .PiecewiseRenderingOpenGL import *  # noqa: F401,F403
 
 __version__ = "@PROJECT_VERSION@"

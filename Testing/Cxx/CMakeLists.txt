@@ -35,3 +35,26 @@ vtk_test_cxx_executable(PiecewiseIntegrationCxxTests tests
   RENDERING_FACTORY DISABLE_FLOATING_POINT_EXCEPTIONS)
 # Scene files and default views (Module/Tools/PiecewiseScene.h).
 target_link_libraries(PiecewiseIntegrationCxxTests PRIVATE PiecewiseToolsScene)
+# vtkPiecewiseProjectedTetrahedraMapper (Piecewise::RenderingOpenGL), in its own
+# test executable: one baseline per GPU kernel on the generated scene, post.vtk
+# with its own assertions (skipped without the data), and the float-image
+# comparison with vtkPiecewiseRayCastImageFilter and VTK's projected tetrahedra.
+# --benchmark (run by hand, Documentation/projected-tetrahedra.md): ms per frame.
+set(piecewise_pt_integrators Homogeneous Linear PartialPre Pre)
+foreach (integrator IN LISTS piecewise_pt_integrators)
+  set(TestPiecewiseProjectedTetrahedraMapper${integrator}_ARGS --integrator ${integrator})
+  vtk_add_test_cxx(PiecewiseRenderingOpenGLCxxTests pt_tests
+    NO_DATA DISABLE_FLOATING_POINT_EXCEPTIONS
+    TestPiecewiseProjectedTetrahedraMapper${integrator},TestPiecewiseProjectedTetrahedraMapper.cxx)
+endforeach ()
+set(TestPiecewiseProjectedTetrahedraMapperPost_ARGS
+  --integrator Linear --scene post.vtk --array Pressure --data-dir "${PIECEWISE_DATA_DIR}")
+vtk_add_test_cxx(PiecewiseRenderingOpenGLCxxTests pt_tests
+  NO_DATA NO_VALID DISABLE_FLOATING_POINT_EXCEPTIONS
+  TestPiecewiseProjectedTetrahedraMapperPost,TestPiecewiseProjectedTetrahedraMapper.cxx)
+vtk_add_test_cxx(PiecewiseRenderingOpenGLCxxTests pt_tests
+  NO_DATA NO_VALID NO_OUTPUT DISABLE_FLOATING_POINT_EXCEPTIONS
+  TestPiecewiseProjectedTetrahedraFilterMatch.cxx)
+vtk_test_cxx_executable(PiecewiseRenderingOpenGLCxxTests pt_tests
+  RENDERING_FACTORY DISABLE_FLOATING_POINT_EXCEPTIONS)
+target_link_libraries(PiecewiseRenderingOpenGLCxxTests PRIVATE PiecewiseToolsScene)

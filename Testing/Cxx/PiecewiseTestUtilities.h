@@ -4,6 +4,7 @@
 #ifndef PiecewiseTestUtilities_h
 #define PiecewiseTestUtilities_h
 
+#include "vtkCamera.h"
 #include "vtkCommand.h"
 #include "vtkPiecewiseAdaptiveIntegrator.h"
 #include "vtkPiecewiseHomogeneousIntegrator.h"
@@ -12,6 +13,8 @@
 #include "vtkPiecewisePreIntegrator.h"
 #include "vtkPiecewiseQuadratureIntegrator.h"
 #include "vtkPiecewiseReferenceIntegrator.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
 #include "vtkSmartPointer.h"
 
 #include <cstdlib>
@@ -21,6 +24,28 @@
 
 namespace PiecewiseTest
 {
+/// The view of the generated scene every baseline image uses: black
+/// background, the camera reset, turned and zoomed.
+inline void BaselineView(vtkRenderer* renderer)
+{
+  renderer->SetBackground(0, 0, 0);
+  renderer->ResetCamera();
+  renderer->GetActiveCamera()->Azimuth(30);
+  renderer->GetActiveCamera()->Elevation(20);
+  renderer->GetActiveCamera()->Zoom(1.5);
+  renderer->ResetCameraClippingRange();
+}
+
+/// The baseline images' window: 200 x 200, no multisampling.
+inline vtkSmartPointer<vtkRenderWindow> BaselineWindow(vtkRenderer* renderer)
+{
+  auto window = vtkSmartPointer<vtkRenderWindow>::New();
+  window->SetSize(200, 200);
+  window->SetMultiSamples(0);
+  window->AddRenderer(renderer);
+  return window;
+}
+
 inline int& Failures()
 {
   static int failures = 0;

@@ -2,6 +2,8 @@
 // vtkUnstructuredGridVolumeRayCastMapper on the generated scene. The
 // integrator is chosen by the first argument after the test name (its class
 // name); the baseline is TestPiecewiseRayCastMapper<Name>.png.
+#include "PiecewiseTestUtilities.h"
+
 #include "vtkCamera.h"
 #include "vtkNew.h"
 #include "vtkPiecewiseSceneSource.h"
@@ -87,16 +89,8 @@ int TestPiecewiseRayCastMapper(int argc, char* argv[])
 
   vtkNew<vtkRenderer> renderer;
   renderer->AddVolume(volume);
-  renderer->SetBackground(0, 0, 0);
-  renderer->ResetCamera();
-  renderer->GetActiveCamera()->Azimuth(30);
-  renderer->GetActiveCamera()->Elevation(20);
-  renderer->GetActiveCamera()->Zoom(1.5);
-  renderer->ResetCameraClippingRange();
-  vtkNew<vtkRenderWindow> window;
-  window->SetSize(200, 200);
-  window->SetMultiSamples(0);
-  window->AddRenderer(renderer);
+  PiecewiseTest::BaselineView(renderer);
+  vtkSmartPointer<vtkRenderWindow> window = PiecewiseTest::BaselineWindow(renderer);
   vtkNew<vtkRenderWindowInteractor> interactor;
   interactor->SetRenderWindow(window);
   window->Render();

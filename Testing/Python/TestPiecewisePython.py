@@ -124,6 +124,18 @@ if back is not None and rgba is not None:
 check(reader.GetIntegratorName() == "PiecewisePartialPre", "integrator name attribute")
 os.remove(path)
 
+# The projected-tetrahedra mapper from Python: its kernel choice (rendering
+# is covered by the C++ baselines).
+PT = piecewise.vtkPiecewiseProjectedTetrahedraMapper
+check(PT.GetKernelFor(piecewise.vtkPiecewiseLinearIntegrator()) == PT.KERNEL_LINEAR,
+      "PT mapper: the linear integrator's GPU kernel")
+check(PT.GetKernelFor(piecewise.vtkPiecewisePartialPreIntegrator()) == PT.KERNEL_PSI_TABLE,
+      "PT mapper: the partial pre-integrator's GPU kernel")
+pt = PT()
+pt.SetRayIntegrator(piecewise.vtkPiecewiseHomogeneousIntegrator())
+check(pt.GetRayIntegrator().GetClassName() == "vtkPiecewiseHomogeneousIntegrator",
+      "PT mapper keeps its integrator")
+
 if failures:
     print(len(failures), "failure(s)", file=sys.stderr)
     sys.exit(1)

@@ -1,0 +1,1342 @@
+#include "vtkPiecewiseProjectedTetrahedraMapper.h"
+
+#include "vtkCamera.h"
+#include "vtkCellType.h"
+#include "vtkDataArray.h"
+#include "vtkFloatArray.h"
+#include "vtkIdList.h"
+#include "vtkImageData.h"
+#include "vtkMatrix4x4.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkOpenGLBufferObject.h"
+#include "vtkOpenGLError.h"
+#include "vtkOpenGLFramebufferObject.h"
+#include "vtkOpenGLQuadHelper.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLShaderCache.h"
+#include "vtkOpenGLState.h"
+#include "vtkOpenGLVertexArrayObject.h"
+#include "vtkPointData.h"
+#include "vtkRenderer.h"
+#include "vtkShaderProgram.h"
+#include "vtkTextureObject.h"
+#include "vtkTimerLog.h"
+#include "vtkUnstructuredGridBase.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
+#include "vtkWeakPointer.h"
+#include "vtk_glew.h"
+
+#include "vtkPiecewiseAdaptiveIntegrator.h"
+#include "vtkPiecewiseHomogeneousIntegrator.h"
+#include "vtkPiecewiseLinearIntegrator.h"
+#include "vtkPiecewiseLinearKernel.h"
+#include "vtkPiecewisePartialPreIntegrator.h"
+#include "vtkPiecewisePreIntegrator.h"
+#include "vtkPiecewiseQuadratureIntegrator.h"
+#include "vtkPiecewiseReferenceIntegrator.h"
+#include "vtkPiecewiseTransferFunction.h"
+
+#include "vtkPiecewiseProjectedTetrahedraShaders.h"
+#include "vtkPiecewiseVisibilitySort.h"
+
+#include <algorithm>
+#include <functional>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace Shaders = vtkPiecewiseProjectedTetrahedraShaders;
+
+namespace
+{
+// Local vertices of the face opposite each vertex of a tetrahedron.
+constexpr int FaceVertices[4][3] = { { 1, 2, 3 }, { 0, 2, 3 }, { 0, 1, 3 }, { 0, 1, 2 } };
+
+// Per-cell data, in vec4s: centroid, 4 scaled face planes, vertex scalars.
+constexpr int CellVec4s = 6;
+// Floats per vertex: the position (padded to 4), its cell's data and its
+// slab's transfer-function interval (value, slope, (x0, lo, hi, 0)).
+constexpr int VertexFloats = 4 + 4 * CellVec4s + 12;
+// The unbounded scalar interval of an unsplit cell (the pre-integration kernel).
+constexpr double Unbounded = 3e38;
+// Largest transfer-function model the pre-integration shader holds in uniforms.
+constexpr int MaximumBreakpoints = 1024;
+
+// Attenuation stored as float must stay finite (the per-unit-distance model
+// maps opacity 1 to infinity); beyond this a piece is opaque anyway.
+constexpr double MaximumStoredTau = 1e30;
+
+/// The Chebyshev fits of the Linear kernel's special functions, made once
+/// from the double-precision kernel (vtkPiecewiseLinearKernel), in
+/// u = (x - K)/(x + K): erfcx(x)(K + x) on u in [-1, 1], and F(x)(K^2 + x^2)/x
+/// (Dawson) on u in [-1, 0] and [0, 1] (its tail converges slowly in one piece).
+struct SpecialFunctionFits
+{
+  float Erfcx[Shaders::ErfcxTerms];
+  float DawsonLow[Shaders::DawsonTerms];
+  float DawsonHigh[Shaders::DawsonTerms];
+  std::vector<double> Coefficients[3]; // erfcx, Dawson low, Dawson high
+
+  /// The u of fit `which` at t in [-1, 1]; the function fitted (0 erfcx, else Dawson).
+  static double U(int which, double t)
+  {
+    return which == 0 ? t : (which == 1 ? 0.5 * (t - 1.0) : 0.5 * (t + 1.0));
+  }
+  static double Fitted(int which, double x)
+  {
+    const double k = Shaders::ChebyshevScale;
+    if (which == 0)
+    {
+      return vtkPiecewiseLinearKernel::Erfcx(x) * (k + x);
+    }
+    return x > 0.0 ? vtkPiecewiseLinearKernel::Dawson(x) * (k * k + x * x) / x : k * k;
+  }
+
+  SpecialFunctionFits()
+  {
+    const double pi = 3.14159265358979323846;
+    const double k = Shaders::ChebyshevScale;
+    for (int which = 0; which < 3; ++which)
+    {
+      const int n = which == 0 ? Shaders::ErfcxTerms : Shaders::DawsonTerms;
+      for (int m = 0; m < n; ++m)
+      {
+        double sum = 0.0;
+        for (int j = 0; j < n; ++j)
+        {
+          const double u = U(which, std::cos(pi * (j + 0.5) / n));
+          sum += Fitted(which, k * (1.0 + u) / (1.0 - u)) * std::cos(pi * m * (j + 0.5) / n);
+        }
+        this->Coefficients[which].push_back(sum * (m == 0 ? 1.0 : 2.0) / n);
+      }
+    }
+    std::copy(this->Coefficients[0].begin(), this->Coefficients[0].end(), this->Erfcx);
+    std::copy(this->Coefficients[1].begin(), this->Coefficients[1].end(), this->DawsonLow);
+    std::copy(this->Coefficients[2].begin(), this->Coefficients[2].end(), this->DawsonHigh);
+  }
+
+  /// The fitted function at x from the series (double arithmetic).
+  double Evaluate(int function, double x) const
+  {
+    const double k = Shaders::ChebyshevScale;
+    const double u = (x - k) / (x + k);
+    const int which = function == 0 ? 0 : (u < 0.0 ? 1 : 2);
+    const double t = which == 0 ? u : (which == 1 ? 2.0 * u + 1.0 : 2.0 * u - 1.0);
+    const std::vector<double>& c = this->Coefficients[which];
+    double b1 = 0.0, b2 = 0.0;
+    for (int m = static_cast<int>(c.size()) - 1; m >= 1; --m)
+    {
+      const double v = 2.0 * t * b1 - b2 + c[m];
+      b2 = b1;
+      b1 = v;
+    }
+    return t * b1 - b2 + c[0];
+  }
+};
+
+const SpecialFunctionFits& Fits()
+{
+  static const SpecialFunctionFits fits;
+  return fits;
+}
+
+/**
+ * Interval j (-1..n-1) of the model, as the GLSL reads it: L, tau =
+ * value + (s - x0) slope (L rgb, tau; tau capped to stay finite in float).
+ * Returns x0, the interval's start (the first breakpoint for j = -1, where
+ * the model is constant).
+ */
+double IntervalOf(const vtkPiecewiseTransferFunction* model, int j, float value[4], float slope[4])
+{
+  const int n = model->GetNumberOfBreakpoints();
+  const double x0 = model->GetBreakpoint(j >= 0 ? j : 0);
+  const vtkPiecewiseTransferFunction::Value v0 = model->ValueIn(j, x0);
+  const double start[4] = { v0.L[0], v0.L[1], v0.L[2], std::min(v0.Tau, MaximumStoredTau) };
+  double rate[4] = { 0.0, 0.0, 0.0, 0.0 };
+  if (j >= 0 && j + 1 < n) // the constant regions at both ends have slope 0
+  {
+    const double x1 = model->GetBreakpoint(j + 1);
+    const vtkPiecewiseTransferFunction::Value v1 = model->ValueIn(j, x1);
+    const double end[4] = { v1.L[0], v1.L[1], v1.L[2], std::min(v1.Tau, MaximumStoredTau) };
+    for (int k = 0; k < 4; ++k)
+    {
+      rate[k] = (end[k] - start[k]) / (x1 - x0);
+    }
+  }
+  for (int k = 0; k < 4; ++k)
+  {
+    value[k] = static_cast<float>(start[k]);
+    slope[k] = static_cast<float>(rate[k]);
+  }
+  return x0;
+}
+
+/// Column-major float copy of a 4x4 matrix for glUniformMatrix4fv.
+void ColumnMajor(const vtkMatrix4x4* m, float out[16])
+{
+  for (int r = 0; r < 4; ++r)
+  {
+    for (int c = 0; c < 4; ++c)
+    {
+      out[c * 4 + r] = static_cast<float>(m->GetElement(r, c));
+    }
+  }
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+class vtkPiecewiseProjectedTetrahedraMapper::vtkInternals
+{
+public:
+  // The mesh, rebuilt when the input or the scalars change.
+  const void* MeshInput = nullptr;
+  vtkMTimeType MeshTime = 0;
+  const void* MeshScalars = nullptr;
+  vtkMTimeType MeshScalarsTime = 0;
+  int MeshCellFlag = -1;
+  double Shift[3] = { 0.0, 0.0, 0.0 };
+  // One record per drawn tetrahedron (local coordinates).
+  struct Tet
+  {
+    double P[4][3];
+    std::int64_t Id[4]; // point ids (orders edges the same way in every cell)
+    double S[4];        // scalars at the vertices (cell scalars: four equal)
+    double G[3];        // scalar gradient
+    double Centroid[3];
+    int Face[4][3];     // outward windings, local vertex indices
+    float Data[4 * CellVec4s]; // centroid, scaled face planes, vertex scalars
+  };
+  std::vector<Tet> Tets;
+
+  // Slabs: each cell cut at the breakpoints inside its scalar range into
+  // convex pieces lying in one interval of the model (one piece when none
+  // is inside, or for the pre-integration kernel); transparent ones dropped.
+  std::vector<float> SlabSignature;         // the model and mode they were built for
+  std::vector<float> Vertices;              // VertexFloats per vertex
+  std::vector<std::uint32_t> SlabTriangles; // back-to-front order within a slab irrelevant
+  std::vector<std::uint32_t> SlabFirst;     // per slab: first index into SlabTriangles
+  std::vector<std::array<double, 2>> SlabRange; // per slab: its scalar range
+  std::vector<std::uint32_t> TetSlabs;      // per cell: first slab (size cells + 1)
+  bool SlabsUploaded = false;
+  vtkIdType SkippedCells = 0;              // not tetrahedra, degenerate or NaN
+  vtkPiecewiseVisibilitySort Sort;
+  std::vector<std::uint32_t> Order;
+  std::vector<std::uint32_t> Indices;
+
+  // OpenGL resources.
+  vtkNew<vtkOpenGLBufferObject> VBO;
+  vtkNew<vtkOpenGLBufferObject> IBO;
+  vtkNew<vtkOpenGLVertexArrayObject> VAO;
+  vtkShaderProgram* VAOProgram = nullptr;
+  vtkNew<vtkTextureObject> PsiTexture;
+  std::shared_ptr<const std::vector<float>> PsiTable;
+  vtkNew<vtkTextureObject> PreTauTexture;
+  vtkNew<vtkTextureObject> PreColorTexture;
+  vtkMTimeType PreKey = 0;
+  const void* PreIntegrator = nullptr;
+  vtkNew<vtkOpenGLFramebufferObject> FBO;
+  int FBOSize[2] = { 0, 0 };
+  std::unique_ptr<vtkOpenGLQuadHelper> Quad;
+
+  // The float image of the last render, read back on demand.
+  vtkNew<vtkImageData> Image;
+  vtkWeakPointer<vtkOpenGLRenderWindow> ImageWindow;
+  bool ImageStale = false;
+
+  bool WarnedSkipped = false;
+
+  bool UpdateMesh(vtkPiecewiseProjectedTetrahedraMapper* self, vtkUnstructuredGridBase* input,
+    vtkDataArray* scalars, int cellFlag);
+  void BuildSlabs(const vtkPiecewiseTransferFunction* model, bool split);
+  void AppendSlab(const Tet& tet, const vtkPiecewiseTransferFunction* model, int j, double a,
+    double b, bool whole);
+  vtkShaderProgram* ReadyProgram(vtkOpenGLRenderWindow* renWin, int kernel, int capacity);
+  void ReleaseGraphicsResources(vtkWindow* window);
+};
+
+//------------------------------------------------------------------------------
+bool vtkPiecewiseProjectedTetrahedraMapper::vtkInternals::UpdateMesh(
+  vtkPiecewiseProjectedTetrahedraMapper* self, vtkUnstructuredGridBase* input,
+  vtkDataArray* scalars, int cellFlag)
+{
+  if (this->MeshInput == input && this->MeshTime == input->GetMTime() &&
+    this->MeshScalars == scalars && this->MeshScalarsTime == scalars->GetMTime() &&
+    this->MeshCellFlag == cellFlag)
+  {
+    return true;
+  }
+  this->MeshInput = input;
+  this->MeshTime = input->GetMTime();
+  this->MeshScalars = scalars;
+  this->MeshScalarsTime = scalars->GetMTime();
+  this->MeshCellFlag = cellFlag;
+  this->Tets.clear();
+  this->SlabSignature.clear(); // rebuild the slabs
+  this->SkippedCells = 0;
+
+  double bounds[6];
+  input->GetBounds(bounds);
+  for (int k = 0; k < 3; ++k)
+  {
+    // Local coordinates relative to the centre keep float precision.
+    this->Shift[k] = 0.5 * (bounds[2 * k] + bounds[2 * k + 1]);
+  }
+  const vtkIdType numPoints = input->GetNumberOfPoints();
+  std::vector<double> points(3 * static_cast<size_t>(numPoints));
+  for (vtkIdType i = 0; i < numPoints; ++i)
+  {
+    double p[3];
+    input->GetPoint(i, p);
+    for (int k = 0; k < 3; ++k)
+    {
+      points[3 * i + k] = p[k] - this->Shift[k];
+    }
+  }
+
+  std::vector<std::array<std::int64_t, 4>> cells;
+  vtkNew<vtkIdList> ids;
+  const vtkIdType numCells = input->GetNumberOfCells();
+  for (vtkIdType c = 0; c < numCells; ++c)
+  {
+    if (input->GetCellType(c) != VTK_TETRA)
+    {
+      ++this->SkippedCells;
+      continue;
+    }
+    input->GetCellPoints(c, ids);
+    std::array<std::int64_t, 4> pid;
+    const double* p[4];
+    double s[4];
+    bool finite = true;
+    for (int v = 0; v < 4; ++v)
+    {
+      pid[v] = ids->GetId(v);
+      p[v] = points.data() + 3 * pid[v];
+      s[v] = scalars->GetComponent(cellFlag ? c : pid[v], 0);
+      finite = finite && std::isfinite(s[v]);
+    }
+    double e[3][3], longest = 0.0;
+    for (int v = 0; v < 3; ++v)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        e[v][k] = p[v + 1][k] - p[0][k];
+      }
+    }
+    for (int a = 0; a < 4; ++a)
+    {
+      for (int b = a + 1; b < 4; ++b)
+      {
+        const double d[3] = { p[b][0] - p[a][0], p[b][1] - p[a][1], p[b][2] - p[a][2] };
+        longest = std::max(longest, std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]));
+      }
+    }
+    const double det = e[0][0] * (e[1][1] * e[2][2] - e[1][2] * e[2][1]) -
+      e[0][1] * (e[1][0] * e[2][2] - e[1][2] * e[2][0]) +
+      e[0][2] * (e[1][0] * e[2][1] - e[1][1] * e[2][0]);
+    // Degenerate (volume below 1e-12 longest edge cubed, as the float
+    // filter) or NaN scalars (transparent): not drawn.
+    if (!finite || !(std::abs(det) > 6e-12 * longest * longest * longest))
+    {
+      ++this->SkippedCells;
+      continue;
+    }
+    cells.push_back(pid);
+    Tet tet;
+    for (int v = 0; v < 4; ++v)
+    {
+      std::copy_n(p[v], 3, tet.P[v]);
+      tet.Id[v] = pid[v];
+      tet.S[v] = cellFlag ? s[0] : s[v];
+    }
+    for (int k = 0; k < 3; ++k)
+    {
+      tet.Centroid[k] = 0.25 * (p[0][k] + p[1][k] + p[2][k] + p[3][k]);
+    }
+    // Gradient (for ordering and orienting the slabs only): J^-T ds.
+    {
+      const double ds[3] = { tet.S[1] - tet.S[0], tet.S[2] - tet.S[0], tet.S[3] - tet.S[0] };
+      const double c12[3] = { e[1][1] * e[2][2] - e[1][2] * e[2][1],
+        e[1][2] * e[2][0] - e[1][0] * e[2][2], e[1][0] * e[2][1] - e[1][1] * e[2][0] };
+      const double c20[3] = { e[2][1] * e[0][2] - e[2][2] * e[0][1],
+        e[2][2] * e[0][0] - e[2][0] * e[0][2], e[2][0] * e[0][1] - e[2][1] * e[0][0] };
+      const double c01[3] = { e[0][1] * e[1][2] - e[0][2] * e[1][1],
+        e[0][2] * e[1][0] - e[0][0] * e[1][2], e[0][0] * e[1][1] - e[0][1] * e[1][0] };
+      for (int k = 0; k < 3; ++k)
+      {
+        tet.G[k] = (ds[0] * c12[k] + ds[1] * c20[k] + ds[2] * c01[k]) / det;
+      }
+    }
+    float* data = tet.Data;
+    for (int k = 0; k < 3; ++k)
+    {
+      *data++ = static_cast<float>(tet.Centroid[k]);
+    }
+    *data++ = 0.0f;
+    for (int f = 0; f < 4; ++f)
+    {
+      int a = FaceVertices[f][0], b = FaceVertices[f][1], c2 = FaceVertices[f][2];
+      double u[3], w[3], n[3];
+      for (int k = 0; k < 3; ++k)
+      {
+        u[k] = p[b][k] - p[a][k];
+        w[k] = p[c2][k] - p[a][k];
+      }
+      n[0] = u[1] * w[2] - u[2] * w[1];
+      n[1] = u[2] * w[0] - u[0] * w[2];
+      n[2] = u[0] * w[1] - u[1] * w[0];
+      const double toOpposite = n[0] * (p[f][0] - p[a][0]) + n[1] * (p[f][1] - p[a][1]) +
+        n[2] * (p[f][2] - p[a][2]);
+      if (toOpposite > 0.0)
+      {
+        // Outward winding: counter-clockwise seen from outside.
+        std::swap(b, c2);
+        for (double& x : n)
+        {
+          x = -x;
+        }
+      }
+      // Scaled so that -(n.x + d) is the barycentric coordinate of vertex f
+      // (1 there, 0 on the face): the scalar is then interpolated with
+      // weights in [0, 1] rather than through a gradient, which loses all
+      // precision in float for slivers.
+      double d = 0.0, h = 0.0;
+      for (int k = 0; k < 3; ++k)
+      {
+        d -= n[k] * (p[a][k] - tet.Centroid[k]);
+        h -= n[k] * (p[f][k] - tet.Centroid[k]);
+      }
+      h -= d;
+      for (int k = 0; k < 3; ++k)
+      {
+        *data++ = static_cast<float>(n[k] / h);
+      }
+      *data++ = static_cast<float>(d / h);
+      tet.Face[f][0] = a;
+      tet.Face[f][1] = b;
+      tet.Face[f][2] = c2;
+    }
+    for (int v = 0; v < 4; ++v)
+    {
+      *data++ = static_cast<float>(tet.S[v]);
+    }
+    this->Tets.push_back(tet);
+  }
+  if (this->SkippedCells > 0 && !this->WarnedSkipped)
+  {
+    vtkWarningWithObjectMacro(self, << this->SkippedCells
+                                    << " cells are not drawn (not tetrahedra, degenerate, or "
+                                       "NaN scalars).");
+    this->WarnedSkipped = true;
+  }
+  this->Sort.Build(cells, points.data());
+  return !cells.empty();
+}
+
+//------------------------------------------------------------------------------
+void vtkPiecewiseProjectedTetrahedraMapper::vtkInternals::AppendSlab(const Tet& tet,
+  const vtkPiecewiseTransferFunction* model, int j, double a, double b, bool whole)
+{
+  // The interval's linear expression, then the slab's scalar bounds.
+  float extra[12];
+  extra[8] = static_cast<float>(IntervalOf(model, j, extra, extra + 4));
+  // A whole cell has no iso-plane faces: unbounded, so that the shader's
+  // iso-plane test, ill-conditioned where the field is (nearly) constant,
+  // never applies to it.
+  extra[9] = static_cast<float>(whole ? -Unbounded : a);
+  extra[10] = static_cast<float>(whole ? Unbounded : b);
+  extra[11] = 0.0f;
+
+  using Point = std::array<double, 3>;
+  auto vertex = [this, &tet, &extra](const double* x) {
+    const auto index = static_cast<std::uint32_t>(this->Vertices.size() / VertexFloats);
+    for (int k = 0; k < 3; ++k)
+    {
+      this->Vertices.push_back(static_cast<float>(x[k]));
+    }
+    this->Vertices.push_back(0.0f);
+    this->Vertices.insert(this->Vertices.end(), tet.Data, tet.Data + 4 * CellVec4s);
+    this->Vertices.insert(this->Vertices.end(), extra, extra + 12);
+    return index;
+  };
+  // A convex polygon, counter-clockwise seen from outside the slab: a fan.
+  auto polygon = [this, &vertex](const std::vector<Point>& points) {
+    if (points.size() < 3)
+    {
+      return;
+    }
+    std::vector<std::uint32_t> ids;
+    for (const Point& q : points)
+    {
+      ids.push_back(vertex(q.data()));
+    }
+    for (size_t i = 1; i + 1 < ids.size(); ++i)
+    {
+      this->SlabTriangles.insert(this->SlabTriangles.end(), { ids[0], ids[i], ids[i + 1] });
+    }
+  };
+
+  this->SlabFirst.push_back(static_cast<std::uint32_t>(this->SlabTriangles.size()));
+  this->SlabRange.push_back({ { a, b } });
+  if (whole)
+  {
+    std::uint32_t ids[4];
+    for (int v = 0; v < 4; ++v)
+    {
+      ids[v] = vertex(tet.P[v]);
+    }
+    for (const auto& face : tet.Face)
+    {
+      this->SlabTriangles.insert(
+        this->SlabTriangles.end(), { ids[face[0]], ids[face[1]], ids[face[2]] });
+    }
+    return;
+  }
+  // The tetrahedron's faces clipped to a <= s <= b (Sutherland-Hodgman on
+  // the linear scalar), then the iso-polygons at a and b that close it.
+  // Every point at a level lies on an edge of the tetrahedron and is
+  // computed from that edge's end points in point-id order, so the faces,
+  // the iso-polygons and the neighbouring cells share bit-identical
+  // vertices: GL rasterises their common edges without cracks or overlaps.
+  auto edgePoint = [&tet](int v, int w, double level) {
+    if (tet.Id[w] < tet.Id[v])
+    {
+      std::swap(v, w);
+    }
+    const double t = (level - tet.S[v]) / (tet.S[w] - tet.S[v]);
+    return Point{ { tet.P[v][0] + t * (tet.P[w][0] - tet.P[v][0]),
+      tet.P[v][1] + t * (tet.P[w][1] - tet.P[v][1]),
+      tet.P[v][2] + t * (tet.P[w][2] - tet.P[v][2]) } };
+  };
+  struct Corner
+  {
+    Point X;
+    double S;
+    int A, B; // the vertex (A == B) or the edge it lies on
+  };
+  auto clip = [&edgePoint](const std::vector<Corner>& in, double level, double sign) {
+    std::vector<Corner> out;
+    for (size_t i = 0; i < in.size(); ++i)
+    {
+      const Corner& c0 = in[i];
+      const Corner& c1 = in[(i + 1) % in.size()];
+      const double d0 = sign * (c0.S - level), d1 = sign * (c1.S - level);
+      if (d0 >= 0.0)
+      {
+        out.push_back(c0);
+      }
+      if ((d0 >= 0.0) != (d1 >= 0.0))
+      {
+        // Both corners lie on one edge of the face: its two vertices.
+        int ends[4] = { c0.A, c0.B, c1.A, c1.B };
+        std::sort(ends, ends + 4);
+        const int v = ends[0], w = *std::find_if(ends, ends + 4, [v](int x) { return x != v; });
+        out.push_back({ edgePoint(v, w, level), level, v, w });
+      }
+    }
+    return out;
+  };
+  for (const auto& face : tet.Face)
+  {
+    std::vector<Corner> corners;
+    for (const int v : face)
+    {
+      corners.push_back({ { { tet.P[v][0], tet.P[v][1], tet.P[v][2] } }, tet.S[v], v, v });
+    }
+    corners = clip(clip(corners, a, 1.0), b, -1.0);
+    std::vector<Point> points;
+    for (const Corner& c : corners)
+    {
+      points.push_back(c.X);
+    }
+    polygon(points);
+  }
+  const double* g = tet.G;
+  const double gg = std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
+  const double lo = *std::min_element(tet.S, tet.S + 4), hi = *std::max_element(tet.S, tet.S + 4);
+  for (int side = 0; side < 2; ++side)
+  {
+    const double level = side ? b : a;
+    if (!(gg > 0.0) || (side ? !(level < hi) : !(level > lo)))
+    {
+      continue; // the slab reaches the cell's boundary on this side
+    }
+    // The tetrahedron's section at the level: 3 or 4 points on its edges.
+    std::vector<Point> points;
+    for (int v = 0; v < 4; ++v)
+    {
+      for (int w = v + 1; w < 4; ++w)
+      {
+        const double dv = tet.S[v] - level, dw = tet.S[w] - level;
+        if ((dv < 0.0 && dw > 0.0) || (dv > 0.0 && dw < 0.0))
+        {
+          points.push_back(edgePoint(v, w, level));
+        }
+        else if (dv == 0.0 && w == v + 1)
+        {
+          points.push_back({ { tet.P[v][0], tet.P[v][1], tet.P[v][2] } });
+        }
+      }
+    }
+    if (tet.S[3] == level)
+    {
+      points.push_back({ { tet.P[3][0], tet.P[3][1], tet.P[3][2] } });
+    }
+    if (points.size() < 3)
+    {
+      continue;
+    }
+    // Counter-clockwise about the outward normal: +g at the top level b,
+    // -g at the bottom level a.
+    Point c = { { 0.0, 0.0, 0.0 } };
+    for (const Point& q : points)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        c[k] += q[k] / points.size();
+      }
+    }
+    const double nrm[3] = { g[0] / gg, g[1] / gg, g[2] / gg };
+    double u[3] = { points[0][0] - c[0], points[0][1] - c[1], points[0][2] - c[2] };
+    const double w[3] = { nrm[1] * u[2] - nrm[2] * u[1], nrm[2] * u[0] - nrm[0] * u[2],
+      nrm[0] * u[1] - nrm[1] * u[0] };
+    std::vector<std::pair<double, Point>> sorted;
+    for (const Point& q : points)
+    {
+      const double r[3] = { q[0] - c[0], q[1] - c[1], q[2] - c[2] };
+      sorted.emplace_back(std::atan2(r[0] * w[0] + r[1] * w[1] + r[2] * w[2],
+                            r[0] * u[0] + r[1] * u[1] + r[2] * u[2]),
+        q);
+    }
+    std::sort(sorted.begin(), sorted.end(),
+      [](const std::pair<double, Point>& x, const std::pair<double, Point>& y) {
+        return x.first < y.first;
+      });
+    points.clear();
+    for (const auto& e : sorted)
+    {
+      points.push_back(e.second);
+    }
+    if (!side)
+    {
+      std::reverse(points.begin(), points.end());
+    }
+    polygon(points);
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkPiecewiseProjectedTetrahedraMapper::vtkInternals::BuildSlabs(
+  const vtkPiecewiseTransferFunction* model, bool split)
+{
+  this->Vertices.clear();
+  this->SlabTriangles.clear();
+  this->SlabFirst.clear();
+  this->SlabRange.clear();
+  this->TetSlabs.assign(1, 0);
+  this->SlabsUploaded = false;
+  const int n = model->GetNumberOfBreakpoints();
+  // tau is linear on an interval and not negative: zero at both ends of a
+  // range inside it means the range is transparent.
+  auto clearOn = [model](int j, double a, double b) {
+    return model->ValueIn(j, a).Tau == 0.0 && model->ValueIn(j, b).Tau == 0.0;
+  };
+  for (const Tet& tet : this->Tets)
+  {
+    const double lo = *std::min_element(tet.S, tet.S + 4);
+    const double hi = *std::max_element(tet.S, tet.S + 4);
+    // Pieces [a, b] of the range, one per interval of the model it meets.
+    std::vector<double> cuts = { lo };
+    for (int j = model->Locate(lo) + 1; j < n && model->GetBreakpoint(j) < hi; ++j)
+    {
+      if (model->GetBreakpoint(j) > lo)
+      {
+        cuts.push_back(model->GetBreakpoint(j));
+      }
+    }
+    cuts.push_back(hi);
+    const size_t pieces = std::max<size_t>(1, cuts.size() - 1);
+    bool transparent = true;
+    std::vector<int> intervals(pieces);
+    for (size_t i = 0; i < pieces; ++i)
+    {
+      const double a = cuts[i], b = cuts[std::min(i + 1, cuts.size() - 1)];
+      intervals[i] = model->Locate(0.5 * (a + b));
+      transparent = transparent && clearOn(intervals[i], a, b);
+    }
+    if (!transparent)
+    {
+      if (!split)
+      {
+        // The whole cell, unbounded: the kernel integrates across breakpoints.
+        this->AppendSlab(tet, model, intervals[0], -Unbounded, Unbounded, true);
+      }
+      else
+      {
+        for (size_t i = 0; i < pieces; ++i)
+        {
+          const double a = cuts[i], b = cuts[std::min(i + 1, cuts.size() - 1)];
+          if (!clearOn(intervals[i], a, b))
+          {
+            this->AppendSlab(tet, model, intervals[i], a, b, pieces == 1);
+          }
+        }
+      }
+    }
+    this->TetSlabs.push_back(static_cast<std::uint32_t>(this->SlabFirst.size()));
+  }
+  this->SlabFirst.push_back(static_cast<std::uint32_t>(this->SlabTriangles.size()));
+}
+
+//------------------------------------------------------------------------------
+vtkShaderProgram* vtkPiecewiseProjectedTetrahedraMapper::vtkInternals::ReadyProgram(
+  vtkOpenGLRenderWindow* renWin, int kernel, int capacity)
+{
+  static const char* defines[] = { "", "#define KERNEL_HOMOGENEOUS\n", "#define KERNEL_LINEAR\n",
+    "#define KERNEL_PSI_TABLE\n", "#define KERNEL_PRE_INTEGRATION\n" };
+  std::string fs = Shaders::FragmentShader;
+  const std::string header = std::string("//VTK::System::Dec\n") + defines[kernel] +
+    "#define ERFCX_TERMS " + std::to_string(Shaders::ErfcxTerms) + "\n" +
+    "#define DAWSON_TERMS " + std::to_string(Shaders::DawsonTerms) + "\n" +
+    "#define CHEBYSHEV_SCALE " + std::to_string(Shaders::ChebyshevScale) + "\n" +
+    "#define TF_CAPACITY " + std::to_string(capacity) + "\n" +
+    "#define SERIES_MAXIMUM " + std::to_string(Shaders::SeriesMaximum) + "\n" +
+    "#define SERIES_TERMS " + std::to_string(Shaders::SeriesTerms) + "\n";
+  vtkShaderProgram::Substitute(fs, "//VTK::System::Dec\n", header, false);
+  return renWin->GetShaderCache()->ReadyShaderProgram(Shaders::VertexShader, fs.c_str(), "");
+}
+
+//------------------------------------------------------------------------------
+void vtkPiecewiseProjectedTetrahedraMapper::vtkInternals::ReleaseGraphicsResources(
+  vtkWindow* window)
+{
+  this->VBO->ReleaseGraphicsResources();
+  this->SlabsUploaded = false;
+  this->IBO->ReleaseGraphicsResources();
+  this->VAO->ReleaseGraphicsResources();
+  this->VAOProgram = nullptr;
+  for (vtkTextureObject* t :
+    { this->PsiTexture.Get(), this->PreTauTexture.Get(), this->PreColorTexture.Get() })
+  {
+    t->ReleaseGraphicsResources(window);
+  }
+  this->PsiTable.reset();
+  this->PreIntegrator = nullptr;
+  this->PreKey = 0;
+  this->FBO->ReleaseGraphicsResources(window);
+  this->ImageStale = false; // its framebuffer is gone
+  this->FBOSize[0] = this->FBOSize[1] = 0;
+  this->Quad.reset();
+}
+
+//------------------------------------------------------------------------------
+vtkStandardNewMacro(vtkPiecewiseProjectedTetrahedraMapper);
+vtkCxxSetObjectMacro(
+  vtkPiecewiseProjectedTetrahedraMapper, RayIntegrator, vtkUnstructuredGridVolumeRayIntegrator);
+
+//------------------------------------------------------------------------------
+vtkPiecewiseProjectedTetrahedraMapper::vtkPiecewiseProjectedTetrahedraMapper()
+  : RayIntegrator(nullptr)
+  , Kernel(KERNEL_NONE)
+  , VisibilitySort(SORT_MPVO)
+  , NumberOfTetrahedra(0)
+  , NumberOfSlabs(0)
+  , NumberOfForcedCells(0)
+  , LastSortTime(0.0)
+  , Internals(new vtkInternals)
+{
+}
+
+//------------------------------------------------------------------------------
+vtkPiecewiseProjectedTetrahedraMapper::~vtkPiecewiseProjectedTetrahedraMapper()
+{
+  this->SetRayIntegrator(nullptr);
+  delete this->Internals;
+}
+
+//------------------------------------------------------------------------------
+int vtkPiecewiseProjectedTetrahedraMapper::GetKernelFor(
+  vtkUnstructuredGridVolumeRayIntegrator* integrator)
+{
+  if (vtkPiecewiseHomogeneousIntegrator::SafeDownCast(integrator))
+  {
+    return KERNEL_HOMOGENEOUS;
+  }
+  if (vtkPiecewisePartialPreIntegrator::SafeDownCast(integrator))
+  {
+    return KERNEL_PSI_TABLE;
+  }
+  if (vtkPiecewisePreIntegrator::SafeDownCast(integrator))
+  {
+    return KERNEL_PRE_INTEGRATION;
+  }
+  // The exact kernel stands in for the integrators without a GPU kernel.
+  if (vtkPiecewiseLinearIntegrator::SafeDownCast(integrator) ||
+    vtkPiecewiseAdaptiveIntegrator::SafeDownCast(integrator) ||
+    vtkPiecewiseReferenceIntegrator::SafeDownCast(integrator) ||
+    vtkPiecewiseQuadratureIntegrator::SafeDownCast(integrator))
+  {
+    return KERNEL_LINEAR;
+  }
+  return KERNEL_NONE;
+}
+
+//------------------------------------------------------------------------------
+double vtkPiecewiseProjectedTetrahedraMapper::GetSpecialFunctionFitError()
+{
+  const SpecialFunctionFits& fits = Fits();
+  double worst = 0.0;
+  for (int i = 0; i <= 20000; ++i)
+  {
+    // Dense near 0, logarithmic up to 1e6.
+    const double x = i < 10000 ? 10.0 * i / 10000.0 : 10.0 * std::pow(1e5, (i - 10000) / 10000.0);
+    const double fe = SpecialFunctionFits::Fitted(0, x);
+    const double fd = SpecialFunctionFits::Fitted(1, x);
+    worst = std::max(worst, std::abs(fits.Evaluate(0, x) - fe) / fe);
+    worst = std::max(worst, std::abs(fits.Evaluate(1, x) - fd) / fd);
+  }
+  return worst;
+}
+
+//------------------------------------------------------------------------------
+vtkImageData* vtkPiecewiseProjectedTetrahedraMapper::GetFloatImage()
+{
+  vtkInternals* internals = this->Internals;
+  vtkOpenGLRenderWindow* renWin = internals->ImageWindow;
+  if (internals->ImageStale && renWin)
+  {
+    // Read the float framebuffer of the last render.
+    renWin->MakeCurrent();
+    vtkOpenGLState* ostate = renWin->GetState();
+    const int width = internals->FBOSize[0], height = internals->FBOSize[1];
+    vtkImageData* image = internals->Image;
+    image->SetDimensions(width, height, 1);
+    image->SetSpacing(1.0, 1.0, 1.0);
+    image->SetOrigin(0.0, 0.0, 0.0);
+    vtkNew<vtkFloatArray> rgba;
+    rgba->SetName("RGBA");
+    rgba->SetNumberOfComponents(4);
+    rgba->SetNumberOfTuples(static_cast<vtkIdType>(width) * height);
+    ostate->PushFramebufferBindings();
+    internals->FBO->Bind();
+    internals->FBO->ActivateReadBuffer(0);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, width, height, GL_RGBA, GL_FLOAT, rgba->GetPointer(0));
+    ostate->PopFramebufferBindings();
+    image->GetPointData()->SetScalars(rgba);
+    image->Modified();
+  }
+  internals->ImageStale = false;
+  return internals->Image;
+}
+
+//------------------------------------------------------------------------------
+void vtkPiecewiseProjectedTetrahedraMapper::ReleaseGraphicsResources(vtkWindow* window)
+{
+  this->Internals->ReleaseGraphicsResources(window);
+  this->Superclass::ReleaseGraphicsResources(window);
+}
+
+//------------------------------------------------------------------------------
+void vtkPiecewiseProjectedTetrahedraMapper::Render(vtkRenderer* renderer, vtkVolume* volume)
+{
+  vtkInternals* internals = this->Internals;
+  this->Kernel = KERNEL_NONE;
+  this->NumberOfTetrahedra = 0;
+  this->NumberOfSlabs = 0;
+  this->TimeToDraw = 0.0;
+  // The float image is the last render's: empty until this one draws.
+  internals->ImageStale = false;
+  internals->Image->Initialize();
+  vtkOpenGLRenderWindow* renWin = vtkOpenGLRenderWindow::SafeDownCast(renderer->GetRenderWindow());
+  vtkUnstructuredGridBase* input = this->GetInput();
+  if (!renWin || !input || !volume || !volume->GetProperty())
+  {
+    vtkErrorMacro("Needs an OpenGL render window, an input and a volume with a property.");
+    return;
+  }
+  if (input->GetNumberOfCells() == 0)
+  {
+    return; // nothing to draw, as the float filter: not an error
+  }
+  vtkNew<vtkTimerLog> drawTimer;
+  drawTimer->StartTimer();
+  if (!this->RayIntegrator)
+  {
+    vtkNew<vtkPiecewiseLinearIntegrator> linear;
+    this->SetRayIntegrator(linear);
+  }
+  const int kernel = GetKernelFor(this->RayIntegrator);
+  if (kernel == KERNEL_NONE)
+  {
+    vtkErrorMacro(<< this->RayIntegrator->GetClassName()
+                  << " has no GPU kernel: use a Piecewise integrator. Nothing drawn.");
+    return;
+  }
+  int cellFlag = 0;
+  vtkDataArray* scalars = vtkAbstractMapper::GetScalars(
+    input, this->ScalarMode, this->ArrayAccessMode, this->ArrayId, this->ArrayName, cellFlag);
+  if (!scalars)
+  {
+    vtkErrorMacro("No scalars to render. Nothing drawn.");
+    return;
+  }
+  if (scalars->GetNumberOfComponents() != 1)
+  {
+    vtkErrorMacro("Only one-component scalars are supported (got "
+      << scalars->GetNumberOfComponents() << "). Nothing drawn.");
+    return;
+  }
+  auto* integrator = vtkPiecewiseRayIntegrator::SafeDownCast(this->RayIntegrator);
+  integrator->Initialize(volume, scalars);
+  const vtkPiecewiseTransferFunction* model =
+    integrator->IsValid() ? integrator->GetTransferFunctionModel(0) : nullptr;
+  if (!model || model->GetNumberOfBreakpoints() == 0)
+  {
+    return; // the integrator reported why; it would add nothing to any ray
+  }
+  if (!internals->UpdateMesh(this, input, scalars, cellFlag))
+  {
+    return;
+  }
+  if (kernel == KERNEL_PRE_INTEGRATION && model->GetNumberOfBreakpoints() > MaximumBreakpoints)
+  {
+    // Only the pre-integration kernel reads the whole model in the shader.
+    vtkErrorMacro("The transfer-function model has " << model->GetNumberOfBreakpoints()
+                  << " breakpoints; the pre-integration kernel holds at most "
+                  << MaximumBreakpoints
+                  << " (raise TransferFunctionTolerance or simplify the functions).");
+    return;
+  }
+
+  int width, height, originX, originY;
+  renderer->GetTiledSizeAndOrigin(&width, &height, &originX, &originY);
+  if (width < 1 || height < 1)
+  {
+    return;
+  }
+
+  // Camera and volume transforms, into the mesh's local frame (minus Shift).
+  vtkCamera* camera = renderer->GetActiveCamera();
+  vtkNew<vtkMatrix4x4> localToWorld;
+  localToWorld->DeepCopy(volume->GetMatrix());
+  {
+    vtkNew<vtkMatrix4x4> shift;
+    for (int k = 0; k < 3; ++k)
+    {
+      shift->SetElement(k, 3, internals->Shift[k]);
+    }
+    vtkMatrix4x4::Multiply4x4(localToWorld, shift, localToWorld);
+  }
+  vtkNew<vtkMatrix4x4> worldToLocal;
+  vtkMatrix4x4::Invert(localToWorld, worldToLocal);
+  vtkNew<vtkMatrix4x4> localToDevice;
+  vtkMatrix4x4::Multiply4x4(
+    camera->GetCompositeProjectionTransformMatrix(renderer->GetTiledAspectRatio(), -1, 1),
+    localToWorld, localToDevice);
+  const bool parallel = camera->GetParallelProjection() != 0;
+  double dop[3], position[4], range[2];
+  camera->GetDirectionOfProjection(dop);
+  camera->GetPosition(position);
+  camera->GetClippingRange(range);
+  position[3] = 1.0;
+  double eyeLocal[4], directionLocal[4];
+  worldToLocal->MultiplyPoint(position, eyeLocal);
+  const double dop4[4] = { dop[0], dop[1], dop[2], 0.0 };
+  worldToLocal->MultiplyPoint(dop4, directionLocal);
+  // Near plane: dop.(x - (eye + near dop)) >= 0 in world, pulled back.
+  const double nearWorld[4] = { dop[0], dop[1], dop[2],
+    -(dop[0] * (position[0] + range[0] * dop[0]) + dop[1] * (position[1] + range[0] * dop[1]) +
+      dop[2] * (position[2] + range[0] * dop[2])) };
+  float nearLocal[4];
+  for (int j = 0; j < 4; ++j)
+  {
+    double v = 0.0;
+    for (int i = 0; i < 4; ++i)
+    {
+      v += nearWorld[i] * localToWorld->GetElement(i, j);
+    }
+    nearLocal[j] = static_cast<float>(v);
+  }
+  float lengthMatrix[9];
+  for (int r = 0; r < 3; ++r)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      lengthMatrix[c * 3 + r] = static_cast<float>(localToWorld->GetElement(r, c));
+    }
+  }
+  const bool mirrored = localToWorld->Determinant() < 0.0;
+
+  // The transfer-function model: breakpoints and per interval (value, slope)
+  // (the pre-integration kernel reads them); the slabs are rebuilt when the
+  // model or the kernel's need to split changes.
+  const int numBreakpoints = model->GetNumberOfBreakpoints();
+  int capacity = 16;
+  while (capacity < numBreakpoints)
+  {
+    capacity *= 2; // one program per power of two
+  }
+  std::vector<float> breakpoints(4 * static_cast<size_t>((capacity + 3) / 4), 0.0f);
+  std::vector<float> intervals;
+  intervals.reserve(8 * static_cast<size_t>(numBreakpoints + 1));
+  for (int j = -1; j < numBreakpoints; ++j)
+  {
+    float value[4], slope[4];
+    const double x0 = IntervalOf(model, j, value, slope);
+    intervals.insert(intervals.end(), value, value + 4);
+    intervals.insert(intervals.end(), slope, slope + 4);
+    if (j >= 0)
+    {
+      breakpoints[j] = static_cast<float>(x0);
+    }
+  }
+  {
+    const bool split = kernel != KERNEL_PRE_INTEGRATION;
+    std::vector<float> signature(breakpoints.begin(), breakpoints.begin() + numBreakpoints);
+    signature.insert(signature.end(), intervals.begin(), intervals.end());
+    signature.push_back(split ? 1.0f : 0.0f);
+    if (signature != internals->SlabSignature)
+    {
+      internals->BuildSlabs(model, split);
+      internals->SlabSignature.swap(signature);
+    }
+  }
+
+  // Visibility order.
+  vtkNew<vtkTimerLog> timer;
+  timer->StartTimer();
+  internals->Sort.Sort(eyeLocal, directionLocal, parallel, this->VisibilitySort == SORT_MPVO,
+    internals->Order);
+  // Within a cell, slabs are separated by parallel iso-planes. Along every
+  // ray from the eye the scalar is monotone from the eye's value sEye (the
+  // cell's linear field extended), so of two slabs on the same side of sEye
+  // the one farther from it in scalar is farther along the ray, and slabs on
+  // opposite sides share no ray: sort by the scalar distance from sEye to
+  // the slab's range. Parallel: along the gradient's sense.
+  internals->Indices.clear();
+  std::vector<std::pair<double, std::uint32_t>> slabs;
+  for (const std::uint32_t c : internals->Order)
+  {
+    const std::uint32_t first = internals->TetSlabs[c], last = internals->TetSlabs[c + 1];
+    slabs.clear();
+    if (last - first > 1)
+    {
+      const vtkInternals::Tet& tet = internals->Tets[c];
+      const double* g = tet.G;
+      double sEye = 0.25 * (tet.S[0] + tet.S[1] + tet.S[2] + tet.S[3]);
+      double sense = g[0] * directionLocal[0] + g[1] * directionLocal[1] + g[2] * directionLocal[2];
+      for (int k = 0; k < 3; ++k)
+      {
+        sEye += g[k] * (eyeLocal[k] - tet.Centroid[k]);
+      }
+      for (std::uint32_t q = first; q < last; ++q)
+      {
+        const double a = internals->SlabRange[q][0], b = internals->SlabRange[q][1];
+        slabs.emplace_back(
+          parallel ? (sense > 0.0 ? a : -b) : std::max({ a - sEye, sEye - b, 0.0 }), q);
+      }
+      std::sort(slabs.begin(), slabs.end(), std::greater<std::pair<double, std::uint32_t>>());
+    }
+    else if (last > first)
+    {
+      slabs.emplace_back(0.0, first);
+    }
+    for (const auto& slab : slabs)
+    {
+      const std::uint32_t* t = internals->SlabTriangles.data();
+      internals->Indices.insert(internals->Indices.end(), t + internals->SlabFirst[slab.second],
+        t + internals->SlabFirst[slab.second + 1]);
+    }
+  }
+  timer->StopTimer();
+  this->LastSortTime = timer->GetElapsedTime();
+  this->NumberOfForcedCells = internals->Sort.GetNumberOfForcedCells();
+
+  vtkOpenGLClearErrorMacro();
+  vtkOpenGLState* ostate = renWin->GetState();
+
+  // Mesh buffers (static until the mesh changes) and this frame's order.
+  if (!internals->SlabsUploaded)
+  {
+    internals->VBO->Upload(internals->Vertices, vtkOpenGLBufferObject::ArrayBuffer);
+    internals->SlabsUploaded = true;
+  }
+  internals->IBO->Upload(internals->Indices, vtkOpenGLBufferObject::ElementArrayBuffer);
+
+  // Kernel tables.
+  float psiSize[2] = { 2.0f, 2.0f };
+  float preAxes[4] = { 0.0f, 1.0f, 1.0f, 2.0f };
+  float preLengths[4] = { 0.0f, 1.0f, 2.0f, 1.0f };
+  vtkTextureObject* psiTexture = nullptr;
+  vtkTextureObject* preTau = nullptr;
+  vtkTextureObject* preColor = nullptr;
+  int useKernel = kernel;
+  if (kernel == KERNEL_PSI_TABLE)
+  {
+    auto* ppi = vtkPiecewisePartialPreIntegrator::SafeDownCast(integrator);
+    int size[2];
+    ppi->GetTableInUse(size); // TableSize, or the size TableTolerance chose
+    auto table = vtkPiecewisePartialPreIntegrator::GetSharedTable(size[0], size[1]);
+    if (table != internals->PsiTable)
+    {
+      internals->PsiTable = table;
+      vtkTextureObject* t = internals->PsiTexture;
+      t->SetContext(renWin);
+      t->ReleaseGraphicsResources(renWin);
+      t->ResetFormatAndType();
+      t->SetMinificationFilter(vtkTextureObject::Linear);
+      t->SetMagnificationFilter(vtkTextureObject::Linear);
+      t->SetWrapS(vtkTextureObject::ClampToEdge);
+      t->SetWrapT(vtkTextureObject::ClampToEdge);
+      // beta[i * NR + j]: rows along w (NG), columns along q (NR).
+      t->Create2DFromRaw(size[1], size[0], 1, VTK_FLOAT, const_cast<float*>(table->data()));
+    }
+    psiSize[0] = static_cast<float>(size[1]);
+    psiSize[1] = static_cast<float>(size[0]);
+    psiTexture = internals->PsiTexture;
+  }
+  else if (kernel == KERNEL_PRE_INTEGRATION)
+  {
+    auto* pre = vtkPiecewisePreIntegrator::SafeDownCast(integrator);
+    const int n = pre->GetTableScalarResolution(), nk = pre->GetTableLengthResolution();
+    if (n < 2 || nk < 2)
+    {
+      useKernel = KERNEL_LINEAR; // no table (multi-component): its exact path
+    }
+    else
+    {
+      // The tables change with the model (property), the integrator and the
+      // input (automatic maximum length).
+      const vtkMTimeType key = std::max(
+        { volume->GetProperty()->GetMTime(), pre->GetMTime(), input->GetMTime() });
+      if (key != internals->PreKey || internals->PreIntegrator != pre)
+      {
+        internals->PreKey = key;
+        internals->PreIntegrator = pre;
+        for (vtkTextureObject* t : { internals->PreTauTexture.Get(), internals->PreColorTexture.Get() })
+        {
+          t->SetContext(renWin);
+          t->ReleaseGraphicsResources(renWin);
+          t->ResetFormatAndType();
+          t->SetMinificationFilter(vtkTextureObject::Nearest);
+          t->SetMagnificationFilter(vtkTextureObject::Nearest);
+        }
+        internals->PreTauTexture->Create2DFromRaw(
+          n, n, 1, VTK_FLOAT, const_cast<float*>(pre->GetMeanTauTable().data()));
+        internals->PreColorTexture->Create3DFromRaw(
+          nk, n, n, 3, VTK_FLOAT, const_cast<float*>(pre->GetColorPerOpacityTable().data()));
+      }
+      double srange[2];
+      pre->GetTableScalarRange(srange);
+      preAxes[0] = static_cast<float>(srange[0]);
+      preAxes[1] = static_cast<float>(srange[1]);
+      preAxes[2] = static_cast<float>((n - 1) / (srange[1] - srange[0]));
+      preAxes[3] = static_cast<float>(n);
+      preLengths[0] = static_cast<float>(pre->GetTableLogMinimumLength());
+      preLengths[1] = static_cast<float>(pre->GetTableLogLengthScale());
+      preLengths[2] = static_cast<float>(nk);
+      preLengths[3] = static_cast<float>(pre->GetEffectiveMaximumLength());
+      preTau = internals->PreTauTexture;
+      preColor = internals->PreColorTexture;
+    }
+  }
+
+  vtkShaderProgram* program = internals->ReadyProgram(renWin, useKernel, capacity);
+  if (!program)
+  {
+    vtkErrorMacro("The shader program did not compile. Nothing drawn.");
+    return;
+  }
+  if (program != internals->VAOProgram)
+  {
+    internals->VAO->ShaderProgramChanged();
+    internals->VAO->Bind();
+    internals->VBO->Bind();
+    const char* attributes[] = { "vertexMC", "cellCenterIn", "cellPlane0", "cellPlane1",
+      "cellPlane2", "cellPlane3", "cellScalarsIn", "cellValueIn", "cellSlopeIn",
+      "cellIntervalIn" };
+    for (int a = 0; a < 10; ++a)
+    {
+      if (program->IsAttributeUsed(attributes[a])) // the kernels read different ones
+      {
+        internals->VAO->AddAttributeArray(program, internals->VBO, attributes[a],
+          4 * a * static_cast<int>(sizeof(float)), VertexFloats * sizeof(float), VTK_FLOAT,
+          a == 0 ? 3 : 4, false);
+      }
+    }
+    internals->VAO->Release();
+    internals->VAOProgram = program;
+  }
+
+  // The float framebuffer, the renderer's size.
+  if (internals->FBOSize[0] != width || internals->FBOSize[1] != height)
+  {
+    ostate->PushFramebufferBindings();
+    internals->FBO->SetContext(renWin);
+    if (internals->FBOSize[0] == 0)
+    {
+      internals->FBO->PopulateFramebuffer(width, height, true, 1, VTK_FLOAT, false, 0, 0);
+    }
+    else
+    {
+      internals->FBO->Bind();
+      internals->FBO->Resize(width, height);
+    }
+    ostate->PopFramebufferBindings();
+    internals->FBOSize[0] = width;
+    internals->FBOSize[1] = height;
+  }
+
+  {
+    ostate->PushFramebufferBindings();
+    internals->FBO->Bind();
+    internals->FBO->ActivateDrawBuffer(0);
+    vtkOpenGLState::ScopedglViewport viewport(ostate);
+    vtkOpenGLState::ScopedglScissor scissor(ostate);
+    vtkOpenGLState::ScopedglClearColor clearColor(ostate);
+    vtkOpenGLState::ScopedglBlendFuncSeparate blendFunc(ostate);
+    vtkOpenGLState::ScopedglDepthMask depthMask(ostate);
+    vtkOpenGLState::ScopedglEnableDisable blend(ostate, GL_BLEND);
+    vtkOpenGLState::ScopedglEnableDisable depthTest(ostate, GL_DEPTH_TEST);
+    vtkOpenGLState::ScopedglEnableDisable cull(ostate, GL_CULL_FACE);
+    vtkOpenGLState::ScopedglEnableDisable scissorTest(ostate, GL_SCISSOR_TEST);
+    ostate->vtkglViewport(0, 0, width, height);
+    ostate->vtkglScissor(0, 0, width, height);
+    ostate->vtkglDisable(GL_SCISSOR_TEST);
+    ostate->vtkglClearColor(0.0, 0.0, 0.0, 0.0);
+    ostate->vtkglClear(GL_COLOR_BUFFER_BIT);
+    ostate->vtkglEnable(GL_BLEND);
+    // Premultiplied *over*, back to front, for colour and alpha alike.
+    ostate->vtkglBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+    ostate->vtkglDisable(GL_DEPTH_TEST);
+    ostate->vtkglDepthMask(GL_FALSE);
+    // Keep the faces facing away from the eye (outward windings).
+    ostate->vtkglEnable(GL_CULL_FACE);
+    ostate->vtkglCullFace(mirrored ? GL_BACK : GL_FRONT);
+
+    float mcdc[16];
+    ColumnMajor(localToDevice, mcdc);
+    program->SetUniformMatrix4x4("MCDCMatrix", mcdc);
+    const float eye[3] = { static_cast<float>(eyeLocal[0]), static_cast<float>(eyeLocal[1]),
+      static_cast<float>(eyeLocal[2]) };
+    const float dir[3] = { static_cast<float>(directionLocal[0]),
+      static_cast<float>(directionLocal[1]), static_cast<float>(directionLocal[2]) };
+    program->SetUniformi("parallelProjection", parallel ? 1 : 0);
+    program->SetUniform3f("eyeLocal", eye);
+    program->SetUniform3f("directionLocal", dir);
+    program->SetUniform4f("nearPlaneLocal", nearLocal);
+    program->SetUniformMatrix3x3("lengthMatrix", lengthMatrix);
+    program->SetUniformi("tfCount", numBreakpoints);
+    program->SetUniform4fv("tfBreakpoints", capacity / 4, breakpoints.data());
+    program->SetUniform4fv("tfIntervals", numBreakpoints + 1 + numBreakpoints + 1, intervals.data());
+    program->SetUniform1fv("erfcxCoefficients", Shaders::ErfcxTerms, Fits().Erfcx);
+    program->SetUniform1fv("dawsonLow", Shaders::DawsonTerms, Fits().DawsonLow);
+    program->SetUniform1fv("dawsonHigh", Shaders::DawsonTerms, Fits().DawsonHigh);
+    program->SetUniform2f("psiTableSize", psiSize);
+    program->SetUniform4f("preAxes", preAxes);
+    program->SetUniform4f("preLengths", preLengths);
+
+    std::vector<std::pair<const char*, vtkTextureObject*>> textures;
+    if (psiTexture)
+    {
+      textures.emplace_back("psiTable", psiTexture);
+    }
+    if (preTau)
+    {
+      textures.emplace_back("preMeanTau", preTau);
+      textures.emplace_back("preColor", preColor);
+    }
+    for (auto& t : textures)
+    {
+      t.second->Activate();
+      program->SetUniformi(t.first, t.second->GetTextureUnit());
+    }
+
+    internals->VAO->Bind();
+    internals->IBO->Bind();
+    glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(internals->Indices.size()), GL_UNSIGNED_INT,
+      nullptr);
+    internals->IBO->Release();
+    internals->VAO->Release();
+    for (auto& t : textures)
+    {
+      t.second->Deactivate();
+    }
+    ostate->vtkglCullFace(GL_BACK);
+
+    internals->ImageWindow = renWin;
+    internals->ImageStale = true;
+    ostate->PopFramebufferBindings();
+  }
+
+  // Composite the float image onto the window: premultiplied *over*.
+  {
+    if (!internals->Quad)
+    {
+      internals->Quad.reset(
+        new vtkOpenGLQuadHelper(renWin, nullptr, Shaders::CompositeShader, nullptr));
+    }
+    else
+    {
+      renWin->GetShaderCache()->ReadyShaderProgram(internals->Quad->Program);
+    }
+    vtkShaderProgram* quad = internals->Quad->Program;
+    if (quad)
+    {
+      vtkOpenGLState::ScopedglBlendFuncSeparate blendFunc(ostate);
+      vtkOpenGLState::ScopedglDepthMask depthMask(ostate);
+      vtkOpenGLState::ScopedglEnableDisable blend(ostate, GL_BLEND);
+      vtkOpenGLState::ScopedglEnableDisable depthTest(ostate, GL_DEPTH_TEST);
+      ostate->vtkglEnable(GL_BLEND);
+      ostate->vtkglBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+      ostate->vtkglDisable(GL_DEPTH_TEST);
+      ostate->vtkglDepthMask(GL_FALSE);
+      vtkTextureObject* color = internals->FBO->GetColorAttachmentAsTextureObject(0);
+      color->Activate();
+      quad->SetUniformi("image", color->GetTextureUnit());
+      internals->Quad->Render();
+      color->Deactivate();
+    }
+  }
+  vtkOpenGLCheckErrorMacro("failed after Render");
+  this->Kernel = useKernel;
+  drawTimer->StopTimer();
+  this->TimeToDraw = drawTimer->GetElapsedTime();
+  this->NumberOfTetrahedra = static_cast<vtkIdType>(internals->Tets.size());
+  this->NumberOfSlabs = static_cast<vtkIdType>(internals->SlabRange.size());
+}
+
+//------------------------------------------------------------------------------
+void vtkPiecewiseProjectedTetrahedraMapper::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "RayIntegrator: ";
+  if (this->RayIntegrator)
+  {
+    static const char* names[] = { "none (unsupported)", "Homogeneous", "Linear", "PsiTable",
+      "PreIntegration" };
+    const int k = GetKernelFor(this->RayIntegrator);
+    os << this->RayIntegrator->GetClassName() << " (GPU kernel " << names[k]
+       << (k == KERNEL_LINEAR && !vtkPiecewiseLinearIntegrator::SafeDownCast(this->RayIntegrator)
+              ? ", the exact kernel in place of the integrator's own"
+              : "")
+       << ")\n";
+  }
+  else
+  {
+    os << "(none: vtkPiecewiseLinearIntegrator at the first render)\n";
+  }
+  os << indent << "VisibilitySort: " << (this->VisibilitySort == SORT_MPVO ? "MPVO" : "Centroid")
+     << "\n";
+  os << indent << "NumberOfTetrahedra: " << this->NumberOfTetrahedra << "\n";
+ os << indent << "NumberOfSlabs: " << this->NumberOfSlabs << "\n";
+  os << indent << "NumberOfForcedCells: " << this->NumberOfForcedCells << "\n";
+  os << indent << "LastSortTime: " << this->LastSortTime << "\n";
+}

@@ -1,0 +1,181 @@
+/**
+ * @class   vtkPiecewiseProjectedTetrahedraMapper
+ * @brief   Projected tetrahedra on OpenGL whose fragments are integrated by
+ *          the Piecewise kernels.
+ *
+ * A vtkUnstructuredGridVolumeMapper for the OpenGL2 backend, usable wherever
+ * vtkProjectedTetrahedraMapper is. Each tetrahedron covers its Shirley-Tuchman
+ * footprint; rather than interpolating thickness and scalars linearly across
+ * the footprint's triangles (not perspective-correct), the cell's faces that
+ * face away from the eye are rasterised (they cover the footprint exactly
+ * once) and each fragment intersects its eye ray with the cell's face
+ * planes: exact entry and exit, the entry clamped at the near plane (so
+ * cells crossing it are clipped, not dropped), and by barycentric
+ * interpolation exact s_front and s_back; the length is measured in world
+ * coordinates (the volume's matrix applied).
+ *
+ * Transfer-function nodes: each tetrahedron is cut at the iso-values of the
+ * breakpoints of the integrator's model
+ * (vtkPiecewiseRayIntegrator::GetTransferFunctionModel) that fall inside its
+ * scalar range into convex slabs, each inside one interval of the model where
+ * L and tau are linear; a fragment of a slab is then exactly one piece of the
+ * C++ core's split, integrated in GLSL by the kernel of the integrator set
+ * with SetRayIntegrator():
+ * - vtkPiecewiseHomogeneousIntegrator: Homogeneous;
+ * - vtkPiecewiseLinearIntegrator: Linear, evaluated in the shader (power
+ *   series, erfcx and Dawson as in vtkPiecewiseLinearKernel, in float, the
+ *   special functions from Chebyshev fits of the C++ kernel's);
+ * - vtkPiecewisePartialPreIntegrator: PsiTable, its shared beta table as a
+ *   float 2-D texture with linear filtering (partial pre-integration);
+ * - vtkPiecewisePreIntegrator: its (s_f, s_b, log l) tables as a 2-D and a
+ *   3-D texture (full pre-integration; cells are not cut, the tables carry
+ *   the nodes);
+ * - vtkPiecewiseAdaptiveIntegrator, vtkPiecewiseReferenceIntegrator,
+ *   vtkPiecewiseQuadratureIntegrator: the exact Linear kernel (they have no
+ *   GPU kernel of their own; Linear is within float rounding of the
+ *   reference, hence at least as accurate as each of them);
+ * - any other integrator (VTK's own): refused with an error, nothing drawn.
+ * Slabs where the model is transparent are not drawn. Default (no integrator
+ * set): a vtkPiecewiseLinearIntegrator.
+ *
+ * Visibility: back to front by MPVO over the cells (exact for convex meshes
+ * with an acyclic visibility graph; centroid order among unconstrained cells
+ * and to break cycles; see Documentation/projected-tetrahedra.md), or VTK's
+ * cell-centre order (SetVisibilitySortToCentroid); within a cell the slabs,
+ * separated by parallel planes, in exact order. The adjacency is cached until
+ * the input changes, the slabs until the model changes.
+ *
+ * Blending: premultiplied *over* into an RGBA32F framebuffer of the
+ * renderer's size, then composited onto the render window with *over*. The
+ * float image of the last render is kept in that framebuffer and read back
+ * on demand (GetFloatImage()). Opaque geometry's depth is not honoured (the
+ * volume is composited over whatever was drawn before it).
+ *
+ * Input: tetrahedra (other cells are skipped with one warning, as are
+ * degenerate cells and cells with NaN scalars), one-component point or cell
+ * scalars (cell scalars: a constant field per cell); the pre-integration
+ * kernel takes at most 1024 transfer-function breakpoints (uniforms); multi-component scalars are refused
+ * with an error.
+ *
+ * @sa vtkProjectedTetrahedraMapper vtkPiecewiseRayCastImageFilter
+ * vtkPiecewiseLinearIntegrator
+ */
+
+#ifndef vtkPiecewiseProjectedTetrahedraMapper_h
+#define vtkPiecewiseProjectedTetrahedraMapper_h
+
+#include "PiecewiseRenderingOpenGLModule.h" // For export macro
+#include "vtkUnstructuredGridVolumeMapper.h"
+
+class vtkImageData;
+class vtkUnstructuredGridVolumeRayIntegrator;
+
+class PIECEWISERENDERINGOPENGL_EXPORT vtkPiecewiseProjectedTetrahedraMapper
+  : public vtkUnstructuredGridVolumeMapper
+{
+public:
+  static vtkPiecewiseProjectedTetrahedraMapper* New();
+  vtkTypeMacro(vtkPiecewiseProjectedTetrahedraMapper, vtkUnstructuredGridVolumeMapper);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /**
+   * The integrator whose kernel and transfer-function model the fragments
+   * use (see the class documentation for the mapping). Default nullptr: a
+   * vtkPiecewiseLinearIntegrator is created at the first render.
+   */
+  virtual void SetRayIntegrator(vtkUnstructuredGridVolumeRayIntegrator*);
+  vtkGetObjectMacro(RayIntegrator, vtkUnstructuredGridVolumeRayIntegrator);
+  ///@}
+
+  /// GPU kernels.
+  enum
+  {
+    KERNEL_NONE = 0,
+    KERNEL_HOMOGENEOUS,
+    KERNEL_LINEAR,
+    KERNEL_PSI_TABLE,
+    KERNEL_PRE_INTEGRATION
+  };
+
+  /// The kernel used for `integrator` (KERNEL_NONE: not supported).
+  static int GetKernelFor(vtkUnstructuredGridVolumeRayIntegrator* integrator);
+
+  /// The kernel of the last render (KERNEL_NONE before or after a failure).
+  vtkGetMacro(Kernel, int);
+
+  enum
+  {
+    SORT_MPVO = 0,
+    SORT_CENTROID = 1
+  };
+
+  ///@{
+  /**
+   * Visibility order: SORT_MPVO (default) or SORT_CENTROID (VTK's
+   * cell-centre distance sort, for comparison).
+   */
+  vtkSetClampMacro(VisibilitySort, int, SORT_MPVO, SORT_CENTROID);
+  vtkGetMacro(VisibilitySort, int);
+  void SetVisibilitySortToMPVO() { this->SetVisibilitySort(SORT_MPVO); }
+  void SetVisibilitySortToCentroid() { this->SetVisibilitySort(SORT_CENTROID); }
+  ///@}
+
+  /**
+   * The float image of the last render: the renderer's size in pixels,
+   * point scalars "RGBA", 4 floats, premultiplied linear RGBA of the volume
+   * alone, row 0 at the bottom (the layout of vtkPiecewiseRayCastImageFilter's
+   * output). Read back from the float framebuffer on the first call after a
+   * render (frames nobody asks for cost no read-back), so the render window
+   * must still exist; empty when the last render drew nothing (an empty
+   * input, a refused input, a transparent model).
+   */
+  vtkImageData* GetFloatImage();
+
+  /// Tetrahedra of the input the last render used (skipped cells excluded).
+  vtkGetMacro(NumberOfTetrahedra, vtkIdType);
+
+  /**
+   * Convex pieces drawn by the last render: each tetrahedron cut at the
+   * transfer-function breakpoints inside its scalar range (uncut for the
+   * pre-integration kernel), transparent pieces dropped.
+   */
+  vtkGetMacro(NumberOfSlabs, vtkIdType);
+
+  /// Cells the last MPVO sort had to place by the centroid fallback (cycles).
+  vtkGetMacro(NumberOfForcedCells, vtkIdType);
+
+  /// Seconds spent in the visibility sort by the last render.
+  vtkGetMacro(LastSortTime, double);
+
+  /**
+   * Largest absolute error of the float Chebyshev fits of erfcx(x)(K + x)
+   * and F(x)(K^2 + x^2)/x the Linear kernel uses, relative to the fitted
+   * function, over a dense sample of x in [0, 1e6] (for tests).
+   */
+  static double GetSpecialFunctionFitError();
+
+  void Render(vtkRenderer* renderer, vtkVolume* volume) override;
+  void ReleaseGraphicsResources(vtkWindow* window) override;
+
+protected:
+  vtkPiecewiseProjectedTetrahedraMapper();
+  ~vtkPiecewiseProjectedTetrahedraMapper() override;
+
+  vtkUnstructuredGridVolumeRayIntegrator* RayIntegrator;
+  int Kernel;
+  int VisibilitySort;
+  vtkIdType NumberOfTetrahedra;
+  vtkIdType NumberOfSlabs;
+  vtkIdType NumberOfForcedCells;
+  double LastSortTime;
+
+private:
+  class vtkInternals;
+  vtkInternals* Internals;
+
+  vtkPiecewiseProjectedTetrahedraMapper(const vtkPiecewiseProjectedTetrahedraMapper&) = delete;
+  void operator=(const vtkPiecewiseProjectedTetrahedraMapper&) = delete;
+};
+
+#endif

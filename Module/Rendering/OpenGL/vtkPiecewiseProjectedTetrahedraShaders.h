@@ -1,0 +1,562 @@
+/**
+ * @file   vtkPiecewiseProjectedTetrahedraShaders.h
+ * @brief  GLSL of vtkPiecewiseProjectedTetrahedraMapper (private header).
+ *
+ * The fragment shader mirrors the C++ core under the same names: the kernels
+ * Homogeneous, Linear and PsiTable of vtkPiecewiseKernels.h (Linear after
+ * vtkPiecewiseLinearKernel::Weights), and for the pre-integration kernel the
+ * table path of vtkPiecewisePreIntegrator (PreSegment, PreInside, PreLookUp)
+ * with Locate, ValueIn and the ForEachPiece walk (IntegrateSegment) of
+ * vtkPiecewiseTransferFunction, so the two can be read side by side. The
+ * other kernels need no walk: each slab lies in one interval of the model
+ * (see vtkPiecewiseProjectedTetrahedraMapper). All arithmetic is float. The
+ * kernel is chosen by one #define, inserted after the version line.
+ */
+#ifndef vtkPiecewiseProjectedTetrahedraShaders_h
+#define vtkPiecewiseProjectedTetrahedraShaders_h
+
+namespace vtkPiecewiseProjectedTetrahedraShaders
+{
+/// Chebyshev coefficients of the erfcx fit and of each half of the Dawson
+/// fit (relative fit errors 1e-8 and 8e-9, below float rounding).
+constexpr int ErfcxTerms = 12;
+constexpr int DawsonTerms = 20;
+/// Scale K of the map u = (x - K) / (x + K) of [0, inf) onto [-1, 1).
+constexpr double ChebyshevScale = 3.0;
+/// The Linear kernel's power series for optical depths a + b up to
+/// SeriesMaximum, with SeriesTerms terms (the last below 1e-8 of the sum);
+/// above, the closed forms, whose cancellation is then at most ~5 (a few
+/// 1e-7 in float). The C++ kernel switches at 1 for double precision.
+constexpr double SeriesMaximum = 0.5;
+constexpr int SeriesTerms = 10;
+
+// Each tetrahedron is drawn as its own four outward faces; culling keeps the
+// ones facing away from the eye, which cover the footprint exactly once. The
+// cell's data rides on its four vertices and reaches the fragments flat
+// (cheaper than buffer-texture fetches per fragment on llvmpipe).
+constexpr const char* VertexShader = R"GLSL(//VTK::System::Dec
+in vec3 vertexMC; // position relative to the mesh centre
+in vec4 cellCenterIn;
+in vec4 cellPlane0, cellPlane1, cellPlane2, cellPlane3;
+in vec4 cellScalarsIn;
+in vec4 cellValueIn, cellSlopeIn, cellIntervalIn;
+uniform mat4 MCDCMatrix;
+out vec3 positionLocal;
+flat out vec3 cellCenter;
+flat out mat4 cellPlanes;
+flat out vec4 cellScalars;
+flat out vec4 cellValue, cellSlope, cellInterval;
+void main()
+{
+  positionLocal = vertexMC;
+  cellCenter = cellCenterIn.xyz;
+  cellPlanes = mat4(cellPlane0, cellPlane1, cellPlane2, cellPlane3);
+  cellScalars = cellScalarsIn;
+  cellValue = cellValueIn;
+  cellSlope = cellSlopeIn;
+  cellInterval = cellIntervalIn;
+  gl_Position = MCDCMatrix * vec4(vertexMC, 1.0);
+}
+)GLSL";
+
+constexpr const char* FragmentShader = R"GLSL(//VTK::System::Dec
+in vec3 positionLocal;
+// The cell: its centroid; its 4 face planes relative to the centroid (the
+// columns), outward and scaled so that -(n.x + d) is the barycentric
+// coordinate of the opposite vertex; the scalars at the 4 vertices.
+flat in vec3 cellCenter;
+flat in mat4 cellPlanes;
+flat in vec4 cellScalars;
+// The slab (the cell's part with cellInterval.y <= s <= cellInterval.z) lies
+// in one interval of the model: L and tau there are cellValue +
+// (s - cellInterval.x) cellSlope.
+flat in vec4 cellValue, cellSlope, cellInterval;
+
+#if defined(KERNEL_PRE_INTEGRATION)
+// The transfer-function model: breakpoints (4 per vec4), and per interval
+// j (-1..n-1) its start value and slope (L rgb, tau) at 2j+2 and 2j+3.
+uniform vec4 tfBreakpoints[(TF_CAPACITY + 3) / 4];
+uniform vec4 tfIntervals[2 * TF_CAPACITY + 2];
+uniform int tfCount;
+#endif
+uniform int parallelProjection;
+uniform vec3 eyeLocal;       // perspective: the eye
+uniform vec3 directionLocal; // parallel: the direction of projection
+uniform vec4 nearPlaneLocal; // visible where n.x + d >= 0
+uniform mat3 lengthMatrix;   // local vectors to world lengths
+uniform float erfcxCoefficients[ERFCX_TERMS];
+uniform float dawsonLow[DAWSON_TERMS];  // u in [-1, 0]
+uniform float dawsonHigh[DAWSON_TERMS]; // u in [0, 1]
+uniform sampler2D psiTable; // beta over (q, w), GL_LINEAR
+uniform vec2 psiTableSize;  // (NR, NG)
+uniform sampler2D preMeanTau;     // T over (j back, i front)
+uniform sampler3D preColor;       // C / alpha over (k length, j back, i front)
+uniform vec4 preAxes;             // smin, smax, (N-1)/(smax-smin), N
+uniform vec4 preLengths;          // log of the first length, (K-1)/ln range, K, lmax
+//VTK::Output::Dec
+
+const float OpaqueAlpha = 0.99999994;
+
+#if defined(KERNEL_PRE_INTEGRATION)
+float Breakpoint(int j) { return tfBreakpoints[j >> 2][j & 3]; }
+
+// vtkPiecewiseTransferFunction::Locate: last breakpoint <= s, in [-1, n-1].
+int Locate(float s)
+{
+  int n = tfCount;
+  if (!(s >= Breakpoint(0)))
+  {
+    return -1;
+  }
+  float last = Breakpoint(n - 1);
+  if (s >= last)
+  {
+    return (s == last && n > 1) ? n - 2 : n - 1;
+  }
+  int lo = 0, hi = n - 1; // Breakpoint(lo) <= s < Breakpoint(hi)
+  while (hi - lo > 1)
+  {
+    int mid = (lo + hi) / 2;
+    if (Breakpoint(mid) <= s)
+    {
+      lo = mid;
+    }
+    else
+    {
+      hi = mid;
+    }
+  }
+  return lo;
+}
+
+// vtkPiecewiseTransferFunction::ValueIn: (L rgb, tau) of interval j at s.
+vec4 ValueIn(int j, float s)
+{
+  vec4 v0 = tfIntervals[2 * j + 2];
+  vec4 slope = tfIntervals[2 * j + 3];
+  return v0 + (j >= 0 ? s - Breakpoint(j) : 0.0) * slope;
+}
+
+vec4 Evaluate(float s) { return ValueIn(Locate(s), s); }
+#endif
+
+void Under(inout vec4 acc, vec4 c)
+{
+  acc.rgb += (1.0 - acc.a) * c.rgb;
+  acc.a += (1.0 - acc.a) * c.a;
+}
+
+// 1 - exp(-x) for x >= 0 without cancellation.
+float Opacity(float x)
+{
+  if (x < 0.125)
+  {
+    return x * (1.0 - x * (0.5 - x * (1.0 / 6.0 - x * (1.0 / 24.0 - x * (1.0 / 120.0 -
+      x * (1.0 / 720.0))))));
+  }
+  return 1.0 - exp(-x);
+}
+
+vec4 Emit(vec4 f, vec4 b, float wf, float wb, float alpha)
+{
+  return vec4(wf * f.rgb + wb * b.rgb, alpha);
+}
+
+// vtkPiecewiseKernels::Homogeneous.
+vec4 Homogeneous(float l, vec4 f, vec4 b)
+{
+  float a = max(f.a * l, 0.0), c = max(b.a * l, 0.0), s = a + c;
+  if (!(s > 0.0))
+  {
+    return vec4(0.0);
+  }
+  if (isinf(s))
+  {
+    float wf = a >= c ? 1.0 : 0.5;
+    return Emit(f, b, wf, 1.0 - wf, 1.0);
+  }
+  float alpha = Opacity(0.5 * s);
+  float wf = (2.0 * a + c) / (3.0 * s);
+  return Emit(f, b, alpha * wf, alpha * (1.0 - wf), alpha);
+}
+
+// Chebyshev series (Clenshaw) at t of the fits made in C++ from
+// vtkPiecewiseLinearKernel::Erfcx and ::Dawson, in u = (x - K)/(x + K),
+// x >= 0; COEFFICIENT(k) names the k-th coefficient. A macro rather than a
+// function taking an array: no copy of the coefficients per call.
+#define CHEBYSHEV(COEFFICIENT, terms, t, result)                                                   \
+  {                                                                                                \
+    float b1 = 0.0, b2 = 0.0;                                                                      \
+    for (int k = terms - 1; k >= 1; --k)                                                           \
+    {                                                                                              \
+      float next = 2.0 * t * b1 - b2 + COEFFICIENT(k);                                             \
+      b2 = b1;                                                                                     \
+      b1 = next;                                                                                   \
+    }                                                                                              \
+    result = t * b1 - b2 + COEFFICIENT(0);                                                         \
+  }
+#define ERFCX_COEFFICIENT(k) erfcxCoefficients[k]
+#define DAWSON_COEFFICIENT(k) (high ? dawsonHigh[k] : dawsonLow[k])
+float Erfcx(float x) // fitted: erfcx(x) (K + x), u in [-1, 1]
+{
+  float u = (x - CHEBYSHEV_SCALE) / (x + CHEBYSHEV_SCALE), r;
+  CHEBYSHEV(ERFCX_COEFFICIENT, ERFCX_TERMS, u, r)
+  return r / (CHEBYSHEV_SCALE + x);
+}
+float Dawson(float x) // fitted: F(x) (K^2 + x^2) / x, u in [-1, 0] and [0, 1]
+{
+  float u = (x - CHEBYSHEV_SCALE) / (x + CHEBYSHEV_SCALE), r;
+  bool high = u >= 0.0;
+  float t = high ? 2.0 * u - 1.0 : 2.0 * u + 1.0;
+  CHEBYSHEV(DAWSON_COEFFICIENT, DAWSON_TERMS, t, r)
+  return r * x / (CHEBYSHEV_SCALE * CHEBYSHEV_SCALE + x * x);
+}
+
+// vtkPiecewiseKernels::Linear (vtkPiecewiseLinearKernel::Weights): exact
+// for L and tau linear; the power series for a + b <= 1, erfcx/Dawson above.
+vec4 Linear(float l, vec4 f, vec4 bk)
+{
+  float a = f.a * l, b = bk.a * l;
+  a = a > 0.0 ? a : 0.0;
+  b = b > 0.0 ? b : 0.0;
+  if (isinf(a) || isinf(b))
+  {
+    return vec4(f.rgb, 1.0);
+  }
+  float s = a + b;
+  if (s == 0.0)
+  {
+    return vec4(0.0);
+  }
+  float d = b - a;
+  if (s <= SERIES_MAXIMUM)
+  {
+    // e^{-T(u)} = sum c_n u^n, (n+1) c_{n+1} = -(a c_n + d c_{n-1}); for
+    // a + b <= SERIES_MAXIMUM the terms fall below float rounding within
+    // SERIES_TERMS. A fixed count (unrolled, constant denominators) rather
+    // than a convergence test: llvmpipe runs a loop until its slowest
+    // fragment is done.
+    float c0 = 1.0, cm = 0.0, kB = a + 2.0 * b, kF = 2.0 * a + b;
+    float sumB = 0.0, sumF = 0.0;
+    for (int n = 0; n < SERIES_TERMS; ++n)
+    {
+      float fn = float(n);
+      float r = 1.0 / ((fn + 1.0) * (fn + 2.0) * (fn + 3.0));
+      sumB += c0 * kB * (fn + 1.0) * r;
+      sumF += c0 * kF * r;
+      kB += b;
+      kF += b;
+      float c1 = -(a * c0 + d * cm) / (fn + 1.0);
+      cm = c0;
+      c0 = c1;
+    }
+    return Emit(f, bk, sumF, sumB, sumF + sumB);
+  }
+  float zeta = exp(-0.5 * s);
+  float alpha = 1.0 - zeta;
+  float psi;
+  if (d > 0.0)
+  {
+    float ir = inversesqrt(2.0 * d);
+    psi = 1.7724538509 * ir * (Erfcx(a * ir) - zeta * Erfcx(b * ir));
+  }
+  else if (d < 0.0)
+  {
+    float ir = inversesqrt(-2.0 * d);
+    psi = 2.0 * ir * (Dawson(a * ir) - zeta * Dawson(b * ir));
+  }
+  else
+  {
+    psi = alpha / a;
+  }
+  float wb = clamp(psi - zeta, 0.0, alpha);
+  return Emit(f, bk, max(alpha - wb, 0.0), wb, alpha);
+}
+
+// vtkPiecewiseKernels::PsiTable: exact alpha, beta from the shared table
+// on w = 1 - 1/sqrt(1 + t), q = sqrt(a / (a + b)), hardware bilinear.
+vec4 PsiTable(float l, vec4 f, vec4 b)
+{
+  float a = max(f.a * l, 0.0), c = max(b.a * l, 0.0), s = a + c;
+  if (!(s > 0.0))
+  {
+    return vec4(0.0);
+  }
+  float t = 0.5 * s;
+  if (isinf(t))
+  {
+    return vec4(f.rgb, 1.0);
+  }
+  float alpha = Opacity(t);
+  float w = t / ((1.0 + t) + sqrt(1.0 + t)); // 1 - 1/sqrt(1+t) without cancellation
+  float q = sqrt(a / s);
+  vec2 coord = (vec2(q, w) * (psiTableSize - 1.0) + 0.5) / psiTableSize;
+  float beta = texture(psiTable, coord).r;
+  return Emit(f, b, alpha * (1.0 - beta), alpha * beta, alpha);
+}
+
+vec4 Kernel(float l, vec4 f, vec4 b)
+{
+#if defined(KERNEL_HOMOGENEOUS)
+  return Homogeneous(l, f, b);
+#elif defined(KERNEL_PSI_TABLE)
+  return PsiTable(l, f, b);
+#else
+  return Linear(l, f, b);
+#endif
+}
+
+#if defined(KERNEL_PRE_INTEGRATION)
+// vtkPiecewiseTransferFunction::ForEachPiece with the exact kernel and
+// *under*: one piece per interval between the breakpoints strictly inside
+// (sf, sb), front to back (the pre-integration kernel's path for segments
+// too long for its table). One loop, one kernel call: llvmpipe executes
+// every inlined copy of a branch for all fragments (masked).
+vec4 IntegrateSegment(float l, float sf, float sb)
+{
+  int n = tfCount;
+  int dir = 0; // +1: scalars increase front to back, -1: decrease
+  int j = Locate(sf); // the interval the current piece lies in
+  int k = 0;          // the next breakpoint to cross
+  if (sb > sf)
+  {
+    dir = 1;
+    k = j + 1;
+  }
+  else if (sb < sf)
+  {
+    dir = -1;
+    if (j >= 0 && Breakpoint(j) == sf)
+    {
+      --j; // the interval leaving sf downwards
+    }
+    k = j;
+  }
+  vec4 front = ValueIn(j, sf);
+  float scale = sb != sf ? l / abs(sb - sf) : 0.0;
+  float previous = sf;
+  vec4 acc = vec4(0.0);
+  for (int piece = 0; piece <= n; ++piece)
+  {
+    bool cross =
+      dir > 0 ? (k < n && Breakpoint(k) < sb) : (dir < 0 && k >= 0 && Breakpoint(k) > sb);
+    float x = cross ? Breakpoint(k) : sb;
+    // The back of the piece: the value arriving at x from inside it.
+    vec4 back = ValueIn(cross ? (dir > 0 ? k - 1 : k) : j, x);
+    Under(acc, Linear(sb != sf ? abs(x - previous) * scale : l, front, back));
+    if (!cross || acc.a >= OpaqueAlpha)
+    {
+      break;
+    }
+    // Leave x into the next interval.
+    j = dir > 0 ? k : k - 1;
+    k += dir;
+    front = ValueIn(j, x);
+    previous = x;
+  }
+  return acc;
+}
+#endif
+
+#if defined(KERNEL_PRE_INTEGRATION)
+vec4 ConstantPiece(float l, vec4 v)
+{
+  float alpha = Opacity(max(v.a * l, 0.0));
+  return vec4(v.rgb * alpha, alpha);
+}
+
+// vtkPiecewisePreIntegrator::LookUp: tau-weighted bilinear in (s_f, s_b),
+// linear in log l.
+vec4 PreLookUp(float l, float sf, float sb)
+{
+  float n = preAxes.w;
+  float x = clamp((sf - preAxes.x) * preAxes.z, 0.0, n - 1.0);
+  float y = clamp((sb - preAxes.x) * preAxes.z, 0.0, n - 1.0);
+  int i = min(int(x), int(n) - 2), j = min(int(y), int(n) - 2);
+  float fx = x - float(i), fy = y - float(j);
+  ivec2 corner[4] = ivec2[4](ivec2(j, i), ivec2(j + 1, i), ivec2(j, i + 1), ivec2(j + 1, i + 1));
+  float w[4] = float[4]((1.0 - fx) * (1.0 - fy), (1.0 - fx) * fy, fx * (1.0 - fy), fx * fy);
+  float wt[4];
+  float tau = 0.0;
+  for (int c = 0; c < 4; ++c)
+  {
+    wt[c] = w[c] * texelFetch(preMeanTau, corner[c], 0).r;
+    tau += wt[c];
+  }
+  if (!(tau > 0.0))
+  {
+    return vec4(0.0);
+  }
+  float alpha = Opacity(tau * l);
+  float kn = preLengths.z;
+  float z = (log(l) - preLengths.x) * preLengths.y;
+  int k = 0;
+  float fz = 0.0;
+  if (z >= kn - 1.0)
+  {
+    k = int(kn) - 2;
+    fz = 1.0;
+  }
+  else if (z > 0.0)
+  {
+    k = int(z);
+    fz = z - float(k);
+  }
+  vec3 rgb = vec3(0.0);
+  for (int c = 0; c < 4; ++c)
+  {
+    if (wt[c] > 0.0)
+    {
+      vec3 r0 = texelFetch(preColor, ivec3(k, corner[c]), 0).rgb;
+      vec3 r1 = texelFetch(preColor, ivec3(k + 1, corner[c]), 0).rgb;
+      rgb += wt[c] * ((1.0 - fz) * r0 + fz * r1);
+    }
+  }
+  return vec4(rgb * (alpha / tau), alpha);
+}
+
+// vtkPiecewisePreIntegrator::IntegrateInside.
+void PreInside(inout vec4 acc, float l, float sf, float sb)
+{
+  float lmax = preLengths.w;
+  if (l <= lmax)
+  {
+    Under(acc, PreLookUp(l, sf, sb));
+    return;
+  }
+  float m = ceil(l / lmax);
+  if (!(m <= 64.0))
+  {
+    Under(acc, IntegrateSegment(l, sf, sb));
+    return;
+  }
+  int parts = int(m);
+  float sub = l / m, ds = (sb - sf) / m;
+  for (int p = 0; p < parts && acc.a < OpaqueAlpha; ++p)
+  {
+    float a = sf + float(p) * ds, b = (p + 1 == parts) ? sb : sf + float(p + 1) * ds;
+    Under(acc, PreLookUp(sub, a, b));
+  }
+}
+
+// vtkPiecewisePreIntegrator::IntegrateSegment: constant segments exactly,
+// the parts outside the table's range as constant pieces.
+vec4 PreSegment(float l, float sf, float sb)
+{
+  vec4 acc = vec4(0.0);
+  float smin = preAxes.x, smax = preAxes.y;
+  if (sf == sb)
+  {
+    return ConstantPiece(l, Evaluate(sf));
+  }
+  if (sf >= smin && sf <= smax && sb >= smin && sb <= smax)
+  {
+    PreInside(acc, l, sf, sb);
+    return acc;
+  }
+  float inv = 1.0 / (sb - sf);
+  float ua = (smin - sf) * inv, ub = (smax - sf) * inv;
+  float u0 = clamp(min(ua, ub), 0.0, 1.0), u1 = clamp(max(ua, ub), 0.0, 1.0);
+  if (u0 > 0.0)
+  {
+    Under(acc, ConstantPiece(u0 * l, Evaluate(sf)));
+  }
+  if (u1 > u0)
+  {
+    float a = u0 > 0.0 ? (sb > sf ? smin : smax) : sf;
+    float b = u1 < 1.0 ? (sb > sf ? smax : smin) : sb;
+    PreInside(acc, (u1 - u0) * l, clamp(a, smin, smax), clamp(b, smin, smax));
+  }
+  if (u1 < 1.0)
+  {
+    Under(acc, ConstantPiece((1.0 - u1) * l, Evaluate(sb)));
+  }
+  return acc;
+}
+#endif
+
+void main()
+{
+  // The ray, relative to the centroid: x(t) = o + t v, leaving the cell at
+  // t = tExit through the face being drawn.
+  vec3 p = positionLocal - cellCenter;
+  vec3 o, v;
+  float tExit, nearOffset;
+  if (parallelProjection != 0)
+  {
+    v = directionLocal;
+    o = p;
+    tExit = 0.0;
+    nearOffset = dot(nearPlaneLocal.xyz, positionLocal) + nearPlaneLocal.w;
+  }
+  else
+  {
+    o = eyeLocal - cellCenter;
+    v = p - o;
+    tExit = 1.0;
+    nearOffset = dot(nearPlaneLocal.xyz, eyeLocal) + nearPlaneLocal.w;
+  }
+  // Entry: the last of the entering face planes, clamped at the near plane.
+  float tEnter = -3.0e38;
+  for (int k = 0; k < 4; ++k)
+  {
+    vec4 plane = cellPlanes[k];
+    float den = dot(plane.xyz, v);
+    if (den < 0.0)
+    {
+      tEnter = max(tEnter, -(dot(plane.xyz, o) + plane.w) / den);
+    }
+  }
+  float nearDen = dot(nearPlaneLocal.xyz, v);
+  if (nearDen > 0.0)
+  {
+    tEnter = max(tEnter, -nearOffset / nearDen);
+  }
+  // The slab's iso-planes: the scalar along the ray is sExit + (t - tExit) rate.
+  float lo = cellInterval.y, hi = cellInterval.z;
+  float sExit = -dot(vec4(p, 1.0) * cellPlanes, cellScalars);
+  float rate = -dot(vec4(v, 0.0) * cellPlanes, cellScalars);
+  if (rate > 0.0)
+  {
+    tEnter = max(tEnter, tExit + (lo - sExit) / rate);
+  }
+  else if (rate < 0.0)
+  {
+    tEnter = max(tEnter, tExit + (hi - sExit) / rate);
+  }
+  if (!(tEnter < tExit) || tEnter < -1.0e38)
+  {
+    discard;
+  }
+  // Scalars by barycentric interpolation (weights in [0, 1]).
+  float sBack = clamp(sExit, lo, hi);
+  float sFront = clamp(-dot(vec4(o + tEnter * v, 1.0) * cellPlanes, cellScalars), lo, hi);
+  float l = (tExit - tEnter) * length(lengthMatrix * v);
+#if defined(KERNEL_PRE_INTEGRATION)
+  vec4 color = PreSegment(l, sFront, sBack);
+#else
+  vec4 color = Kernel(l, cellValue + (sFront - cellInterval.x) * cellSlope,
+    cellValue + (sBack - cellInterval.x) * cellSlope);
+#endif
+  if (!(color.a > 0.0))
+  {
+    discard;
+  }
+  gl_FragData[0] = color;
+}
+)GLSL";
+
+// Composites the float image onto the window with premultiplied *over*.
+constexpr const char* CompositeShader = R"GLSL(//VTK::System::Dec
+in vec2 texCoord;
+uniform sampler2D image;
+//VTK::Output::Dec
+void main()
+{
+  gl_FragData[0] = texture(image, texCoord);
+}
+)GLSL";
+} // namespace vtkPiecewiseProjectedTetrahedraShaders
+
+#endif
+// VTK-HeaderTest-Exclude: vtkPiecewiseProjectedTetrahedraShaders.h

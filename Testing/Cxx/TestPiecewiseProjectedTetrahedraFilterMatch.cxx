@@ -1,0 +1,379 @@
+// vtkPiecewiseProjectedTetrahedraMapper against vtkPiecewiseRayCastImageFilter:
+// the same scene, camera, size and integrator must give the same float image
+// within the tolerance of float GPU arithmetic and the tables, for every GPU
+// kernel, in perspective, in parallel projection and with the camera inside
+// the mesh (near-plane clipping); the MPVO order must be exact on a convex
+// Delaunay mesh where the cell-centre order is not; and VTK's vtkProjectedTetrahedraMapper must be
+// measurably farther from the exact image on the default (unaligned)
+// transfer function. Documentation/projected-tetrahedra.md quotes the numbers.
+#include "vtkCamera.h"
+#include "vtkDelaunay3D.h"
+#include "vtkMinimalStandardRandomSequence.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkPiecewiseProjectedTetrahedraMapper.h"
+#include "vtkPiecewiseRayCastImageFilter.h"
+#include "vtkPiecewiseSceneSource.h"
+#include "vtkPointData.h"
+#include "vtkProjectedTetrahedraMapper.h"
+#include "vtkUnstructuredGridHomogeneousRayIntegrator.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkSmartPointer.h"
+#include "vtkUnsignedCharArray.h"
+#include "vtkUnstructuredGrid.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
+#include "vtkWindowToImageFilter.h"
+
+#include "PiecewiseTestUtilities.h"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <iomanip>
+#include <iostream>
+#include <string>
+#include <vector>
+
+namespace
+{
+constexpr int Size = 160;
+
+struct Error
+{
+  double Max = 0.0, Rms = 0.0;
+  int Outliers = 0; // pixels with a channel off by more than OutlierLevel
+};
+constexpr double OutlierLevel = 1e-4;
+
+/// Per-channel errors of two images of Size x Size pixels, `nc` channels.
+Error Compare(const std::vector<float>& a, const std::vector<float>& b, int nc = 4)
+{
+  Error e;
+  double sum = 0.0;
+  for (size_t i = 0; i < a.size(); i += nc)
+  {
+    bool off = false;
+    for (int c = 0; c < nc; ++c)
+    {
+      const double d = std::abs(static_cast<double>(a[i + c]) - b[i + c]);
+      e.Max = std::max(e.Max, d);
+      off = off || d > OutlierLevel;
+      sum += d * d;
+    }
+    e.Outliers += off ? 1 : 0;
+  }
+  e.Rms = std::sqrt(sum / a.size());
+  return e;
+}
+
+std::vector<float> Pixels(vtkImageData* image)
+{
+  auto* rgba = vtkFloatArray::SafeDownCast(image->GetPointData()->GetScalars());
+  if (!rgba || rgba->GetNumberOfComponents() != 4 ||
+    rgba->GetNumberOfTuples() != static_cast<vtkIdType>(Size) * Size)
+  {
+    return std::vector<float>(4 * Size * Size, -1.0f);
+  }
+  return std::vector<float>(rgba->GetPointer(0), rgba->GetPointer(0) + 4 * Size * Size);
+}
+
+/// RGB of the window (8 bits, over the black background) as floats in [0, 1].
+std::vector<float> WindowRGB(vtkRenderWindow* window)
+{
+  vtkNew<vtkWindowToImageFilter> grab;
+  grab->SetInput(window);
+  grab->SetInputBufferTypeToRGB();
+  grab->ReadFrontBufferOff();
+  grab->Update();
+  vtkDataArray* rgb = grab->GetOutput()->GetPointData()->GetScalars();
+  std::vector<float> out(3 * Size * Size);
+  for (vtkIdType i = 0; i < static_cast<vtkIdType>(Size) * Size; ++i)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      out[3 * i + c] = static_cast<float>(rgb->GetComponent(i, c) / 255.0);
+    }
+  }
+  return out;
+}
+
+/// The exact image's RGB as the window would show it (clamped to [0, 1]).
+std::vector<float> RGBOf(const std::vector<float>& rgba)
+{
+  std::vector<float> out;
+  for (size_t i = 0; i < rgba.size(); i += 4)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      out.push_back(std::min(1.0f, rgba[i + c]));
+    }
+  }
+  return out;
+}
+
+vtkSmartPointer<vtkUnstructuredGridVolumeRayIntegrator> Make(const std::string& name)
+{
+  if (name == "Homogeneous")
+  {
+    return vtkSmartPointer<vtkPiecewiseHomogeneousIntegrator>::New();
+  }
+  if (name == "PartialPre")
+  {
+    return vtkSmartPointer<vtkPiecewisePartialPreIntegrator>::New();
+  }
+  if (name == "Pre")
+  {
+    // The filter's internal volume has no mapper, so the automatic maximum
+    // length would differ between the two: fix it (about the largest cell).
+    auto pre = vtkSmartPointer<vtkPiecewisePreIntegrator>::New();
+    pre->SetMaximumLength(0.4);
+    return pre;
+  }
+  return vtkSmartPointer<vtkPiecewiseLinearIntegrator>::New();
+}
+} // namespace
+
+int TestPiecewiseProjectedTetrahedraFilterMatch(int, char*[])
+{
+  using PiecewiseTest::Check;
+
+  // The float Chebyshev fits of erfcx and Dawson behind the Linear kernel.
+  const double fit = vtkPiecewiseProjectedTetrahedraMapper::GetSpecialFunctionFitError();
+  std::cout << "erfcx/Dawson fit: max relative error " << fit << "\n";
+  Check(fit < 1e-7, "special-function fits within 1e-7 (below float rounding)");
+
+  vtkNew<vtkPiecewiseSceneSource> source;
+  source->SetResolution(10);
+  source->Update();
+  vtkNew<vtkVolumeProperty> property;
+  vtkPiecewiseSceneSource::ConfigureProperty(property);
+
+  vtkNew<vtkPiecewiseProjectedTetrahedraMapper> mapper;
+  mapper->SetInputConnection(source->GetOutputPort());
+  vtkNew<vtkVolume> volume;
+  volume->SetMapper(mapper);
+  volume->SetProperty(property);
+  vtkNew<vtkRenderer> renderer;
+  renderer->AddVolume(volume);
+  renderer->SetBackground(0, 0, 0);
+  vtkNew<vtkRenderWindow> window;
+  window->SetSize(Size, Size);
+  window->SetMultiSamples(0);
+  window->AddRenderer(renderer);
+  vtkCamera* camera = renderer->GetActiveCamera();
+
+  vtkNew<vtkPiecewiseRayCastImageFilter> filter;
+  filter->SetInputConnection(source->GetOutputPort());
+  filter->SetCamera(camera);
+  filter->SetVolumeProperty(property);
+  filter->SetImageSize(Size, Size);
+
+  auto outside = [&](bool parallel) {
+    camera->SetPosition(0, 0, 1);
+    camera->SetFocalPoint(0, 0, 0);
+    camera->SetViewUp(0, 1, 0);
+    camera->SetParallelProjection(parallel);
+    renderer->ResetCamera();
+    camera->Azimuth(30);
+    camera->Elevation(20);
+    camera->Zoom(1.5);
+    renderer->ResetCameraClippingRange();
+  };
+  auto inside = [&]() {
+    // Eye inside the mesh: every cell around it crosses the near plane.
+    camera->SetParallelProjection(false);
+    camera->SetPosition(0.15, -0.1, 0.3);
+    camera->SetFocalPoint(-1.0, 0.4, -0.8);
+    camera->SetViewUp(0, 1, 0);
+    camera->SetViewAngle(60);
+    camera->SetClippingRange(1e-5, 10.0);
+  };
+
+  // Tolerances, per channel. The fragment works in float: the plane
+  // intersections, s_front/s_back and the kernel each carry relative errors
+  // of a few 1e-7, amplified where a pixel's ray crosses ~30 cells and by
+  // thin pieces at cell edges: 1e-4 (a quarter of an 8-bit step) on every
+  // channel of all but 0.1% of the pixels, 2e-5 RMS, and 1e-3 at worst
+  // (measured: max 1.8e-5 except single pixels at 1e-4..4.5e-4 where a ray
+  // grazes a thin slab; RMS <= 2.4e-6). With the eye inside the mesh the
+  // mapper starts at the near plane (1e-5) and the filter at the eye: that
+  // slab adds at most tau_max * 1e-5 / cos(30 deg) = 6e-5. The table kernels
+  // (PsiTable, Pre) use the very tables of their C++ integrators.
+  auto within = [](const Error& e) {
+    return e.Max <= 1e-3 && e.Rms <= 2e-5 && e.Outliers <= Size * Size / 1000;
+  };
+  const char* kernels[] = { "Homogeneous", "Linear", "PartialPre", "Pre" };
+  const char* views[] = { "perspective", "parallel", "inside" };
+  std::vector<float> exactLinear;
+  std::cout << std::setprecision(3);
+  for (int view = 0; view < 3; ++view)
+  {
+    if (view < 2)
+    {
+      outside(view == 1);
+    }
+    else
+    {
+      inside();
+    }
+    for (const char* name : kernels)
+    {
+      mapper->SetRayIntegrator(Make(name));
+      window->Render();
+      const std::vector<float> gpu = Pixels(mapper->GetFloatImage());
+      filter->SetRayIntegrator(Make(name));
+      filter->Update();
+      const std::vector<float> exact = Pixels(filter->GetOutput());
+      const Error e = Compare(gpu, exact);
+      double peak = 0.0;
+      for (size_t i = 3; i < exact.size(); i += 4)
+      {
+        peak = std::max(peak, static_cast<double>(exact[i]));
+      }
+      std::cout << views[view] << " " << name << ": max " << e.Max << ", RMS " << e.Rms << ", "
+                << e.Outliers << " pixels above " << OutlierLevel << " (peak alpha " << peak
+                << ", " << mapper->GetNumberOfSlabs() << " slabs of "
+                << mapper->GetNumberOfTetrahedra() << " cells, "
+                << mapper->GetNumberOfForcedCells() << " forced)\n";
+      Check(peak > 0.2, std::string(views[view]) + " " + name + ": the view shows the volume");
+      Check(within(e), std::string(views[view]) + " " + name + " matches the filter");
+      if (view == 0 && std::string(name) == "Linear")
+      {
+        exactLinear = exact;
+      }
+    }
+  }
+
+  // The window through our mapper, for the 8-bit comparison below.
+  outside(false);
+  mapper->SetRayIntegrator(Make("Linear"));
+  window->Render();
+  const std::vector<float> ours8 = WindowRGB(window);
+
+  // VTK's projected tetrahedra on the same view: 8-bit window against the
+  // exact image's RGB; ours through the same 8-bit window for fairness.
+  vtkNew<vtkProjectedTetrahedraMapper> vtkMapper;
+  vtkMapper->SetInputConnection(source->GetOutputPort());
+  vtkNew<vtkVolume> vtkVolume;
+  vtkVolume->SetMapper(vtkMapper);
+  vtkVolume->SetProperty(property);
+  renderer->RemoveVolume(volume);
+  renderer->AddVolume(vtkVolume);
+  window->Render();
+  const std::vector<float> theirs8 = WindowRGB(window);
+  renderer->RemoveVolume(vtkVolume);
+  renderer->AddVolume(volume);
+  const std::vector<float> exactRGB = RGBOf(exactLinear);
+  const Error ours = Compare(ours8, exactRGB, 3);
+  const Error theirs = Compare(theirs8, exactRGB, 3);
+  std::cout << "8-bit window vs exact RGB: Piecewise PT max " << ours.Max << " RMS " << ours.Rms
+            << "; VTK PT max " << theirs.Max << " RMS " << theirs.Rms << "\n";
+  // Ours: within 8-bit quantisation (1/255 rounding, 0.5/255 typical).
+  Check(ours.Max <= 1.5 / 255.0 + 2e-3, "Piecewise PT window within 8-bit rounding of the exact image");
+  Check(theirs.Rms > 5.0 * ours.Rms && theirs.Rms > 0.01,
+    "VTK's PT mapper measurably farther from the exact image");
+
+  // Cell scalars: a constant field per cell (exact for every kernel).
+  source->SetCellScalars(true);
+  outside(false);
+  for (const char* name : { "Homogeneous", "Linear" })
+  {
+    mapper->SetRayIntegrator(Make(name));
+    window->Render();
+    filter->SetRayIntegrator(Make(name));
+    filter->Update();
+    const Error e = Compare(Pixels(mapper->GetFloatImage()), Pixels(filter->GetOutput()));
+    std::cout << "cell scalars " << name << ": max " << e.Max << ", RMS " << e.Rms << "\n";
+    Check(within(e) && e.Rms > 0.0, std::string("cell scalars ") + name + " match the filter");
+  }
+  source->SetCellScalars(false);
+
+  // Refused input: an integrator without a GPU kernel (VTK's own) and
+  // multi-component scalars are reported, nothing is drawn, nothing crashes.
+  vtkNew<PiecewiseTest::EventCounter> errors;
+  mapper->AddObserver(vtkCommand::ErrorEvent, errors);
+  vtkNew<vtkUnstructuredGridHomogeneousRayIntegrator> vtkIntegrator;
+  mapper->SetRayIntegrator(vtkIntegrator);
+  window->Render();
+  Check(errors->Count == 1 &&
+      mapper->GetKernel() == vtkPiecewiseProjectedTetrahedraMapper::KERNEL_NONE,
+    "VTK's integrator refused with one error");
+  vtkNew<vtkUnstructuredGrid> twoComponents;
+  twoComponents->DeepCopy(source->GetOutput());
+  vtkNew<vtkFloatArray> vectors;
+  vectors->SetNumberOfComponents(2);
+  vectors->SetNumberOfTuples(twoComponents->GetNumberOfPoints());
+  vectors->Fill(0.5);
+  twoComponents->GetPointData()->SetScalars(vectors);
+  mapper->SetInputData(twoComponents);
+  mapper->SetRayIntegrator(Make("Linear"));
+  window->Render();
+  Check(errors->Count == 2 &&
+      mapper->GetKernel() == vtkPiecewiseProjectedTetrahedraMapper::KERNEL_NONE,
+    "two-component scalars refused with one error");
+  mapper->RemoveObserver(errors);
+
+  // MPVO against the cell-centre order on an irregular convex mesh (the
+  // Delaunay tetrahedralisation of random points, where neighbouring cells
+  // differ in size and the centroid order is wrong for some pairs).
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkMinimalStandardRandomSequence> random;
+  random->SetSeed(7);
+  for (int i = 0; i < 8; ++i)
+  {
+    points->InsertNextPoint(i & 1 ? 1 : -1, i & 2 ? 1 : -1, i & 4 ? 1 : -1);
+  }
+  for (int i = 0; i < 1500; ++i)
+  {
+    double p[3];
+    for (double& x : p)
+    {
+      x = random->GetNextRangeValue(-1.0, 1.0);
+    }
+    points->InsertNextPoint(p);
+  }
+  vtkNew<vtkFloatArray> field;
+  field->SetName("Field");
+  for (vtkIdType i = 0; i < points->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    points->GetPoint(i, p);
+    field->InsertNextValue(static_cast<float>(vtkPiecewiseSceneSource::Field(p[0], p[1], p[2])));
+  }
+  vtkNew<vtkPolyData> cloud;
+  cloud->SetPoints(points);
+  cloud->GetPointData()->SetScalars(field);
+  vtkNew<vtkDelaunay3D> delaunay;
+  delaunay->SetInputData(cloud);
+  delaunay->Update();
+  mapper->SetInputConnection(delaunay->GetOutputPort());
+  filter->SetInputConnection(delaunay->GetOutputPort());
+  outside(false);
+  mapper->SetRayIntegrator(Make("Linear"));
+  window->Render();
+  filter->SetRayIntegrator(Make("Linear"));
+  filter->Update();
+  const std::vector<float> exactDelaunay = Pixels(filter->GetOutput());
+  const Error mpvo = Compare(Pixels(mapper->GetFloatImage()), exactDelaunay);
+  const vtkIdType forced = mapper->GetNumberOfForcedCells();
+  const vtkIdType drawn = mapper->GetNumberOfTetrahedra();
+  mapper->SetVisibilitySortToCentroid();
+  window->Render();
+  const Error centroid = Compare(Pixels(mapper->GetFloatImage()), exactDelaunay);
+  mapper->SetVisibilitySortToMPVO();
+  std::cout << "Delaunay mesh (" << drawn << " cells, " << forced
+            << " forced): MPVO max " << mpvo.Max << " RMS " << mpvo.Rms
+            << " (" << mpvo.Outliers << " pixels above 1e-4); cell-centre sort max " << centroid.Max
+            << " RMS " << centroid.Rms << "\n";
+  Check(drawn > 5000 && forced == 0, "MPVO: acyclic on the Delaunay mesh, no fallback");
+  Check(within(mpvo), "MPVO order exact on the convex Delaunay mesh (the float tolerance)");
+  Check(centroid.Rms > 10.0 * mpvo.Rms && centroid.Max > 5.0 * mpvo.Max,
+    "the cell-centre order is measurably wrong there");
+
+  return PiecewiseTest::Result();
+}
