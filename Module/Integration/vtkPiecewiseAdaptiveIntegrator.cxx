@@ -57,8 +57,11 @@ bool vtkPiecewiseAdaptiveIntegrator::InitializeKernel(vtkVolume* volume, bool mo
     this->CoarseTolerance != this->TableTolerance)
   {
     const double betaTolerance = this->Tolerance / (12.0 * std::max(this->MaximumLuminance, 1e-300));
-    this->TableError =
-      vtkPiecewisePartialPreIntegrator::ChooseTableSize(betaTolerance, depth, this->TableSize);
+    // At most the partial pre-integrator's default table: where no table
+    // that size is accurate enough, the exact kernel is cheaper than a
+    // larger table's build.
+    this->TableError = vtkPiecewisePartialPreIntegrator::ChooseTableSize(
+      betaTolerance, depth, this->TableSize, 512, 128);
     this->Table =
       vtkPiecewisePartialPreIntegrator::GetSharedTable(this->TableSize[0], this->TableSize[1]);
     this->TableDepth = depth;

@@ -24,7 +24,7 @@
  *   12 e |L_b - L_f| sqrt(T) <= Tolerance; else the exact linear kernel.
  *   The table is the smallest with e <= Tolerance / (12 L_max) over the
  *   scene's optical depths, so the exact kernel is needed only where no
- *   table up to 4096 x 1024 is that accurate;
+ *   table up to 512 x 128 is that accurate over them;
  * - transparent pieces are skipped without work (the shared core does that).
  * Multi-component layouts use the full model with the same kernel choice.
  *

@@ -6,6 +6,7 @@
 #include "vtkPiecewiseRayIntegratorImpl.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <map>
 #include <mutex>
@@ -97,6 +98,30 @@ std::shared_ptr<const std::vector<float>> SharedTable(int ng, int nr)
   return table;
 }
 
+// MeasureTable, remembered for the process: it depends on the domain only
+// through the last cell reached, and Initialize() asks again for every
+// transfer-function change (a 512 x 128 table takes some 20 ms to measure).
+std::array<double, 3> MeasuredTable(int ng, int nr, double tMax)
+{
+  const double wMax = tMax < HUGE_VAL ? 1.0 - 1.0 / std::sqrt(1.0 + tMax) : 1.0;
+  const int lastCell = std::min(ng - 2, static_cast<int>(wMax * (ng - 1)));
+  static std::mutex lock;
+  static std::map<std::array<int, 3>, std::array<double, 3>> cache;
+  const std::array<int, 3> key{ ng, nr, lastCell };
+  {
+    std::lock_guard<std::mutex> guard(lock);
+    auto it = cache.find(key);
+    if (it != cache.end())
+    {
+      return it->second;
+    }
+  }
+  std::array<double, 3> e;
+  MeasureTable(*SharedTable(ng, nr), ng, nr, tMax, e.data());
+  std::lock_guard<std::mutex> guard(lock);
+  cache[key] = e;
+  return e;
+}
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -111,25 +136,23 @@ double vtkPiecewisePartialPreIntegrator::MeasureTableError(int ng, int nr, doubl
 {
   ng = std::max(2, std::min(ng, 8192));
   nr = std::max(2, std::min(nr, 8192));
-  double e[3];
-  MeasureTable(*SharedTable(ng, nr), ng, nr, maxMeanDepth, e);
+  const std::array<double, 3> e = MeasuredTable(ng, nr, maxMeanDepth);
   return std::max(e[0], std::max(e[1], e[2]));
 }
 
 //------------------------------------------------------------------------------
 double vtkPiecewisePartialPreIntegrator::ChooseTableSize(
-  double betaTolerance, double maxMeanDepth, int size[2])
+  double betaTolerance, double maxMeanDepth, int size[2], int maximumG, int maximumR)
 {
   // Start small and double the axis whose error dominates: the error is
   // second order in each cell size, so each doubling quarters its share.
-  // At most 4096 x 1024 (16 MiB).
-  const int maxG = 4096, maxR = 1024;
+  const int maxG = std::max(16, std::min(maximumG, 8192));
+  const int maxR = std::max(8, std::min(maximumR, 8192));
   int ng = 16, nr = 8;
   double error;
   for (;;)
   {
-    double e[3];
-    MeasureTable(*SharedTable(ng, nr), ng, nr, maxMeanDepth, e);
+    const std::array<double, 3> e = MeasuredTable(ng, nr, maxMeanDepth);
     error = std::max(e[0], std::max(e[1], e[2]));
     const bool canG = ng < maxG, canR = nr < maxR;
     if (error <= betaTolerance || !(canG || canR))

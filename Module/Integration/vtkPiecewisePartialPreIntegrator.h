@@ -65,7 +65,8 @@ public:
   /**
    * Choose the table from the scene instead: when positive, Initialize()
    * takes the smallest table (from 16 x 8, doubling the axis whose error
-   * dominates, at most 4096 x 1024) whose measured beta error over the
+   * dominates, at most 2048 x 512: 4 MiB, 0.7 * 10^-6 over all depths, about
+   * a second to build and measure once per process) whose measured beta error over the
    * optical depths the scene can produce (tau_max times the longest cell
    * chord of the mapper's input; all of them without a mapper) is at most
    * TableTolerance / L_max. Since sum_i T_i alpha_i <= 1 along a ray, every
@@ -94,10 +95,12 @@ public:
 
   /**
    * The smallest table, as TableTolerance chooses it, whose error over mean
-   * optical depths up to maxMeanDepth is at most betaTolerance; writes its
-   * resolution to size and returns its measured error.
+   * optical depths up to maxMeanDepth is at most betaTolerance, no larger
+   * than maximumG x maximumR (the largest when none is accurate enough);
+   * writes its resolution to size and returns its measured error.
    */
-  static double ChooseTableSize(double betaTolerance, double maxMeanDepth, int size[2]);
+  static double ChooseTableSize(double betaTolerance, double maxMeanDepth, int size[2],
+    int maximumG = 2048, int maximumR = 512);
 
 #ifndef __VTK_WRAP__
   /// The process-wide table of the given resolution (built on first use).
