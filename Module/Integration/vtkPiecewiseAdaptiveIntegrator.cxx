@@ -34,11 +34,7 @@ bool vtkPiecewiseAdaptiveIntegrator::InitializeKernel(vtkVolume* volume, bool mo
 {
   if (modelChanged || this->CoarseTolerance != this->Tolerance)
   {
-    double lmax = 0.0;
-    for (const auto& f : this->Functions)
-    {
-      lmax = std::max(lmax, f.GetMaximumLuminance());
-    }
+    const double lmax = this->GetModelMaximumLuminance();
     this->MaximumLuminance = lmax;
     const double tol = this->Tolerance / 16.0;
     this->Coarse = this->Functions[0].Simplified(tol, tol / std::max(lmax, 1e-300));
@@ -46,13 +42,7 @@ bool vtkPiecewiseAdaptiveIntegrator::InitializeKernel(vtkVolume* volume, bool mo
   }
   // The table: accurate enough that any piece may use it (|L_b - L_f| <=
   // L_max), over the optical depths this scene can produce.
-  double tauMax = 0.0;
-  for (const auto& f : this->Functions)
-  {
-    tauMax = std::max(tauMax, f.GetMaximumTau());
-  }
-  const double chord = this->GetLongestCellChord(volume);
-  const double depth = chord > 0.0 ? tauMax * chord : HUGE_VAL;
+  const double depth = this->GetMaximumOpticalDepth(volume);
   if (!this->Table || modelChanged || depth != this->TableDepth ||
     this->CoarseTolerance != this->TableTolerance)
   {

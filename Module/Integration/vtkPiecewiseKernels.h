@@ -97,7 +97,9 @@ struct Linear
 /**
  * Partial pre-integration: exact alpha, the back-weight fraction beta from
  * the table of vtkPiecewisePartialPreIntegrator (bilinear on
- * w = 1 - 1/sqrt(1+t), q = sqrt(a/(a+b))); |beta error| <= 1e-4.
+ * w = 1 - 1/sqrt(1+t), q = sqrt(a/(a+b))); |beta error| the table's
+ * (vtkPiecewisePartialPreIntegrator::MeasureTableError: 1.7e-4 at worst for
+ * the default table).
  */
 struct PsiTable
 {

@@ -190,19 +190,13 @@ bool vtkPiecewisePartialPreIntegrator::InitializeKernel(vtkVolume* volume, bool)
 {
   int size[2] = { std::max(2, std::min(this->TableSize[0], 8192)),
     std::max(2, std::min(this->TableSize[1], 8192)) };
-  // The optical depths this scene can produce: tau_max times the longest
-  // chord of a cell (unknown without a mapper: the whole axis).
-  double tauMax = 0.0, lmax = 0.0;
-  for (const auto& f : this->Functions)
-  {
-    tauMax = std::max(tauMax, f.GetMaximumTau());
-    lmax = std::max(lmax, f.GetMaximumLuminance());
-  }
-  const double chord = this->GetLongestCellChord(volume);
-  const double depth = chord > 0.0 ? tauMax * chord : HUGE_VAL;
+  // The optical depths this scene can produce (unknown without a mapper:
+  // the whole axis).
+  const double depth = this->GetMaximumOpticalDepth(volume);
   if (this->TableTolerance > 0.0)
   {
     // Per ray, colour error <= L_max max|beta error| (sum_i T_i alpha_i <= 1).
+    const double lmax = this->GetModelMaximumLuminance();
     this->TableError =
       ChooseTableSize(this->TableTolerance / std::max(lmax, 1e-300), depth, size);
   }

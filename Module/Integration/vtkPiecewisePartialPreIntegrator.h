@@ -25,9 +25,11 @@
  *
  * Error bound: the bilinear interpolation error of beta, h^2/8 times its
  * second derivatives (h the cell size), times alpha |L_b - L_f|; at the
- * default 512 x 128 table the measured maximum of |beta error| is below
- * 1e-4 (measured 5e-5; TestPiecewiseIntegratorAccuracy). Cost: one expm1, one sqrt and four
- * table reads per piece.
+ * default 512 x 128 table the maximum |beta error| over every cell
+ * (MeasureTableError) is 1.8e-5 for mean optical depths up to 1e4 and
+ * 1.7e-4 over all depths (the last cells, t > 1e5, where alpha is 1 to
+ * double precision). Cost: one expm1, one sqrt and four table reads per
+ * piece.
  *
  * @sa vtkPiecewiseLinearIntegrator vtkPiecewiseRayIntegrator
  */
@@ -65,8 +67,8 @@ public:
   /**
    * Choose the table from the scene instead: when positive, Initialize()
    * takes the smallest table (from 16 x 8, doubling the axis whose error
-   * dominates, at most 2048 x 512: 4 MiB, 0.7 * 10^-6 over all depths, about
-   * a second to build and measure once per process) whose measured beta error over the
+   * dominates, at most 2048 x 512: 4 MiB, 4.1e-5 over all depths, the whole
+   * ladder 0.5 s the first time in a process) whose measured beta error over the
    * optical depths the scene can produce (tau_max times the longest cell
    * chord of the mapper's input; all of them without a mapper) is at most
    * TableTolerance / L_max. Since sum_i T_i alpha_i <= 1 along a ray, every

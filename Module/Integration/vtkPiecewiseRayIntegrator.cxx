@@ -260,3 +260,26 @@ double vtkPiecewiseRayIntegrator::GetLongestCellChord(vtkVolume* volume)
   }
   return this->LongestChord < HUGE_VAL ? this->LongestChord : 0.0;
 }
+
+//------------------------------------------------------------------------------
+double vtkPiecewiseRayIntegrator::GetModelMaximumLuminance() const
+{
+  double lmax = 0.0;
+  for (const auto& f : this->Functions)
+  {
+    lmax = std::max(lmax, f.GetMaximumLuminance());
+  }
+  return lmax;
+}
+
+//------------------------------------------------------------------------------
+double vtkPiecewiseRayIntegrator::GetMaximumOpticalDepth(vtkVolume* volume)
+{
+  double tauMax = 0.0;
+  for (const auto& f : this->Functions)
+  {
+    tauMax = std::max(tauMax, f.GetMaximumTau());
+  }
+  const double chord = this->GetLongestCellChord(volume);
+  return chord > 0.0 ? tauMax * chord : HUGE_VAL;
+}

@@ -127,6 +127,16 @@ protected:
    */
   double GetLongestCellChord(vtkVolume* volume);
 
+  /// The largest luminance of the models (valid once the model is built).
+  double GetModelMaximumLuminance() const;
+
+  /**
+   * An upper bound on the optical depth of any piece of this scene: the
+   * models' largest tau times GetLongestCellChord(); HUGE_VAL when the chord
+   * is unknown.
+   */
+  double GetMaximumOpticalDepth(vtkVolume* volume);
+
   enum Layout
   {
     SINGLE,

@@ -2500,6 +2500,24 @@ inline Cell EvaluateMesh(const MeshCase& m, const Integrator& info, const Outcom
 // (off-screen) render window; the mapper's own image is read, not the window,
 // so no texture filtering or blending stands between the rays and the pixels.
 
+/// Pixel (i, j) of a mapper's RGBA image (row 0 at the bottom, rows of
+/// memory[0] pixels, `inUse` of them valid), scaled to [0, 1].
+template <typename T>
+bool MapperPixel(const T* image, const int inUse[2], const int memory[2], int i, int j,
+  float scale, float rgba[4])
+{
+  if (!image || i >= inUse[0] || j >= inUse[1])
+  {
+    return false;
+  }
+  const T* p = image + 4 * (j * memory[0] + i);
+  for (int c = 0; c < 4; ++c)
+  {
+    rgba[c] = p[c] * scale;
+  }
+  return true;
+}
+
 /// The ray-cast mapper with its 8-bit image exposed.
 class vtkAtlasRayCastMapper : public vtkUnstructuredGridVolumeRayCastMapper
 {
@@ -2514,16 +2532,8 @@ public:
   /// RGBA of pixel (i, j), row 0 at the bottom, in [0, 1] (premultiplied).
   bool Pixel(int i, int j, float rgba[4]) const
   {
-    if (!this->Image || i >= this->ImageInUseSize[0] || j >= this->ImageInUseSize[1])
-    {
-      return false;
-    }
-    const unsigned char* p = this->Image + 4 * (j * this->ImageMemorySize[0] + i);
-    for (int c = 0; c < 4; ++c)
-    {
-      rgba[c] = p[c] / 255.0f;
-    }
-    return true;
+    return MapperPixel(
+      this->Image, this->ImageInUseSize, this->ImageMemorySize, i, j, 1.0f / 255.0f, rgba);
   }
 };
 
@@ -2540,13 +2550,8 @@ public:
   vtkTypeMacro(vtkAtlasZSweepMapper, vtkUnstructuredGridVolumeZSweepMapper);
   bool Pixel(int i, int j, float rgba[4]) const
   {
-    if (!this->RealRGBAImage || i >= this->ImageInUseSize[0] || j >= this->ImageInUseSize[1])
-    {
-      return false;
-    }
-    const float* p = this->RealRGBAImage + 4 * (j * this->ImageMemorySize[0] + i);
-    std::copy(p, p + 4, rgba);
-    return true;
+    return MapperPixel(
+      this->RealRGBAImage, this->ImageInUseSize, this->ImageMemorySize, i, j, 1.0f, rgba);
   }
 };
 

@@ -14,6 +14,7 @@
 // Piecewise expectation failed: the atlas reports it), 2 usage error, 1 when
 // the output cannot be written.
 #include "PiecewiseAtlasSweep.h"
+#include "PiecewiseChartFile.h"
 
 #include "vtkAxis.h"
 #include "vtkChart.h"
@@ -25,7 +26,6 @@
 #include "vtkFloatArray.h"
 #include "vtkLogger.h"
 #include "vtkNew.h"
-#include "vtkPNGWriter.h"
 #include "vtkPen.h"
 #include "vtkPlot.h"
 #include "vtkRenderWindow.h"
@@ -33,7 +33,6 @@
 #include "vtkTable.h"
 #include "vtkTextProperty.h"
 #include "vtkVector.h"
-#include "vtkWindowToImageFilter.h"
 
 #include <cerrno>
 #include <cstdlib>
@@ -184,18 +183,7 @@ bool WriteChart(const std::string& file, const PiecewiseAtlas::Atlas& atlas, std
       note += " " + n;
     }
   }
-  view->GetRenderWindow()->Render();
-  vtkNew<vtkWindowToImageFilter> grab;
-  grab->SetInput(view->GetRenderWindow());
-  grab->SetInputBufferTypeToRGB();
-  grab->ReadFrontBufferOff();
-  grab->Update();
-  vtkNew<vtkPNGWriter> png;
-  png->SetFileName(file.c_str());
-  png->SetInputConnection(grab->GetOutputPort());
-  png->Write();
-  struct stat st;
-  return stat(file.c_str(), &st) == 0 && st.st_size > 0;
+  return PiecewiseTools::WriteWindowPNG(view->GetRenderWindow(), file);
 }
 
 //------------------------------------------------------------------------------

@@ -14,6 +14,7 @@
 // Exit codes: 0 success, 2 usage error or unusable scene (missing or
 // unreadable file, missing array), 1 when the output cannot be written.
 #include "vtkAxis.h"
+#include "PiecewiseChartFile.h"
 #include "PiecewiseRecorder.h"
 #include "PiecewiseScene.h"
 
@@ -35,7 +36,6 @@
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenEXRWriter.h"
-#include "vtkPNGWriter.h"
 #include "vtkPen.h"
 #include "vtkPiecewiseAdaptiveIntegrator.h"
 #include "vtkPiecewiseHomogeneousIntegrator.h"
@@ -65,7 +65,6 @@
 #include "vtkUnstructuredGridPartialPreIntegration.h"
 #include "vtkUnstructuredGridPreIntegration.h"
 #include "vtkVolumeProperty.h"
-#include "vtkWindowToImageFilter.h"
 #include "vtkXMLUnstructuredGridReader.h"
 
 #include <algorithm>
@@ -691,18 +690,7 @@ bool WriteChart(const std::string& file, const std::vector<Result>& results,
   xAxis->SetUnscaledRange(xr[0] / xpad, xr[1] * xpad * 1.3);
   yAxis->SetUnscaledRange(FloorPow10(yr[0] / 1.5), CeilPow10(yr[1] * 3.0));
 
-  view->GetRenderWindow()->Render();
-  vtkNew<vtkWindowToImageFilter> grab;
-  grab->SetInput(view->GetRenderWindow());
-  grab->SetInputBufferTypeToRGB();
-  grab->ReadFrontBufferOff();
-  grab->Update();
-  vtkNew<vtkPNGWriter> png;
-  png->SetFileName(file.c_str());
-  png->SetInputConnection(grab->GetOutputPort());
-  png->Write();
-  struct stat st;
-  return stat(file.c_str(), &st) == 0 && st.st_size > 0;
+  return PiecewiseTools::WriteWindowPNG(view->GetRenderWindow(), file);
 }
 
 std::string Number(double v, int precision, bool scientific)

@@ -8,10 +8,14 @@
 //   the per-piece error is ~1e-12, the output is float, so a few float ulps
 //   per composited piece: 1e-6 relative.
 // - partial pre-integration: |beta_table - beta| <= h^2/8 * max|beta''|; we
-//   assert the table error stays below 1e-4 at the default 512x128 (measured
-//   5e-5, at t ~ 1e5 where beta is steepest in q; 5e-6 for thin pieces,
+//   assert the table error stays below 1e-4 at the default 512x128 on random
+//   pieces (measured 5e-5, at t ~ 1e5 where beta is steepest in q; 5e-6 for
+//   thin pieces,
 //   = h_q^2/8 * 2/3 from beta(0,q) = (2-q^2)/3)
-//   and falls by ~4x when both resolutions double (second order).
+//   and falls by ~4x when both resolutions double (second order); and
+//   that the error over every cell (MeasureTableError) bounds the random
+//   pieces' and stays within the documented 2e-5 up to t = 1e4 and 2e-4
+//   over all depths.
 // - homogeneous: exact alpha; colour error alpha*|beta_h - beta|*|L_b - L_f|
 //   with beta_h = (2-r)/3 the thin limit of beta, so the error is O(t) times
 //   alpha: asserted <= t/12 * alpha * |L_b - L_f| (|beta - beta_h| <= t/12,
@@ -226,6 +230,12 @@ int TestPiecewiseIntegratorAccuracy(int, char*[])
   const double e128 = tableError(coarse);
   std::cout << "beta table error: 512x128 " << e512 << ", 128x32 " << e128 << "\n";
   Check(e512 <= 1e-4, "beta table error at the default resolution");
+  const double allCells = vtkPiecewisePartialPreIntegrator::MeasureTableError(512, 128, HUGE_VAL);
+  const double thinner = vtkPiecewisePartialPreIntegrator::MeasureTableError(512, 128, 1e4);
+  std::cout << "beta table error over every cell: " << allCells << " (t <= 1e4: " << thinner
+            << ")\n";
+  Check(allCells >= e512 && allCells <= 2e-4, "every cell's error bounds the pieces', within 2e-4");
+  Check(thinner <= 2e-5, "every cell's error up to t = 1e4 within 2e-5");
   Check(e128 > 6 * e512, "beta table error is second order in the cell size");
   Check(partial->GetTableMemory() == 512 * 128 * sizeof(float), "table memory reported");
   Check(std::abs(partial->LookupBeta(1e300, 1e300)) == 0.0 &&
