@@ -133,6 +133,68 @@ public:
   vtkGetMacro(MaximumLength, double);
   ///@}
 
+  ///@{
+  /**
+   * Pixel tolerance (absolute, in final colour and alpha units) from which
+   * Initialize() chooses the resolutions. Default 0: ScalarResolution and
+   * LengthResolution are used as set and every segment inside the scalar
+   * range is looked up.
+   *
+   * When > 0, each grid cell (i, j) of the scalar square is measured against
+   * the exact kernel at its centre, edge midpoints and the transfer
+   * function's breakpoints inside it, at every length sample, between length
+   * samples and below the first: a lookup must err by at most
+   * TableTolerance / 2 relative to the segment's opacity (colour channel
+   * error + L_max * alpha error, and alpha error, both over alpha), which
+   * keeps every pixel within TableTolerance (sum_i T_i alpha_i <= 1;
+   * Documentation/adaptive.md derives it). Segments whose scalars fall in a
+   * cell that fails are integrated exactly instead (features of the
+   * transfer function narrower than the grid, transparent boundaries). The
+   * resolutions start at 16 x 4 and double, the scalar or the length axis by
+   * which one fails more, until at most MaximumExactShare of the scene's
+   * segments (random chords of up to 1024 of the mapper input's cells, else
+   * uniform over the table) fall in exact cells, up to ScalarResolution x
+   * LengthResolution.
+   * The chosen tables are reported by GetTableScalarResolution(),
+   * GetTableLengthResolution(), GetTableMemory(), GetTableError() and
+   * GetExactShare().
+   */
+  vtkSetClampMacro(TableTolerance, double, 0.0, 1.0);
+  vtkGetMacro(TableTolerance, double);
+  ///@}
+
+  ///@{
+  /**
+   * Under a TableTolerance: the share of the scene's segments that may be
+   * integrated exactly before the resolutions are doubled (memory against
+   * speed: an exact segment costs one kernel call per piece instead of one
+   * lookup). Default 0.05.
+   */
+  vtkSetClampMacro(MaximumExactShare, double, 0.0, 1.0);
+  vtkGetMacro(MaximumExactShare, double);
+  ///@}
+
+  /**
+   * Under a TableTolerance: the largest measured relative error of the cells
+   * that are looked up (at most TableTolerance / 2). 0 otherwise.
+   */
+  double GetTableError() const { return this->TableError; }
+
+  /**
+   * Under a TableTolerance: the share of the scene's probe segments that fall
+   * in cells integrated exactly. 0 otherwise.
+   */
+  double GetExactShare() const { return this->ExactShare; }
+
+  /// Number of scalar-grid cells integrated exactly (0 without a TableTolerance).
+  vtkIdType GetNumberOfExactCells() const { return this->NumberOfExactCells; }
+
+  ///@{
+  /// Resolutions of the current tables (0 when none is built).
+  int GetTableScalarResolution() const { return this->HasTables ? this->TableScalarResolution : 0; }
+  int GetTableLengthResolution() const { return this->HasTables ? this->TableLengthResolution : 0; }
+  ///@}
+
   /// The maximum length of the current tables (0 before they are built).
   double GetEffectiveMaximumLength() const { return this->TableMaximumLength; }
 
@@ -152,11 +214,13 @@ public:
    * i front, j back, k length, with N = GetTableScalarResolution() and
    * K = GetTableLengthResolution(); the length axis is
    * z = (ln l - GetTableLogMinimumLength()) * GetTableLogLengthScale().
+   * Under a TableTolerance, GetExactCells() flags (non-zero) the cells
+   * [i, i+1] x [j, j+1] at [i * (N - 1) + j] that the CPU path integrates
+   * exactly; it is empty otherwise.
    */
   const std::vector<float>& GetMeanTauTable() const { return this->MeanTau; }
   const std::vector<float>& GetColorPerOpacityTable() const { return this->ColorPerOpacity; }
-  int GetTableScalarResolution() const { return this->HasTables ? this->TableScalarResolution : 0; }
-  int GetTableLengthResolution() const { return this->HasTables ? this->TableLengthResolution : 0; }
+  const std::vector<unsigned char>& GetExactCells() const { return this->ExactCells; }
   double GetTableLogMinimumLength() const { return this->LogMinimumLength; }
   double GetTableLogLengthScale() const { return this->LogLengthScale; }
   ///@}
@@ -164,7 +228,8 @@ public:
 
   /**
    * Bytes held by the tables: 4 N^2 (1 + 3 K) for N = ScalarResolution and
-   * K = LengthResolution once built (25,427,968 at the defaults), 0 when no
+   * K = LengthResolution once built (25,427,968 at the defaults), plus
+   * (N - 1)^2 bytes of exact-cell flags under a TableTolerance, 0 when no
    * table is built (before Initialize, after a failed one, multi-component
    * data).
    */
@@ -195,10 +260,37 @@ protected:
   void IntegrateInside(double length, double sf, double sb, double acc[4]) const;
   /// Table lookup of a segment inside the range and no longer than the maximum.
   void LookUp(double length, double sf, double sb, double rgba[4]) const;
+  /// The grid cell (i, j) and fractions of a scalar pair inside the range.
+  void LocateCell(double sf, double sb, int& i, int& j, double& fx, double& fy) const;
+  /// A segment inside the range no longer than the maximum: looked up, or
+  /// integrated exactly when its cell is flagged.
+  void LookUpOrExact(double length, double sf, double sb, double acc[4]) const;
+  /// The exact kernel over the model's pieces, composited under acc.
+  void IntegrateExactly(double length, double sf, double sb, double acc[4]) const;
+
+  /// Under a TableTolerance: choose and build the tables (see SetTableTolerance).
+  bool ChooseTables(vtkVolume* volume, double maximumLength, bool modelChanged);
+  /// Flag the cells that fail the tolerance; returns the cells' errors.
+  void MeasureCells(double tolerance, std::vector<float>& nodeError, std::vector<float>& midError);
+  /// (front scalar, back scalar, length) of the scene's probe segments.
+  void SceneProbes(vtkVolume* volume, double maximumLength, std::vector<double>& probes);
 
   int ScalarResolution;
   int LengthResolution;
   double MaximumLength;
+  double TableTolerance;
+  double MaximumExactShare;
+
+  // Results of the tolerance-driven choice.
+  double TableError;
+  double ExactShare;
+  vtkIdType NumberOfExactCells;
+  std::vector<unsigned char> ExactCells; // [i * (N - 1) + j], non-zero: exact
+  // What the choice was made for (rebuilt only when one changes).
+  double ChosenTolerance;
+  vtkObject* ProbeData;
+  vtkMTimeType ProbeTime;
+  vtkDataArray* InitializeScalars; // valid during Initialize() only
 
   // State of the built tables, read-only during Integrate.
   bool HasTables;

@@ -4,7 +4,9 @@
 // noded one (where the simplified model must drop breakpoints), for several
 // tolerances; and on post.vtk when the real data is present. The same scenes
 // and tolerances check vtkPiecewisePartialPreIntegrator with TableTolerance
-// (the table chosen from the tolerance: colour error <= L_max |beta error|).
+// (the table chosen from the tolerance: colour error <= L_max |beta error|)
+// and vtkPiecewisePreIntegrator with TableTolerance (resolutions chosen, the
+// cells that fail integrated exactly).
 // The table chooser itself: its measured error (cell centres and edge
 // midpoints) must bound a dense sampling of every cell (5 x 5 interior
 // points) within the requested tolerance, memory must shrink as the
@@ -22,6 +24,7 @@
 #include "vtkPiecewiseKernels.h"
 #include "vtkPiecewiseLinearKernel.h"
 #include "vtkPiecewisePartialPreIntegrator.h"
+#include "vtkPiecewisePreIntegrator.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPiecewiseRayCastImageFilter.h"
 #include "vtkPiecewiseReferenceIntegrator.h"
@@ -93,6 +96,17 @@ void CheckScene(const char* name, vtkDataSet* data, vtkVolumeProperty* property,
               << " x " << partial->GetTableInUse()[1] << " (" << partial->GetTableMemory()
               << " bytes), max pixel error " << pworst << "\n";
     Check(pworst <= tol, std::string(name) + ": PartialPre within TableTolerance " + std::to_string(tol));
+
+    vtkNew<vtkPiecewisePreIntegrator> pre;
+    pre->SetTableTolerance(tol);
+    const double fworst = MaxDifference(Render(data, property, camera, pre), ref);
+    std::cout << "  Pre, TableTolerance " << tol << ": " << pre->GetTableScalarResolution()
+              << "^2 x " << pre->GetTableLengthResolution() << " (" << pre->GetTableMemory()
+              << " bytes), " << pre->GetNumberOfExactCells() << " exact cells (share "
+              << pre->GetExactShare() << "), measured " << pre->GetTableError()
+              << ", max pixel error " << fworst << "\n";
+    Check(fworst <= tol, std::string(name) + ": Pre within TableTolerance " + std::to_string(tol));
+    Check(pre->GetTableError() <= 0.5 * tol, std::string(name) + ": Pre's looked-up cells within half the tolerance");
     if (adaptive->GetNumberOfSimplifiedBreakpoints() <
       adaptive->GetTransferFunctionModel(0)->GetNumberOfBreakpoints())
     {

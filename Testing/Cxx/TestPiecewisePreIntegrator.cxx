@@ -458,6 +458,113 @@ int TestPiecewisePreIntegrator(int, char*[])
       "two components integrate exactly");
   }
 
+  // 13. Resolutions from a tolerance. The per-segment criterion (colour
+  // error + L_max alpha error, and alpha error, over the exact alpha) is
+  // measured at cell centres, edge midpoints and breakpoints and must hold
+  // within TableTolerance / 2 there; a denser sampling (4 x 4 other interior
+  // points of every looked-up cell, random lengths) must stay within
+  // TableTolerance, the margin the pixel bound takes. Cells that fail are
+  // integrated exactly.
+  {
+    double lmaxLum = 0.0;
+    for (int i = 0; i <= 100; ++i)
+    {
+      double rgb[3];
+      color->GetColor(i / 100.0, rgb);
+      lmaxLum = std::max({ lmaxLum, rgb[0], rgb[1], rgb[2] });
+    }
+    auto relative = [&](const double a[4], const double b[4]) {
+      const double da = std::abs(a[3] - b[3]);
+      double e = da;
+      for (int c = 0; c < 3; ++c)
+      {
+        e = std::max(e, std::abs(a[c] - b[c]) + lmaxLum * da);
+      }
+      // float output: 1e-7 relative rounding of either result.
+      return e <= 1e-7 * std::max(a[3], b[3]) ? 0.0 : (b[3] > 0.0 ? e / b[3] : HUGE_VAL);
+    };
+    size_t previousMemory = 0;
+    for (double tol : { 1.0 / 512, 1.0 / 64 })
+    {
+      vtkNew<vtkPiecewisePreIntegrator> chosen;
+      chosen->SetTableTolerance(tol);
+      EventLog log;
+      vtkNew<vtkCallbackCommand> count;
+      count->SetCallback(OnEvent);
+      count->SetClientData(&log);
+      chosen->AddObserver(vtkCommand::EndEvent, count);
+      const auto c0 = std::chrono::steady_clock::now();
+      chosen->Initialize(volume, scalars);
+      const double chooseSeconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - c0).count();
+      const int n = chosen->GetTableScalarResolution(), nk = chosen->GetTableLengthResolution();
+      const std::vector<unsigned char>& exactCells = chosen->GetExactCells();
+      std::cout << "TableTolerance " << tol << ": " << n << "^2 x " << nk << ", "
+                << chosen->GetTableMemory() << " bytes, " << chosen->GetNumberOfExactCells()
+                << " exact cells, share " << chosen->GetExactShare() << ", measured "
+                << chosen->GetTableError() << ", chosen in " << chooseSeconds << " s\n";
+      Check(chosen->IsValid() && n >= 16 && n <= 256 && nk >= 4 && nk <= 32,
+        "resolutions chosen within 16..ScalarResolution and 4..LengthResolution");
+      Check(exactCells.size() == static_cast<size_t>(n - 1) * (n - 1),
+        "one exact-cell flag per grid cell");
+      Check(chosen->GetTableMemory() ==
+          4u * static_cast<size_t>(n) * n * (1u + 3u * nk) + exactCells.size(),
+        "memory reported with the flags");
+      Check(chosen->GetTableError() <= 0.5 * tol, "the looked-up cells' measured error is within half the tolerance");
+      Check(chosen->GetNumberOfExactCells() > 0,
+        "the opacity-1 node (infinite tau) leaves cells no lookup can serve within a relative tolerance");
+      Check(chosen->GetExactShare() <= 0.05 || (n == 256 && nk == 32),
+        "the chooser refines until at most 5 % of the probes are exact, or reaches the cap");
+      Check(previousMemory == 0 || chosen->GetTableMemory() <= previousMemory,
+        "a looser tolerance does not need more memory");
+      previousMemory = chosen->GetTableMemory();
+      const int builds = log.End;
+      chosen->Initialize(volume, scalars);
+      Check(log.End == builds, "a second Initialize keeps the chosen tables");
+
+      double range[2];
+      chosen->GetTableScalarRange(range);
+      const double l0 = chosen->GetEffectiveMaximumLength() * 1e-6;
+      const double l1 = chosen->GetEffectiveMaximumLength();
+      double worst = 0.0, worstExact = 0.0;
+      for (int i = 0; i + 1 < n; ++i)
+      {
+        for (int j = 0; j + 1 < n; ++j)
+        {
+          for (int p = 0; p < 16; ++p)
+          {
+            const double x = range[0] + (range[1] - range[0]) * (i + 0.125 + 0.25 * (p % 4)) / (n - 1);
+            const double y = range[0] + (range[1] - range[0]) * (j + 0.125 + 0.25 * (p / 4)) / (n - 1);
+            const double length = l0 * std::pow(l1 / l0, uniform(rng));
+            double a[4], b[4];
+            Run(chosen, { length, x, y }, a);
+            Run(exact, { length, x, y }, b);
+            const double e = relative(a, b);
+            if (exactCells[static_cast<size_t>(i) * (n - 1) + j])
+            {
+              worstExact = std::max(worstExact, e);
+            }
+            else
+            {
+              worst = std::max(worst, e);
+            }
+          }
+        }
+      }
+      std::cout << "  dense sampling: looked-up cells " << worst << ", exact cells " << worstExact << "\n";
+      Check(worst <= tol, "a dense sampling of the looked-up cells stays within the tolerance");
+      Check(worstExact == 0.0, "exact cells are integrated exactly");
+    }
+    vtkNew<vtkPiecewisePreIntegrator> back;
+    back->SetTableTolerance(1.0 / 64);
+    back->Initialize(volume, scalars);
+    back->SetTableTolerance(0.0);
+    back->Initialize(volume, scalars);
+    Check(back->GetTableScalarResolution() == 256 && back->GetTableLengthResolution() == 32 &&
+        back->GetExactCells().empty() && back->GetNumberOfExactCells() == 0,
+      "TableTolerance 0 returns to the set resolutions, every cell looked up");
+  }
+
   // 12. An empty opacity function: invalid, the colour is left alone.
   {
     int errors = 0;

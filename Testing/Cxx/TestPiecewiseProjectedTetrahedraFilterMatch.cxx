@@ -293,6 +293,25 @@ int TestPiecewiseProjectedTetrahedraFilterMatch(int, char*[])
   }
   source->SetCellScalars(false);
 
+  // Pre-integration tables chosen from a tolerance leave exact cells on this
+  // transfer function (its opacity-1 node): the mapper keeps the tolerance
+  // with the exact kernel, so its image is the Linear one.
+  {
+    auto chosen = vtkSmartPointer<vtkPiecewisePreIntegrator>::New();
+    chosen->SetTableTolerance(1.0 / 64);
+    mapper->SetRayIntegrator(chosen);
+    window->Render();
+    Check(chosen->GetNumberOfExactCells() > 0 &&
+        mapper->GetKernel() == vtkPiecewiseProjectedTetrahedraMapper::KERNEL_LINEAR,
+      "Pre with exact cells is drawn with the Linear kernel");
+    filter->SetRayIntegrator(Make("Linear"));
+    filter->Update();
+    const Error e = Compare(Pixels(mapper->GetFloatImage()), Pixels(filter->GetOutput()));
+    std::cout << "Pre with TableTolerance 1/64 (" << chosen->GetNumberOfExactCells()
+              << " exact cells): max " << e.Max << ", RMS " << e.Rms << "\n";
+    Check(within(e), "Pre with exact cells matches the filter's Linear image");
+  }
+
   // Refused input: an integrator without a GPU kernel (VTK's own) and
   // multi-component scalars are reported, nothing is drawn, nothing crashes.
   vtkNew<PiecewiseTest::EventCounter> errors;

@@ -20,6 +20,7 @@ add_executable(piecewise-fuzz-integrators
   "${src}/vtkPiecewiseHomogeneousIntegrator.cxx"
   "${src}/vtkPiecewiseLinearIntegrator.cxx"
   "${src}/vtkPiecewisePartialPreIntegrator.cxx"
+  "${src}/vtkPiecewisePreIntegrator.cxx"
   "${src}/vtkPiecewiseAdaptiveIntegrator.cxx"
   "${src}/vtkPiecewiseQuadratureIntegrator.cxx")
 target_include_directories(piecewise-fuzz-integrators PRIVATE "${CMAKE_CURRENT_BINARY_DIR}" "${src}")

@@ -13,6 +13,7 @@
 #include "vtkPiecewiseHomogeneousIntegrator.h"
 #include "vtkPiecewiseLinearIntegrator.h"
 #include "vtkPiecewisePartialPreIntegrator.h"
+#include "vtkPiecewisePreIntegrator.h"
 #include "vtkPiecewiseQuadratureIntegrator.h"
 #include "vtkSmartPointer.h"
 #include "vtkVolume.h"
@@ -108,6 +109,17 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
     vtkSmartPointer<vtkPiecewiseAdaptiveIntegrator>::New(),
     vtkSmartPointer<vtkPiecewiseQuadratureIntegrator>::New(),
   };
+  {
+    // Full pre-integration with tables chosen from a tolerance (small caps
+    // keep a run short; the chooser, its measurement and the exact cells are
+    // what is exercised).
+    auto pre = vtkSmartPointer<vtkPiecewisePreIntegrator>::New();
+    pre->SetScalarResolution(32);
+    pre->SetLengthResolution(8);
+    const int t = in.Byte();
+    pre->SetTableTolerance(t % 4 == 0 ? 0.0 : std::ldexp(1.0, -(1 + t % 20)));
+    integrators.push_back(pre);
+  }
   for (auto& integ : integrators)
   {
     if (flags & 0x80)

@@ -872,7 +872,7 @@ void vtkPiecewiseProjectedTetrahedraMapper::Render(vtkRenderer* renderer, vtkVol
     vtkNew<vtkPiecewiseLinearIntegrator> linear;
     this->SetRayIntegrator(linear);
   }
-  const int kernel = GetKernelFor(this->RayIntegrator);
+  int kernel = GetKernelFor(this->RayIntegrator);
   if (kernel == KERNEL_NONE)
   {
     vtkErrorMacro(<< this->RayIntegrator->GetClassName()
@@ -904,6 +904,14 @@ void vtkPiecewiseProjectedTetrahedraMapper::Render(vtkRenderer* renderer, vtkVol
   if (!internals->UpdateMesh(this, input, scalars, cellFlag))
   {
     return;
+  }
+  auto* pre = vtkPiecewisePreIntegrator::SafeDownCast(integrator);
+  if (pre && pre->GetNumberOfExactCells() > 0)
+  {
+    // Tables chosen from a TableTolerance leave cells that no lookup serves
+    // within it, and the shader has no per-cell exact path: keep the
+    // tolerance with the exact kernel.
+    kernel = KERNEL_LINEAR;
   }
   if (kernel == KERNEL_PRE_INTEGRATION && model->GetNumberOfBreakpoints() > MaximumBreakpoints)
   {
@@ -1104,7 +1112,6 @@ void vtkPiecewiseProjectedTetrahedraMapper::Render(vtkRenderer* renderer, vtkVol
   }
   else if (kernel == KERNEL_PRE_INTEGRATION)
   {
-    auto* pre = vtkPiecewisePreIntegrator::SafeDownCast(integrator);
     const int n = pre->GetTableScalarResolution(), nk = pre->GetTableLengthResolution();
     if (n < 2 || nk < 2)
     {

@@ -29,7 +29,9 @@
  *   float 2-D texture with linear filtering (partial pre-integration);
  * - vtkPiecewisePreIntegrator: its (s_f, s_b, log l) tables as a 2-D and a
  *   3-D texture (full pre-integration; cells are not cut, the tables carry
- *   the nodes);
+ *   the nodes). Tables chosen from a TableTolerance that leave exact cells
+ *   (GetNumberOfExactCells() > 0) are drawn with the Linear kernel instead:
+ *   the shader has no per-cell exact path, and Linear keeps the tolerance;
  * - vtkPiecewiseAdaptiveIntegrator, vtkPiecewiseReferenceIntegrator,
  *   vtkPiecewiseQuadratureIntegrator: the exact Linear kernel (they have no
  *   GPU kernel of their own; Linear is within float rounding of the
