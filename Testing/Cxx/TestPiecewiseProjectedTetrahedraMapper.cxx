@@ -226,8 +226,8 @@ int Benchmark(int argc, char* argv[])
     inputs.push_back(in);
   }
 
-  std::cout << "| scene | tetrahedra | VTK PT | Homogeneous | Linear | PartialPre | Pre | "
-               "Linear + GetFloatImage() |\n|---|---|---|---|---|---|---|---|\n";
+  std::cout << "| scene | tetrahedra | slabs | VTK PT | Homogeneous | Linear | PartialPre | Pre | "
+               "Linear + GetFloatImage() |\n|---|---|---|---|---|---|---|---|---|\n";
   std::cout << std::fixed;
   for (const Input& in : inputs)
   {
@@ -247,8 +247,11 @@ int Benchmark(int argc, char* argv[])
     }
     const std::vector<double> ms =
       MillisecondsPerFrame(window, renderer, mappers, readBack, in.Property, in.Camera, frames);
-    std::cout << "| " << in.Name << " | " << in.Data->GetNumberOfCells() << " | "
-              << std::setprecision(1) << ms[0];
+    // Slabs: the cells cut at the model's breakpoints, transparent ones left out.
+    const vtkIdType slabs =
+      vtkPiecewiseProjectedTetrahedraMapper::SafeDownCast(mappers[2])->GetNumberOfSlabs();
+    std::cout << "| " << in.Name << " | " << in.Data->GetNumberOfCells() << " | " << slabs
+              << " | " << std::setprecision(1) << ms[0];
     for (size_t k = 1; k < ms.size(); ++k)
     {
       std::cout << " | " << std::setprecision(1) << ms[k] << " (" << std::setprecision(2)

@@ -78,7 +78,9 @@ constexpr double MaximumStoredTau = 1e30;
 /// (Dawson) on u in [-1, 0] and [0, 1] (its tail converges slowly in one piece).
 struct SpecialFunctionFits
 {
-  float Erfcx[Shaders::ErfcxTerms];
+  // The shader runs one Chebyshev pass of DawsonTerms for either function.
+  static_assert(Shaders::ErfcxTerms <= Shaders::DawsonTerms, "erfcx is padded to DawsonTerms");
+  float Erfcx[Shaders::DawsonTerms] = {}; // zeros beyond ErfcxTerms
   float DawsonLow[Shaders::DawsonTerms];
   float DawsonHigh[Shaders::DawsonTerms];
   std::vector<double> Coefficients[3]; // erfcx, Dawson low, Dawson high
@@ -256,7 +258,11 @@ public:
   void BuildSlabs(const vtkPiecewiseTransferFunction* model, bool split);
   void AppendSlab(const Tet& tet, const vtkPiecewiseTransferFunction* model, int j, double a,
     double b, bool whole);
-  vtkShaderProgram* ReadyProgram(vtkOpenGLRenderWindow* renWin, int kernel, int capacity);
+  /// The program for a kernel; parallel, nearClip and lengthScale select the
+  /// shaders' variants (parallel projection, clipping at the near plane, a
+  /// similarity transform): llvmpipe runs both sides of every branch.
+  vtkShaderProgram* ReadyProgram(vtkOpenGLRenderWindow* renWin, int kernel, int capacity,
+    bool parallel, bool nearClip, bool lengthScale);
   void ReleaseGraphicsResources(vtkWindow* window);
 };
 
@@ -696,7 +702,8 @@ void vtkPiecewiseProjectedTetrahedraMapper::vtkInternals::BuildSlabs(
 
 //------------------------------------------------------------------------------
 vtkShaderProgram* vtkPiecewiseProjectedTetrahedraMapper::vtkInternals::ReadyProgram(
-  vtkOpenGLRenderWindow* renWin, int kernel, int capacity)
+  vtkOpenGLRenderWindow* renWin, int kernel, int capacity, bool parallel, bool nearClip,
+  bool lengthScale)
 {
   static const char* defines[] = { "", "#define KERNEL_HOMOGENEOUS\n", "#define KERNEL_LINEAR\n",
     "#define KERNEL_PSI_TABLE\n", "#define KERNEL_PRE_INTEGRATION\n" };
@@ -707,9 +714,14 @@ vtkShaderProgram* vtkPiecewiseProjectedTetrahedraMapper::vtkInternals::ReadyProg
     "#define CHEBYSHEV_SCALE " + std::to_string(Shaders::ChebyshevScale) + "\n" +
     "#define TF_CAPACITY " + std::to_string(capacity) + "\n" +
     "#define SERIES_MAXIMUM " + std::to_string(Shaders::SeriesMaximum) + "\n" +
-    "#define SERIES_TERMS " + std::to_string(Shaders::SeriesTerms) + "\n";
+    "#define SERIES_TERMS " + std::to_string(Shaders::SeriesTerms) + "\n" +
+    (nearClip ? "#define NEAR_CLIP\n" : "") + (lengthScale ? "#define LENGTH_SCALE\n" : "") +
+    (parallel ? "#define PARALLEL\n" : "");
   vtkShaderProgram::Substitute(fs, "//VTK::System::Dec\n", header, false);
-  return renWin->GetShaderCache()->ReadyShaderProgram(Shaders::VertexShader, fs.c_str(), "");
+  std::string vs = Shaders::VertexShader;
+  vtkShaderProgram::Substitute(
+    vs, "//VTK::System::Dec\n", std::string("//VTK::System::Dec\n") + (parallel ? "#define PARALLEL\n" : ""), false);
+  return renWin->GetShaderCache()->ReadyShaderProgram(vs.c_str(), fs.c_str(), "");
 }
 
 //------------------------------------------------------------------------------
@@ -972,12 +984,63 @@ void vtkPiecewiseProjectedTetrahedraMapper::Render(vtkRenderer* renderer, vtkVol
     }
     nearLocal[j] = static_cast<float>(v);
   }
+  // Clipping at the near plane costs a division per fragment: only when
+  // some corner of the mesh's bounds is in front of it (or nearly).
+  bool nearClip = false;
+  {
+    double bounds[6];
+    input->GetBounds(bounds);
+    const double diagonal = std::sqrt((bounds[1] - bounds[0]) * (bounds[1] - bounds[0]) +
+      (bounds[3] - bounds[2]) * (bounds[3] - bounds[2]) +
+      (bounds[5] - bounds[4]) * (bounds[5] - bounds[4]));
+    const double n = std::sqrt(nearLocal[0] * nearLocal[0] + nearLocal[1] * nearLocal[1] +
+      nearLocal[2] * nearLocal[2]);
+    for (int corner = 0; corner < 8; ++corner)
+    {
+      double side = nearLocal[3];
+      for (int k = 0; k < 3; ++k)
+      {
+        side += nearLocal[k] * (bounds[2 * k + ((corner >> k) & 1)] - internals->Shift[k]);
+      }
+      nearClip = nearClip || !(side > 1e-4 * n * diagonal);
+    }
+  }
   float lengthMatrix[9];
   for (int r = 0; r < 3; ++r)
   {
     for (int c = 0; c < 3; ++c)
     {
       lengthMatrix[c * 3 + r] = static_cast<float>(localToWorld->GetElement(r, c));
+    }
+  }
+  // A similarity (rotation, uniform scale, mirror) scales every length
+  // alike: |M v| = c |v| saves a 3 x 3 product per fragment.
+  float lengthScale = 0.0f;
+  {
+    double gram[3][3], trace = 0.0, off = 0.0;
+    for (int i = 0; i < 3; ++i)
+    {
+      for (int j = 0; j < 3; ++j)
+      {
+        gram[i][j] = 0.0;
+        for (int k = 0; k < 3; ++k)
+        {
+          gram[i][j] += localToWorld->GetElement(k, i) * localToWorld->GetElement(k, j);
+        }
+      }
+      trace += gram[i][i];
+    }
+    const double c2 = trace / 3.0;
+    for (int i = 0; i < 3; ++i)
+    {
+      for (int j = 0; j < 3; ++j)
+      {
+        off = std::max(off, std::abs(gram[i][j] - (i == j ? c2 : 0.0)));
+      }
+    }
+    if (c2 > 0.0 && off <= 1e-7 * c2)
+    {
+      lengthScale = static_cast<float>(std::sqrt(c2));
     }
   }
   const bool mirrored = localToWorld->Determinant() < 0.0;
@@ -1155,7 +1218,8 @@ void vtkPiecewiseProjectedTetrahedraMapper::Render(vtkRenderer* renderer, vtkVol
     }
   }
 
-  vtkShaderProgram* program = internals->ReadyProgram(renWin, useKernel, capacity);
+  vtkShaderProgram* program =
+    internals->ReadyProgram(renWin, useKernel, capacity, parallel, nearClip, lengthScale > 0.0f);
   if (!program)
   {
     vtkErrorMacro("The shader program did not compile. Nothing drawn.");
@@ -1235,18 +1299,27 @@ void vtkPiecewiseProjectedTetrahedraMapper::Render(vtkRenderer* renderer, vtkVol
       static_cast<float>(eyeLocal[2]) };
     const float dir[3] = { static_cast<float>(directionLocal[0]),
       static_cast<float>(directionLocal[1]), static_cast<float>(directionLocal[2]) };
-    program->SetUniformi("parallelProjection", parallel ? 1 : 0);
     program->SetUniform3f("eyeLocal", eye);
     program->SetUniform3f("directionLocal", dir);
     program->SetUniform4f("nearPlaneLocal", nearLocal);
-    program->SetUniformMatrix3x3("lengthMatrix", lengthMatrix);
+    if (lengthScale > 0.0f)
+    {
+      program->SetUniformf("lengthScale", lengthScale);
+    }
+    else
+    {
+      program->SetUniformMatrix3x3("lengthMatrix", lengthMatrix);
+    }
     program->SetUniformi("tfCount", numBreakpoints);
     program->SetUniform4fv("tfBreakpoints", capacity / 4, breakpoints.data());
     program->SetUniform4fv("tfIntervals", numBreakpoints + 1 + numBreakpoints + 1, intervals.data());
-    program->SetUniform1fv("erfcxCoefficients", Shaders::ErfcxTerms, Fits().Erfcx);
+    program->SetUniform1fv("erfcxCoefficients", Shaders::DawsonTerms, Fits().Erfcx);
     program->SetUniform1fv("dawsonLow", Shaders::DawsonTerms, Fits().DawsonLow);
     program->SetUniform1fv("dawsonHigh", Shaders::DawsonTerms, Fits().DawsonHigh);
-    program->SetUniform2f("psiTableSize", psiSize);
+    // Texel centres at the table's ends: coordinate (x (N - 1) + 0.5) / N.
+    const float psiMap[4] = { (psiSize[0] - 1.0f) / psiSize[0], (psiSize[1] - 1.0f) / psiSize[1],
+      0.5f / psiSize[0], 0.5f / psiSize[1] };
+    program->SetUniform4f("psiTableMap", psiMap);
     program->SetUniform4f("preAxes", preAxes);
     program->SetUniform4f("preLengths", preLengths);
 

@@ -41,17 +41,33 @@ in vec4 cellPlane0, cellPlane1, cellPlane2, cellPlane3;
 in vec4 cellScalarsIn;
 in vec4 cellValueIn, cellSlopeIn, cellIntervalIn;
 uniform mat4 MCDCMatrix;
+#if defined(PARALLEL)
+uniform vec3 directionLocal;
+#else
+uniform vec3 eyeLocal;
+#endif
 out vec3 positionLocal;
 flat out vec3 cellCenter;
 flat out mat4 cellPlanes;
-flat out vec4 cellScalars;
+flat out vec4 cellGradient; // s(x) = dot(xyz, x - centroid) + w
+// The part of the ray-plane terms that is the same for every fragment of
+// the cell: n_k . v along parallel rays, n_k . (eye - centroid) + d_k from
+// the eye.
+flat out vec4 cellRayTerm;
 flat out vec4 cellValue, cellSlope, cellInterval;
 void main()
 {
   positionLocal = vertexMC;
   cellCenter = cellCenterIn.xyz;
   cellPlanes = mat4(cellPlane0, cellPlane1, cellPlane2, cellPlane3);
-  cellScalars = cellScalarsIn;
+  // s = sum_k lambda_k s_k with lambda_k = -(n_k.x + d_k): one linear form,
+  // so a fragment needs two dot products instead of three 4 x 4 products.
+  cellGradient = -(cellPlanes * cellScalarsIn);
+#if defined(PARALLEL)
+  cellRayTerm = vec4(directionLocal, 0.0) * cellPlanes;
+#else
+  cellRayTerm = vec4(eyeLocal - cellCenterIn.xyz, 1.0) * cellPlanes;
+#endif
   cellValue = cellValueIn;
   cellSlope = cellSlopeIn;
   cellInterval = cellIntervalIn;
@@ -63,10 +79,11 @@ constexpr const char* FragmentShader = R"GLSL(//VTK::System::Dec
 in vec3 positionLocal;
 // The cell: its centroid; its 4 face planes relative to the centroid (the
 // columns), outward and scaled so that -(n.x + d) is the barycentric
-// coordinate of the opposite vertex; the scalars at the 4 vertices.
+// coordinate of the opposite vertex; the scalar field's linear form.
 flat in vec3 cellCenter;
 flat in mat4 cellPlanes;
-flat in vec4 cellScalars;
+flat in vec4 cellGradient;
+flat in vec4 cellRayTerm;
 // The slab (the cell's part with cellInterval.y <= s <= cellInterval.z) lies
 // in one interval of the model: L and tau there are cellValue +
 // (s - cellInterval.x) cellSlope.
@@ -79,16 +96,22 @@ uniform vec4 tfBreakpoints[(TF_CAPACITY + 3) / 4];
 uniform vec4 tfIntervals[2 * TF_CAPACITY + 2];
 uniform int tfCount;
 #endif
-uniform int parallelProjection;
-uniform vec3 eyeLocal;       // perspective: the eye
-uniform vec3 directionLocal; // parallel: the direction of projection
+#if defined(PARALLEL)
+uniform vec3 directionLocal; // the direction of projection
+#else
+uniform vec3 eyeLocal;       // the eye
+#endif
 uniform vec4 nearPlaneLocal; // visible where n.x + d >= 0
+#if defined(LENGTH_SCALE)
+uniform float lengthScale;   // local lengths to world lengths (a similarity)
+#else
 uniform mat3 lengthMatrix;   // local vectors to world lengths
-uniform float erfcxCoefficients[ERFCX_TERMS];
+#endif
+uniform float erfcxCoefficients[DAWSON_TERMS]; // zeros beyond ERFCX_TERMS
 uniform float dawsonLow[DAWSON_TERMS];  // u in [-1, 0]
 uniform float dawsonHigh[DAWSON_TERMS]; // u in [0, 1]
 uniform sampler2D psiTable; // beta over (q, w), GL_LINEAR
-uniform vec2 psiTableSize;  // (NR, NG)
+uniform vec4 psiTableMap;   // texture coordinate = (q, w) * xy + zw
 uniform sampler2D preMeanTau;     // T over (j back, i front)
 uniform sampler3D preColor;       // C / alpha over (k length, j back, i front)
 uniform vec4 preAxes;             // smin, smax, (N-1)/(smax-smin), N
@@ -180,36 +203,31 @@ vec4 Homogeneous(float l, vec4 f, vec4 b)
   return Emit(f, b, alpha * wf, alpha * (1.0 - wf), alpha);
 }
 
-// Chebyshev series (Clenshaw) at t of the fits made in C++ from
+// Chebyshev series (Clenshaw) of the fits made in C++ from
 // vtkPiecewiseLinearKernel::Erfcx and ::Dawson, in u = (x - K)/(x + K),
-// x >= 0; COEFFICIENT(k) names the k-th coefficient. A macro rather than a
-// function taking an array: no copy of the coefficients per call.
-#define CHEBYSHEV(COEFFICIENT, terms, t, result)                                                   \
-  {                                                                                                \
-    float b1 = 0.0, b2 = 0.0;                                                                      \
-    for (int k = terms - 1; k >= 1; --k)                                                           \
-    {                                                                                              \
-      float next = 2.0 * t * b1 - b2 + COEFFICIENT(k);                                             \
-      b2 = b1;                                                                                     \
-      b1 = next;                                                                                   \
-    }                                                                                              \
-    result = t * b1 - b2 + COEFFICIENT(0);                                                         \
+// x >= 0. The erfcx coefficients are padded with zeros to DAWSON_TERMS.
+// erfcx (rising tau) or Dawson's F (falling tau) at the two ends x = (a, b)
+// / sqrt(2 |d|), in one Chebyshev pass: llvmpipe runs both sides of every
+// branch, so one pass with the coefficients selected per term costs half of
+// an erfcx pass and a Dawson pass.
+#define SPECIAL_COEFFICIENT(k)                                                                     \
+  (rising ? vec2(erfcxCoefficients[k])                                                             \
+          : vec2(high.x ? dawsonHigh[k] : dawsonLow[k], high.y ? dawsonHigh[k] : dawsonLow[k]))
+vec2 Special(bool rising, vec2 x)
+{
+  vec2 u = (x - CHEBYSHEV_SCALE) / (x + CHEBYSHEV_SCALE);
+  // erfcx(x) (K + x) on u in [-1, 1]; F(x) (K^2 + x^2) / x on each half.
+  bvec2 high = greaterThanEqual(u, vec2(0.0));
+  vec2 t = rising ? u : 2.0 * u + mix(vec2(1.0), vec2(-1.0), high);
+  vec2 b1 = vec2(0.0), b2 = vec2(0.0);
+  for (int k = DAWSON_TERMS - 1; k >= 1; --k)
+  {
+    vec2 next = 2.0 * t * b1 - b2 + SPECIAL_COEFFICIENT(k);
+    b2 = b1;
+    b1 = next;
   }
-#define ERFCX_COEFFICIENT(k) erfcxCoefficients[k]
-#define DAWSON_COEFFICIENT(k) (high ? dawsonHigh[k] : dawsonLow[k])
-float Erfcx(float x) // fitted: erfcx(x) (K + x), u in [-1, 1]
-{
-  float u = (x - CHEBYSHEV_SCALE) / (x + CHEBYSHEV_SCALE), r;
-  CHEBYSHEV(ERFCX_COEFFICIENT, ERFCX_TERMS, u, r)
-  return r / (CHEBYSHEV_SCALE + x);
-}
-float Dawson(float x) // fitted: F(x) (K^2 + x^2) / x, u in [-1, 0] and [0, 1]
-{
-  float u = (x - CHEBYSHEV_SCALE) / (x + CHEBYSHEV_SCALE), r;
-  bool high = u >= 0.0;
-  float t = high ? 2.0 * u - 1.0 : 2.0 * u + 1.0;
-  CHEBYSHEV(DAWSON_COEFFICIENT, DAWSON_TERMS, t, r)
-  return r * x / (CHEBYSHEV_SCALE * CHEBYSHEV_SCALE + x * x);
+  vec2 r = t * b1 - b2 + SPECIAL_COEFFICIENT(0);
+  return rising ? r / (CHEBYSHEV_SCALE + x) : r * x / (CHEBYSHEV_SCALE * CHEBYSHEV_SCALE + x * x);
 }
 
 // vtkPiecewiseKernels::Linear (vtkPiecewiseLinearKernel::Weights): exact
@@ -254,21 +272,13 @@ vec4 Linear(float l, vec4 f, vec4 bk)
   }
   float zeta = exp(-0.5 * s);
   float alpha = 1.0 - zeta;
-  float psi;
-  if (d > 0.0)
-  {
-    float ir = inversesqrt(2.0 * d);
-    psi = 1.7724538509 * ir * (Erfcx(a * ir) - zeta * Erfcx(b * ir));
-  }
-  else if (d < 0.0)
-  {
-    float ir = inversesqrt(-2.0 * d);
-    psi = 2.0 * ir * (Dawson(a * ir) - zeta * Dawson(b * ir));
-  }
-  else
-  {
-    psi = alpha / a;
-  }
+  // Rising tau (d > 0): psi = sqrt(pi) r (erfcx(a r) - zeta erfcx(b r));
+  // falling: psi = 2 r (F(a r) - zeta F(b r)); r = 1 / sqrt(2 |d|).
+  bool rising = d > 0.0;
+  float ir = inversesqrt(2.0 * abs(d));
+  vec2 g = Special(rising, vec2(a, b) * ir);
+  float psi = (rising ? 1.7724538509 : 2.0) * ir * (g.x - zeta * g.y);
+  psi = d == 0.0 ? alpha / a : psi;
   float wb = clamp(psi - zeta, 0.0, alpha);
   return Emit(f, bk, max(alpha - wb, 0.0), wb, alpha);
 }
@@ -290,7 +300,7 @@ vec4 PsiTable(float l, vec4 f, vec4 b)
   float alpha = Opacity(t);
   float w = t / ((1.0 + t) + sqrt(1.0 + t)); // 1 - 1/sqrt(1+t) without cancellation
   float q = sqrt(a / s);
-  vec2 coord = (vec2(q, w) * (psiTableSize - 1.0) + 0.5) / psiTableSize;
+  vec2 coord = vec2(q, w) * psiTableMap.xy + psiTableMap.zw; // texel centres at the ends
   float beta = texture(psiTable, coord).r;
   return Emit(f, b, alpha * (1.0 - beta), alpha * beta, alpha);
 }
@@ -480,58 +490,56 @@ void main()
   // The ray, relative to the centroid: x(t) = o + t v, leaving the cell at
   // t = tExit through the face being drawn.
   vec3 p = positionLocal - cellCenter;
-  vec3 o, v;
-  float tExit, nearOffset;
-  if (parallelProjection != 0)
-  {
-    v = directionLocal;
-    o = p;
-    tExit = 0.0;
-    nearOffset = dot(nearPlaneLocal.xyz, positionLocal) + nearPlaneLocal.w;
-  }
-  else
-  {
-    o = eyeLocal - cellCenter;
-    v = p - o;
-    tExit = 1.0;
-    nearOffset = dot(nearPlaneLocal.xyz, eyeLocal) + nearPlaneLocal.w;
-  }
+  // Plane k meets the ray at t = -(n_k.o + d_k) / (n_k.v).
+#if defined(PARALLEL)
+  vec3 v = directionLocal, o = p;
+  float tExit = 0.0;
+  float nearOffset = dot(nearPlaneLocal.xyz, positionLocal) + nearPlaneLocal.w;
+  vec4 num = vec4(p, 1.0) * cellPlanes, den = cellRayTerm;
+#else
+  vec3 o = eyeLocal - cellCenter, v = p - o;
+  float tExit = 1.0;
+  float nearOffset = dot(nearPlaneLocal.xyz, eyeLocal) + nearPlaneLocal.w;
+  vec4 num = cellRayTerm, den = vec4(v, 0.0) * cellPlanes;
+#endif
   // Entry: the last of the entering face planes, clamped at the near plane.
   float tEnter = -3.0e38;
   for (int k = 0; k < 4; ++k)
   {
-    vec4 plane = cellPlanes[k];
-    float den = dot(plane.xyz, v);
-    if (den < 0.0)
+    if (den[k] < 0.0)
     {
-      tEnter = max(tEnter, -(dot(plane.xyz, o) + plane.w) / den);
+      tEnter = max(tEnter, -num[k] / den[k]);
     }
   }
+#if defined(NEAR_CLIP)
+  // Only when some of the mesh lies in front of the near plane.
   float nearDen = dot(nearPlaneLocal.xyz, v);
   if (nearDen > 0.0)
   {
     tEnter = max(tEnter, -nearOffset / nearDen);
   }
+#endif
   // The slab's iso-planes: the scalar along the ray is sExit + (t - tExit) rate.
   float lo = cellInterval.y, hi = cellInterval.z;
-  float sExit = -dot(vec4(p, 1.0) * cellPlanes, cellScalars);
-  float rate = -dot(vec4(v, 0.0) * cellPlanes, cellScalars);
-  if (rate > 0.0)
+  float sExit = dot(cellGradient.xyz, p) + cellGradient.w;
+  float rate = dot(cellGradient.xyz, v);
+  if (rate != 0.0)
   {
-    tEnter = max(tEnter, tExit + (lo - sExit) / rate);
-  }
-  else if (rate < 0.0)
-  {
-    tEnter = max(tEnter, tExit + (hi - sExit) / rate);
+    // Rising towards the exit: the entry is at lo at the earliest; falling: hi.
+    tEnter = max(tEnter, tExit + ((rate > 0.0 ? lo : hi) - sExit) / rate);
   }
   if (!(tEnter < tExit) || tEnter < -1.0e38)
   {
     discard;
   }
-  // Scalars by barycentric interpolation (weights in [0, 1]).
+  // The scalars at the ends, within the slab's interval (rounding aside).
   float sBack = clamp(sExit, lo, hi);
-  float sFront = clamp(-dot(vec4(o + tEnter * v, 1.0) * cellPlanes, cellScalars), lo, hi);
+  float sFront = clamp(sExit + (tEnter - tExit) * rate, lo, hi);
+#if defined(LENGTH_SCALE)
+  float l = (tExit - tEnter) * lengthScale * length(v);
+#else
   float l = (tExit - tEnter) * length(lengthMatrix * v);
+#endif
 #if defined(KERNEL_PRE_INTEGRATION)
   vec4 color = PreSegment(l, sFront, sBack);
 #else
