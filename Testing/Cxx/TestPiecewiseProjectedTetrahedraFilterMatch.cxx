@@ -6,7 +6,14 @@
 // Delaunay mesh where the cell-centre order is not; and VTK's vtkProjectedTetrahedraMapper must be
 // measurably farther from the exact image on the default (unaligned)
 // transfer function. Documentation/projected-tetrahedra.md quotes the numbers.
+#include "vtkActor.h"
 #include "vtkCamera.h"
+#include "vtkCellArray.h"
+#include "vtkClipDataSet.h"
+#include "vtkDataSetTriangleFilter.h"
+#include "vtkMath.h"
+#include "vtkPlane.h"
+#include "vtkPolyDataMapper.h"
 #include "vtkDelaunay3D.h"
 #include "vtkMinimalStandardRandomSequence.h"
 #include "vtkPoints.h"
@@ -310,6 +317,75 @@ int TestPiecewiseProjectedTetrahedraFilterMatch(int, char*[])
     std::cout << "Pre with TableTolerance 1/64 (" << chosen->GetNumberOfExactCells()
               << " exact cells): max " << e.Max << ", RMS " << e.Rms << "\n";
     Check(within(e), "Pre with exact cells matches the filter's Linear image");
+  }
+
+  // Opaque geometry ends the rays at its depth: an oblique opaque quad through
+  // the mesh, drawn by the same renderer, must give the image of the mesh
+  // clipped at its plane (the clip interpolates the linear field exactly),
+  // and an image that differs from the unclipped one.
+  {
+    outside(false);
+    // 5 degrees off the view above, whose one grazing pixel (a ray along a
+    // thin slab, 4.5e-4 there) would hide what this measures.
+    camera->Azimuth(5);
+    mapper->SetRayIntegrator(Make("Linear"));
+    window->Render();
+    const std::vector<float> whole = Pixels(mapper->GetFloatImage());
+
+    const double normal[3] = { 0.3, 0.2, 1.0 }, origin[3] = { 0.05, -0.03, 0.02 };
+    // Two directions in the plane.
+    const double up[3] = { 0.0, 1.0, 0.0 };
+    double u[3], w[3];
+    vtkMath::Cross(normal, up, u);
+    vtkMath::Cross(normal, u, w);
+    vtkMath::Normalize(u);
+    vtkMath::Normalize(w);
+    vtkNew<vtkPoints> corners;
+    for (int c = 0; c < 4; ++c)
+    {
+      const double a = (c == 1 || c == 2) ? 5.0 : -5.0, b = c >= 2 ? 5.0 : -5.0;
+      corners->InsertNextPoint(origin[0] + a * u[0] + b * w[0], origin[1] + a * u[1] + b * w[1],
+        origin[2] + a * u[2] + b * w[2]);
+    }
+    vtkNew<vtkCellArray> quad;
+    const vtkIdType ids[4] = { 0, 1, 2, 3 };
+    quad->InsertNextCell(4, ids);
+    vtkNew<vtkPolyData> wall;
+    wall->SetPoints(corners);
+    wall->SetPolys(quad);
+    vtkNew<vtkPolyDataMapper> wallMapper;
+    wallMapper->SetInputData(wall);
+    vtkNew<vtkActor> wallActor;
+    wallActor->SetMapper(wallMapper);
+    renderer->AddActor(wallActor);
+    renderer->ResetCameraClippingRange(source->GetOutput()->GetBounds());
+    window->Render();
+    const std::vector<float> cut = Pixels(mapper->GetFloatImage());
+    renderer->RemoveActor(wallActor);
+
+    // The part of the mesh on the camera's side of the plane.
+    vtkNew<vtkPlane> plane;
+    plane->SetOrigin(origin[0], origin[1], origin[2]);
+    plane->SetNormal(normal[0], normal[1], normal[2]);
+    const double* eye = camera->GetPosition();
+    const bool eyeAbove = plane->EvaluateFunction(eye[0], eye[1], eye[2]) > 0.0;
+    vtkNew<vtkClipDataSet> clip;
+    clip->SetInputConnection(source->GetOutputPort());
+    clip->SetClipFunction(plane);
+    clip->SetInsideOut(!eyeAbove);
+    vtkNew<vtkDataSetTriangleFilter> tetra;
+    tetra->SetInputConnection(clip->GetOutputPort());
+    filter->SetInputConnection(tetra->GetOutputPort());
+    filter->SetRayIntegrator(Make("Linear"));
+    filter->Update();
+    const std::vector<float> clipped = Pixels(filter->GetOutput());
+    filter->SetInputConnection(source->GetOutputPort());
+    const Error e = Compare(cut, clipped), d = Compare(whole, clipped);
+    std::cout << "opaque quad through the mesh: max " << e.Max << ", RMS " << e.Rms << ", "
+              << e.Outliers << " pixels above " << OutlierLevel << " against the clipped mesh ("
+              << "unclipped image: max " << d.Max << ")\n";
+    Check(within(e), "opaque geometry ends the rays: the image of the clipped mesh");
+    Check(d.Max > 0.05, "the opaque quad changes the image");
   }
 
   // Refused input: an integrator without a GPU kernel (VTK's own) and

@@ -18,6 +18,8 @@
 #include "vtkOpenGLState.h"
 #include "vtkOpenGLVertexArrayObject.h"
 #include "vtkPointData.h"
+#include "vtkProp3D.h"
+#include "vtkPropCollection.h"
 #include "vtkRenderer.h"
 #include "vtkShaderProgram.h"
 #include "vtkTextureObject.h"
@@ -240,6 +242,7 @@ public:
   std::shared_ptr<const std::vector<float>> PsiTable;
   vtkNew<vtkTextureObject> PreTauTexture;
   vtkNew<vtkTextureObject> PreColorTexture;
+  vtkNew<vtkTextureObject> SceneDepth; // the opaque geometry's depth, this frame
   vtkMTimeType PreKey = 0;
   const void* PreIntegrator = nullptr;
   vtkNew<vtkOpenGLFramebufferObject> FBO;
@@ -258,11 +261,12 @@ public:
   void BuildSlabs(const vtkPiecewiseTransferFunction* model, bool split);
   void AppendSlab(const Tet& tet, const vtkPiecewiseTransferFunction* model, int j, double a,
     double b, bool whole);
-  /// The program for a kernel; parallel, nearClip and lengthScale select the
-  /// shaders' variants (parallel projection, clipping at the near plane, a
-  /// similarity transform): llvmpipe runs both sides of every branch.
+  /// The program for a kernel; parallel, nearClip, lengthScale and
+  /// sceneDepth select the shaders' variants (parallel projection, clipping
+  /// at the near plane, a similarity transform, rays ending at opaque
+  /// geometry): llvmpipe runs both sides of every branch.
   vtkShaderProgram* ReadyProgram(vtkOpenGLRenderWindow* renWin, int kernel, int capacity,
-    bool parallel, bool nearClip, bool lengthScale);
+    bool parallel, bool nearClip, bool lengthScale, bool sceneDepth);
   void ReleaseGraphicsResources(vtkWindow* window);
 };
 
@@ -703,7 +707,7 @@ void vtkPiecewiseProjectedTetrahedraMapper::vtkInternals::BuildSlabs(
 //------------------------------------------------------------------------------
 vtkShaderProgram* vtkPiecewiseProjectedTetrahedraMapper::vtkInternals::ReadyProgram(
   vtkOpenGLRenderWindow* renWin, int kernel, int capacity, bool parallel, bool nearClip,
-  bool lengthScale)
+  bool lengthScale, bool sceneDepth)
 {
   static const char* defines[] = { "", "#define KERNEL_HOMOGENEOUS\n", "#define KERNEL_LINEAR\n",
     "#define KERNEL_PSI_TABLE\n", "#define KERNEL_PRE_INTEGRATION\n" };
@@ -716,7 +720,7 @@ vtkShaderProgram* vtkPiecewiseProjectedTetrahedraMapper::vtkInternals::ReadyProg
     "#define SERIES_MAXIMUM " + std::to_string(Shaders::SeriesMaximum) + "\n" +
     "#define SERIES_TERMS " + std::to_string(Shaders::SeriesTerms) + "\n" +
     (nearClip ? "#define NEAR_CLIP\n" : "") + (lengthScale ? "#define LENGTH_SCALE\n" : "") +
-    (parallel ? "#define PARALLEL\n" : "");
+    (parallel ? "#define PARALLEL\n" : "") + (sceneDepth ? "#define SCENE_DEPTH\n" : "");
   vtkShaderProgram::Substitute(fs, "//VTK::System::Dec\n", header, false);
   std::string vs = Shaders::VertexShader;
   vtkShaderProgram::Substitute(
@@ -734,7 +738,8 @@ void vtkPiecewiseProjectedTetrahedraMapper::vtkInternals::ReleaseGraphicsResourc
   this->VAO->ReleaseGraphicsResources();
   this->VAOProgram = nullptr;
   for (vtkTextureObject* t :
-    { this->PsiTexture.Get(), this->PreTauTexture.Get(), this->PreColorTexture.Get() })
+    { this->PsiTexture.Get(), this->PreTauTexture.Get(), this->PreColorTexture.Get(),
+      this->SceneDepth.Get() })
   {
     t->ReleaseGraphicsResources(window);
   }
@@ -1218,8 +1223,39 @@ void vtkPiecewiseProjectedTetrahedraMapper::Render(vtkRenderer* renderer, vtkVol
     }
   }
 
-  vtkShaderProgram* program =
-    internals->ReadyProgram(renWin, useKernel, capacity, parallel, nearClip, lengthScale > 0.0f);
+  // Opaque geometry drawn before the volume ends the rays at its depth, as
+  // in VTK's ray-cast mappers: capture the depth buffer when the renderer
+  // has any visible prop other than volumes (their passes write no depth).
+  bool sceneDepth = false;
+  {
+    vtkPropCollection* props = renderer->GetViewProps();
+    vtkCollectionSimpleIterator it;
+    props->InitTraversal(it);
+    while (vtkProp* prop = props->GetNextProp(it))
+    {
+      sceneDepth = sceneDepth ||
+        (prop->GetVisibility() && vtkProp3D::SafeDownCast(prop) && !vtkVolume::SafeDownCast(prop));
+    }
+  }
+  if (sceneDepth)
+  {
+    vtkTextureObject* depth = internals->SceneDepth;
+    depth->SetContext(renWin);
+    if (static_cast<int>(depth->GetWidth()) != width ||
+      static_cast<int>(depth->GetHeight()) != height || !depth->GetHandle())
+    {
+      depth->ReleaseGraphicsResources(renWin);
+      depth->SetWrapS(vtkTextureObject::ClampToEdge);
+      depth->SetWrapT(vtkTextureObject::ClampToEdge);
+      depth->SetMinificationFilter(vtkTextureObject::Nearest);
+      depth->SetMagnificationFilter(vtkTextureObject::Nearest);
+      depth->AllocateDepth(width, height, vtkTextureObject::Float32);
+    }
+    // From the renderer's framebuffer, still bound for reading.
+    depth->CopyFromFrameBuffer(originX, originY, 0, 0, width, height);
+  }
+  vtkShaderProgram* program = internals->ReadyProgram(
+    renWin, useKernel, capacity, parallel, nearClip, lengthScale > 0.0f, sceneDepth);
   if (!program)
   {
     vtkErrorMacro("The shader program did not compile. Nothing drawn.");
@@ -1332,6 +1368,10 @@ void vtkPiecewiseProjectedTetrahedraMapper::Render(vtkRenderer* renderer, vtkVol
     {
       textures.emplace_back("preMeanTau", preTau);
       textures.emplace_back("preColor", preColor);
+    }
+    if (sceneDepth)
+    {
+      textures.emplace_back("sceneDepth", internals->SceneDepth.Get());
     }
     for (auto& t : textures)
     {

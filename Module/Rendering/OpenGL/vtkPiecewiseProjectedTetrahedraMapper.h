@@ -50,8 +50,13 @@
  * Blending: premultiplied *over* into an RGBA32F framebuffer of the
  * renderer's size, then composited onto the render window with *over*. The
  * float image of the last render is kept in that framebuffer and read back
- * on demand (GetFloatImage()). Opaque geometry's depth is not honoured (the
- * volume is composited over whatever was drawn before it).
+ * on demand (GetFloatImage()).
+ *
+ * Opaque geometry: when the renderer has visible props other than volumes,
+ * its depth buffer is copied before the volume is drawn, and every segment
+ * ends where its ray meets that depth (the exact point along the ray, with
+ * the scalar there), as VTK's ray-cast mappers do with the z-buffer. The
+ * float image is then the volume in front of the geometry.
  *
  * Input: tetrahedra (other cells are skipped with one warning, as are
  * degenerate cells and cells with NaN scalars), one-component point or cell

@@ -102,6 +102,10 @@ uniform vec3 directionLocal; // the direction of projection
 uniform vec3 eyeLocal;       // the eye
 #endif
 uniform vec4 nearPlaneLocal; // visible where n.x + d >= 0
+#if defined(SCENE_DEPTH)
+uniform mat4 MCDCMatrix;      // mesh frame to clip coordinates
+uniform sampler2D sceneDepth; // the opaque geometry's window depth, per pixel
+#endif
 #if defined(LENGTH_SCALE)
 uniform float lengthScale;   // local lengths to world lengths (a similarity)
 #else
@@ -532,6 +536,28 @@ void main()
   {
     discard;
   }
+#if defined(SCENE_DEPTH)
+  // Opaque geometry in front of the exit ends the segment there: the ray
+  // point whose window depth is the pixel's, from its clip coordinates
+  // c0 + t c1 (glDepthRange 0..1).
+  float depth = texelFetch(sceneDepth, ivec2(gl_FragCoord.xy), 0).r;
+  if (depth < 1.0)
+  {
+    vec4 c0 = MCDCMatrix * vec4(cellCenter + o, 1.0), c1 = MCDCMatrix * vec4(v, 0.0);
+    float z = 2.0 * depth - 1.0;
+    float dz = c1.z - z * c1.w;
+    float tOpaque = dz != 0.0 ? (z * c0.w - c0.z) / dz : tExit;
+    if (tOpaque < tExit)
+    {
+      sExit += (tOpaque - tExit) * rate;
+      tExit = tOpaque;
+      if (!(tEnter < tExit))
+      {
+        discard;
+      }
+    }
+  }
+#endif
   // The scalars at the ends, within the slab's interval (rounding aside).
   float sBack = clamp(sExit, lo, hi);
   float sFront = clamp(sExit + (tEnter - tExit) * rate, lo, hi);
