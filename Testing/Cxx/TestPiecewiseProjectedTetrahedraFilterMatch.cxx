@@ -285,10 +285,11 @@ int TestPiecewiseProjectedTetrahedraFilterMatch(int, char*[])
   Check(theirs.Rms > 5.0 * ours.Rms && theirs.Rms > 0.01,
     "VTK's PT mapper measurably farther from the exact image");
 
-  // Cell scalars: a constant field per cell (exact for every kernel).
+  // Cell scalars: a constant field per cell (exact for every kernel; the
+  // pre-integration kernel integrates constant cells as constant pieces).
   source->SetCellScalars(true);
   outside(false);
-  for (const char* name : { "Homogeneous", "Linear" })
+  for (const char* name : { "Homogeneous", "Linear", "PartialPre", "Pre" })
   {
     mapper->SetRayIntegrator(Make(name));
     window->Render();
@@ -317,6 +318,20 @@ int TestPiecewiseProjectedTetrahedraFilterMatch(int, char*[])
     std::cout << "Pre with TableTolerance 1/64 (" << chosen->GetNumberOfExactCells()
               << " exact cells): max " << e.Max << ", RMS " << e.Rms << "\n";
     Check(within(e), "Pre with exact cells matches the filter's Linear image");
+  }
+
+  // A maximum length so short that a cell's chord could exceed 64 of them:
+  // the C++ integrator integrates such segments exactly, so the mapper draws
+  // with the exact kernel.
+  {
+    auto shortTables = vtkSmartPointer<vtkPiecewisePreIntegrator>::New();
+    shortTables->SetMaximumLength(1e-3);
+    shortTables->SetScalarResolution(32);
+    shortTables->SetLengthResolution(4);
+    mapper->SetRayIntegrator(shortTables);
+    window->Render();
+    Check(mapper->GetKernel() == vtkPiecewiseProjectedTetrahedraMapper::KERNEL_LINEAR,
+      "Pre with a maximum length below 1/64 of the cell size is drawn with the Linear kernel");
   }
 
   // Opaque geometry ends the rays at its depth: an oblique opaque quad through

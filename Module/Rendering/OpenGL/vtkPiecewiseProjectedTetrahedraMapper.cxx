@@ -63,12 +63,14 @@ constexpr int FaceVertices[4][3] = { { 1, 2, 3 }, { 0, 2, 3 }, { 0, 1, 3 }, { 0,
 // Per-cell data, in vec4s: centroid, 4 scaled face planes, vertex scalars.
 constexpr int CellVec4s = 6;
 // Floats per vertex: the position (padded to 4), its cell's data and its
-// slab's transfer-function interval (value, slope, (x0, lo, hi, 0)).
+// slab's transfer-function interval (value, slope, (x0, lo, hi, constant));
+// a constant cell carries its exact value, slope 0 and constant = 1.
 constexpr int VertexFloats = 4 + 4 * CellVec4s + 12;
 // The unbounded scalar interval of an unsplit cell (the pre-integration kernel).
 constexpr double Unbounded = 3e38;
-// Largest transfer-function model the pre-integration shader holds in uniforms.
-constexpr int MaximumBreakpoints = 1024;
+// vtkPiecewisePreIntegrator integrates segments longer than this many
+// maximum lengths exactly; the shader looks them up in at most this many parts.
+constexpr double MaximumPreSplit = 64.0;
 
 // Attenuation stored as float must stay finite (the per-unit-distance model
 // maps opacity 1 to infinity); beyond this a piece is opaque anyway.
@@ -217,6 +219,7 @@ public:
     float Data[4 * CellVec4s]; // centroid, scaled face planes, vertex scalars
   };
   std::vector<Tet> Tets;
+  double LongestChord = 0.0; // the largest cell bounding-box diagonal
 
   // Slabs: each cell cut at the breakpoints inside its scalar range into
   // convex pieces lying in one interval of the model (one piece when none
@@ -265,7 +268,7 @@ public:
   /// sceneDepth select the shaders' variants (parallel projection, clipping
   /// at the near plane, a similarity transform, rays ending at opaque
   /// geometry): llvmpipe runs both sides of every branch.
-  vtkShaderProgram* ReadyProgram(vtkOpenGLRenderWindow* renWin, int kernel, int capacity,
+  vtkShaderProgram* ReadyProgram(vtkOpenGLRenderWindow* renWin, int kernel,
     bool parallel, bool nearClip, bool lengthScale, bool sceneDepth);
   void ReleaseGraphicsResources(vtkWindow* window);
 };
@@ -287,6 +290,7 @@ bool vtkPiecewiseProjectedTetrahedraMapper::vtkInternals::UpdateMesh(
   this->MeshScalarsTime = scalars->GetMTime();
   this->MeshCellFlag = cellFlag;
   this->Tets.clear();
+  this->LongestChord = 0.0;
   this->SlabSignature.clear(); // rebuild the slabs
   this->SkippedCells = 0;
 
@@ -436,6 +440,14 @@ bool vtkPiecewiseProjectedTetrahedraMapper::vtkInternals::UpdateMesh(
     {
       *data++ = static_cast<float>(tet.S[v]);
     }
+    double diagonal = 0.0;
+    for (int k = 0; k < 3; ++k)
+    {
+      const double a = std::min({ tet.P[0][k], tet.P[1][k], tet.P[2][k], tet.P[3][k] });
+      const double b = std::max({ tet.P[0][k], tet.P[1][k], tet.P[2][k], tet.P[3][k] });
+      diagonal += (b - a) * (b - a);
+    }
+    this->LongestChord = std::max(this->LongestChord, std::sqrt(diagonal));
     this->Tets.push_back(tet);
   }
   if (this->SkippedCells > 0 && !this->WarnedSkipped)
@@ -462,6 +474,21 @@ void vtkPiecewiseProjectedTetrahedraMapper::vtkInternals::AppendSlab(const Tet& 
   extra[9] = static_cast<float>(whole ? -Unbounded : a);
   extra[10] = static_cast<float>(whole ? Unbounded : b);
   extra[11] = 0.0f;
+  if (tet.S[0] == tet.S[1] && tet.S[1] == tet.S[2] && tet.S[2] == tet.S[3])
+  {
+    // A constant cell (cell scalars among them): its exact value, which the
+    // pre-integration kernel integrates as vtkPiecewisePreIntegrator does.
+    const vtkPiecewiseTransferFunction::Value v = model->ValueIn(j, tet.S[0]);
+    for (int k = 0; k < 3; ++k)
+    {
+      extra[k] = static_cast<float>(v.L[k]);
+      extra[4 + k] = 0.0f;
+    }
+    extra[3] = static_cast<float>(std::min(v.Tau, MaximumStoredTau));
+    extra[7] = 0.0f;
+    extra[8] = static_cast<float>(tet.S[0]);
+    extra[11] = 1.0f;
+  }
 
   using Point = std::array<double, 3>;
   auto vertex = [this, &tet, &extra](const double* x) {
@@ -706,7 +733,7 @@ void vtkPiecewiseProjectedTetrahedraMapper::vtkInternals::BuildSlabs(
 
 //------------------------------------------------------------------------------
 vtkShaderProgram* vtkPiecewiseProjectedTetrahedraMapper::vtkInternals::ReadyProgram(
-  vtkOpenGLRenderWindow* renWin, int kernel, int capacity, bool parallel, bool nearClip,
+  vtkOpenGLRenderWindow* renWin, int kernel, bool parallel, bool nearClip,
   bool lengthScale, bool sceneDepth)
 {
   static const char* defines[] = { "", "#define KERNEL_HOMOGENEOUS\n", "#define KERNEL_LINEAR\n",
@@ -716,7 +743,6 @@ vtkShaderProgram* vtkPiecewiseProjectedTetrahedraMapper::vtkInternals::ReadyProg
     "#define ERFCX_TERMS " + std::to_string(Shaders::ErfcxTerms) + "\n" +
     "#define DAWSON_TERMS " + std::to_string(Shaders::DawsonTerms) + "\n" +
     "#define CHEBYSHEV_SCALE " + std::to_string(Shaders::ChebyshevScale) + "\n" +
-    "#define TF_CAPACITY " + std::to_string(capacity) + "\n" +
     "#define SERIES_MAXIMUM " + std::to_string(Shaders::SeriesMaximum) + "\n" +
     "#define SERIES_TERMS " + std::to_string(Shaders::SeriesTerms) + "\n" +
     (nearClip ? "#define NEAR_CLIP\n" : "") + (lengthScale ? "#define LENGTH_SCALE\n" : "") +
@@ -930,14 +956,12 @@ void vtkPiecewiseProjectedTetrahedraMapper::Render(vtkRenderer* renderer, vtkVol
     // tolerance with the exact kernel.
     kernel = KERNEL_LINEAR;
   }
-  if (kernel == KERNEL_PRE_INTEGRATION && model->GetNumberOfBreakpoints() > MaximumBreakpoints)
+  if (pre && kernel == KERNEL_PRE_INTEGRATION &&
+    internals->LongestChord > MaximumPreSplit * pre->GetEffectiveMaximumLength())
   {
-    // Only the pre-integration kernel reads the whole model in the shader.
-    vtkErrorMacro("The transfer-function model has " << model->GetNumberOfBreakpoints()
-                  << " breakpoints; the pre-integration kernel holds at most "
-                  << MaximumBreakpoints
-                  << " (raise TransferFunctionTolerance or simplify the functions).");
-    return;
+    // Its C++ integrator integrates segments longer than 64 maximum lengths
+    // exactly, which the shader cannot: the exact kernel for this mesh.
+    kernel = KERNEL_LINEAR;
   }
 
   int width, height, originX, originY;
@@ -1050,16 +1074,11 @@ void vtkPiecewiseProjectedTetrahedraMapper::Render(vtkRenderer* renderer, vtkVol
   }
   const bool mirrored = localToWorld->Determinant() < 0.0;
 
-  // The transfer-function model: breakpoints and per interval (value, slope)
-  // (the pre-integration kernel reads them); the slabs are rebuilt when the
-  // model or the kernel's need to split changes.
+  // The transfer-function model: breakpoints and per interval (value,
+  // slope); the slabs are rebuilt when the model or the kernel's need to
+  // split changes.
   const int numBreakpoints = model->GetNumberOfBreakpoints();
-  int capacity = 16;
-  while (capacity < numBreakpoints)
-  {
-    capacity *= 2; // one program per power of two
-  }
-  std::vector<float> breakpoints(4 * static_cast<size_t>((capacity + 3) / 4), 0.0f);
+  std::vector<float> breakpoints(numBreakpoints, 0.0f);
   std::vector<float> intervals;
   intervals.reserve(8 * static_cast<size_t>(numBreakpoints + 1));
   for (int j = -1; j < numBreakpoints; ++j)
@@ -1075,7 +1094,7 @@ void vtkPiecewiseProjectedTetrahedraMapper::Render(vtkRenderer* renderer, vtkVol
   }
   {
     const bool split = kernel != KERNEL_PRE_INTEGRATION;
-    std::vector<float> signature(breakpoints.begin(), breakpoints.begin() + numBreakpoints);
+    std::vector<float> signature(breakpoints);
     signature.insert(signature.end(), intervals.begin(), intervals.end());
     signature.push_back(split ? 1.0f : 0.0f);
     if (signature != internals->SlabSignature)
@@ -1200,13 +1219,27 @@ void vtkPiecewiseProjectedTetrahedraMapper::Render(vtkRenderer* renderer, vtkVol
           t->SetContext(renWin);
           t->ReleaseGraphicsResources(renWin);
           t->ResetFormatAndType();
-          t->SetMinificationFilter(vtkTextureObject::Nearest);
-          t->SetMagnificationFilter(vtkTextureObject::Nearest);
+          // The hardware's (tri)linear filter is the lookup's interpolation.
+          t->SetMinificationFilter(vtkTextureObject::Linear);
+          t->SetMagnificationFilter(vtkTextureObject::Linear);
+          t->SetWrapS(vtkTextureObject::ClampToEdge);
+          t->SetWrapT(vtkTextureObject::ClampToEdge);
+          t->SetWrapR(vtkTextureObject::ClampToEdge);
         }
-        internals->PreTauTexture->Create2DFromRaw(
-          n, n, 1, VTK_FLOAT, const_cast<float*>(pre->GetMeanTauTable().data()));
-        internals->PreColorTexture->Create3DFromRaw(
-          nk, n, n, 3, VTK_FLOAT, const_cast<float*>(pre->GetColorPerOpacityTable().data()));
+        const std::vector<float>& tau = pre->GetMeanTauTable();
+        const std::vector<float>& ratio = pre->GetColorPerOpacityTable();
+        internals->PreTauTexture->Create2DFromRaw(n, n, 1, VTK_FLOAT, const_cast<float*>(tau.data()));
+        // T C / alpha: its trilinear filter is the tau-weighted interpolation
+        // sum_c w_c T_c (C / alpha)_c of vtkPiecewisePreIntegrator::LookUp.
+        std::vector<float> weighted(ratio.size());
+        for (size_t e = 0; e < tau.size(); ++e)
+        {
+          for (size_t q = 3 * e * nk; q < 3 * (e + 1) * nk; ++q)
+          {
+            weighted[q] = tau[e] * ratio[q];
+          }
+        }
+        internals->PreColorTexture->Create3DFromRaw(nk, n, n, 3, VTK_FLOAT, weighted.data());
       }
       double srange[2];
       pre->GetTableScalarRange(srange);
@@ -1255,7 +1288,7 @@ void vtkPiecewiseProjectedTetrahedraMapper::Render(vtkRenderer* renderer, vtkVol
     depth->CopyFromFrameBuffer(originX, originY, 0, 0, width, height);
   }
   vtkShaderProgram* program = internals->ReadyProgram(
-    renWin, useKernel, capacity, parallel, nearClip, lengthScale > 0.0f, sceneDepth);
+    renWin, useKernel, parallel, nearClip, lengthScale > 0.0f, sceneDepth);
   if (!program)
   {
     vtkErrorMacro("The shader program did not compile. Nothing drawn.");
@@ -1346,9 +1379,10 @@ void vtkPiecewiseProjectedTetrahedraMapper::Render(vtkRenderer* renderer, vtkVol
     {
       program->SetUniformMatrix3x3("lengthMatrix", lengthMatrix);
     }
-    program->SetUniformi("tfCount", numBreakpoints);
-    program->SetUniform4fv("tfBreakpoints", capacity / 4, breakpoints.data());
-    program->SetUniform4fv("tfIntervals", numBreakpoints + 1 + numBreakpoints + 1, intervals.data());
+    // The model's constant values below and above its breakpoints (the
+    // pre-integration kernel's pieces outside the table).
+    program->SetUniform4f("preBelow", intervals.data());
+    program->SetUniform4f("preAbove", intervals.data() + 8 * static_cast<size_t>(numBreakpoints));
     program->SetUniform1fv("erfcxCoefficients", Shaders::DawsonTerms, Fits().Erfcx);
     program->SetUniform1fv("dawsonLow", Shaders::DawsonTerms, Fits().DawsonLow);
     program->SetUniform1fv("dawsonHigh", Shaders::DawsonTerms, Fits().DawsonHigh);

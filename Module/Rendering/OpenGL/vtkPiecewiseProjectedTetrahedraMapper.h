@@ -28,10 +28,13 @@
  * - vtkPiecewisePartialPreIntegrator: PsiTable, its shared beta table as a
  *   float 2-D texture with linear filtering (partial pre-integration);
  * - vtkPiecewisePreIntegrator: its (s_f, s_b, log l) tables as a 2-D and a
- *   3-D texture (full pre-integration; cells are not cut, the tables carry
- *   the nodes). Tables chosen from a TableTolerance that leave exact cells
- *   (GetNumberOfExactCells() > 0) are drawn with the Linear kernel instead:
- *   the shader has no per-cell exact path, and Linear keeps the tolerance;
+ *   3-D texture with linear filtering, the colour table weighted by T so
+ *   that the hardware filter is the lookup's tau-weighted interpolation
+ *   (full pre-integration; cells are not cut, the tables carry the nodes).
+ *   A maximum length under 1/64 of the largest cell, and tables chosen
+ *   from a TableTolerance that leave exact cells (GetNumberOfExactCells()
+ *   > 0), are drawn with the Linear kernel instead: the C++ integrator is
+ *   exact there and the shader has no per-cell exact path;
  * - vtkPiecewiseAdaptiveIntegrator, vtkPiecewiseReferenceIntegrator,
  *   vtkPiecewiseQuadratureIntegrator: the exact Linear kernel (they have no
  *   GPU kernel of their own; Linear is within float rounding of the
@@ -60,9 +63,8 @@
  *
  * Input: tetrahedra (other cells are skipped with one warning, as are
  * degenerate cells and cells with NaN scalars), one-component point or cell
- * scalars (cell scalars: a constant field per cell); the pre-integration
- * kernel takes at most 1024 transfer-function breakpoints (uniforms); multi-component scalars are refused
- * with an error.
+ * scalars (cell scalars: a constant field per cell); multi-component
+ * scalars are refused with an error.
  *
  * @sa vtkProjectedTetrahedraMapper vtkPiecewiseRayCastImageFilter
  * vtkPiecewiseLinearIntegrator

@@ -5,12 +5,13 @@
  * The fragment shader mirrors the C++ core under the same names: the kernels
  * Homogeneous, Linear and PsiTable of vtkPiecewiseKernels.h (Linear after
  * vtkPiecewiseLinearKernel::Weights), and for the pre-integration kernel the
- * table path of vtkPiecewisePreIntegrator (PreSegment, PreInside, PreLookUp)
- * with Locate, ValueIn and the ForEachPiece walk (IntegrateSegment) of
- * vtkPiecewiseTransferFunction, so the two can be read side by side. The
- * other kernels need no walk: each slab lies in one interval of the model
- * (see vtkPiecewiseProjectedTetrahedraMapper). All arithmetic is float. The
- * kernel is chosen by one #define, inserted after the version line.
+ * table path of vtkPiecewisePreIntegrator (PreSegment, PreInside, PreLookUp),
+ * so the two can be read side by side. No kernel walks the transfer
+ * function: each slab lies in one interval of the model, and the
+ * pre-integration tables carry the breakpoints (see
+ * vtkPiecewiseProjectedTetrahedraMapper). All arithmetic is float. The
+ * kernel and the variants are chosen by #defines inserted after the version
+ * line.
  */
 #ifndef vtkPiecewiseProjectedTetrahedraShaders_h
 #define vtkPiecewiseProjectedTetrahedraShaders_h
@@ -89,13 +90,6 @@ flat in vec4 cellRayTerm;
 // (s - cellInterval.x) cellSlope.
 flat in vec4 cellValue, cellSlope, cellInterval;
 
-#if defined(KERNEL_PRE_INTEGRATION)
-// The transfer-function model: breakpoints (4 per vec4), and per interval
-// j (-1..n-1) its start value and slope (L rgb, tau) at 2j+2 and 2j+3.
-uniform vec4 tfBreakpoints[(TF_CAPACITY + 3) / 4];
-uniform vec4 tfIntervals[2 * TF_CAPACITY + 2];
-uniform int tfCount;
-#endif
 #if defined(PARALLEL)
 uniform vec3 directionLocal; // the direction of projection
 #else
@@ -116,56 +110,14 @@ uniform float dawsonLow[DAWSON_TERMS];  // u in [-1, 0]
 uniform float dawsonHigh[DAWSON_TERMS]; // u in [0, 1]
 uniform sampler2D psiTable; // beta over (q, w), GL_LINEAR
 uniform vec4 psiTableMap;   // texture coordinate = (q, w) * xy + zw
-uniform sampler2D preMeanTau;     // T over (j back, i front)
-uniform sampler3D preColor;       // C / alpha over (k length, j back, i front)
-uniform vec4 preAxes;             // smin, smax, (N-1)/(smax-smin), N
-uniform vec4 preLengths;          // log of the first length, (K-1)/ln range, K, lmax
+uniform sampler2D preMeanTau; // T over (j back, i front), GL_LINEAR
+uniform sampler3D preColor;   // T C / alpha over (k length, j back, i front), GL_LINEAR
+uniform vec4 preAxes;         // smin, smax, (N-1)/(smax-smin), N
+uniform vec4 preLengths;      // log of the first length, (K-1)/ln range, K, lmax
+uniform vec4 preBelow, preAbove; // the model's constant (L rgb, tau) outside [smin, smax]
 //VTK::Output::Dec
 
 const float OpaqueAlpha = 0.99999994;
-
-#if defined(KERNEL_PRE_INTEGRATION)
-float Breakpoint(int j) { return tfBreakpoints[j >> 2][j & 3]; }
-
-// vtkPiecewiseTransferFunction::Locate: last breakpoint <= s, in [-1, n-1].
-int Locate(float s)
-{
-  int n = tfCount;
-  if (!(s >= Breakpoint(0)))
-  {
-    return -1;
-  }
-  float last = Breakpoint(n - 1);
-  if (s >= last)
-  {
-    return (s == last && n > 1) ? n - 2 : n - 1;
-  }
-  int lo = 0, hi = n - 1; // Breakpoint(lo) <= s < Breakpoint(hi)
-  while (hi - lo > 1)
-  {
-    int mid = (lo + hi) / 2;
-    if (Breakpoint(mid) <= s)
-    {
-      lo = mid;
-    }
-    else
-    {
-      hi = mid;
-    }
-  }
-  return lo;
-}
-
-// vtkPiecewiseTransferFunction::ValueIn: (L rgb, tau) of interval j at s.
-vec4 ValueIn(int j, float s)
-{
-  vec4 v0 = tfIntervals[2 * j + 2];
-  vec4 slope = tfIntervals[2 * j + 3];
-  return v0 + (j >= 0 ? s - Breakpoint(j) : 0.0) * slope;
-}
-
-vec4 Evaluate(float s) { return ValueIn(Locate(s), s); }
-#endif
 
 void Under(inout vec4 acc, vec4 c)
 {
@@ -321,58 +273,6 @@ vec4 Kernel(float l, vec4 f, vec4 b)
 }
 
 #if defined(KERNEL_PRE_INTEGRATION)
-// vtkPiecewiseTransferFunction::ForEachPiece with the exact kernel and
-// *under*: one piece per interval between the breakpoints strictly inside
-// (sf, sb), front to back (the pre-integration kernel's path for segments
-// too long for its table). One loop, one kernel call: llvmpipe executes
-// every inlined copy of a branch for all fragments (masked).
-vec4 IntegrateSegment(float l, float sf, float sb)
-{
-  int n = tfCount;
-  int dir = 0; // +1: scalars increase front to back, -1: decrease
-  int j = Locate(sf); // the interval the current piece lies in
-  int k = 0;          // the next breakpoint to cross
-  if (sb > sf)
-  {
-    dir = 1;
-    k = j + 1;
-  }
-  else if (sb < sf)
-  {
-    dir = -1;
-    if (j >= 0 && Breakpoint(j) == sf)
-    {
-      --j; // the interval leaving sf downwards
-    }
-    k = j;
-  }
-  vec4 front = ValueIn(j, sf);
-  float scale = sb != sf ? l / abs(sb - sf) : 0.0;
-  float previous = sf;
-  vec4 acc = vec4(0.0);
-  for (int piece = 0; piece <= n; ++piece)
-  {
-    bool cross =
-      dir > 0 ? (k < n && Breakpoint(k) < sb) : (dir < 0 && k >= 0 && Breakpoint(k) > sb);
-    float x = cross ? Breakpoint(k) : sb;
-    // The back of the piece: the value arriving at x from inside it.
-    vec4 back = ValueIn(cross ? (dir > 0 ? k - 1 : k) : j, x);
-    Under(acc, Linear(sb != sf ? abs(x - previous) * scale : l, front, back));
-    if (!cross || acc.a >= OpaqueAlpha)
-    {
-      break;
-    }
-    // Leave x into the next interval.
-    j = dir > 0 ? k : k - 1;
-    k += dir;
-    front = ValueIn(j, x);
-    previous = x;
-  }
-  return acc;
-}
-#endif
-
-#if defined(KERNEL_PRE_INTEGRATION)
 vec4 ConstantPiece(float l, vec4 v)
 {
   float alpha = Opacity(max(v.a * l, 0.0));
@@ -380,72 +280,32 @@ vec4 ConstantPiece(float l, vec4 v)
 }
 
 // vtkPiecewisePreIntegrator::LookUp: tau-weighted bilinear in (s_f, s_b),
-// linear in log l.
+// linear in log l. The colour texture holds T C / alpha, so the hardware's
+// trilinear filter gives sum_c w_c T_c (C / alpha)_c directly and the
+// bilinear filter of T its weight sum_c w_c T_c (texel centres at the grid
+// nodes, edges clamped as the C++ lookup clamps).
 vec4 PreLookUp(float l, float sf, float sb)
 {
   float n = preAxes.w;
   float x = clamp((sf - preAxes.x) * preAxes.z, 0.0, n - 1.0);
   float y = clamp((sb - preAxes.x) * preAxes.z, 0.0, n - 1.0);
-  int i = min(int(x), int(n) - 2), j = min(int(y), int(n) - 2);
-  float fx = x - float(i), fy = y - float(j);
-  ivec2 corner[4] = ivec2[4](ivec2(j, i), ivec2(j + 1, i), ivec2(j, i + 1), ivec2(j + 1, i + 1));
-  float w[4] = float[4]((1.0 - fx) * (1.0 - fy), (1.0 - fx) * fy, fx * (1.0 - fy), fx * fy);
-  float wt[4];
-  float tau = 0.0;
-  for (int c = 0; c < 4; ++c)
-  {
-    wt[c] = w[c] * texelFetch(preMeanTau, corner[c], 0).r;
-    tau += wt[c];
-  }
-  if (!(tau > 0.0))
-  {
-    return vec4(0.0);
-  }
-  float alpha = Opacity(tau * l);
+  vec2 ji = (vec2(y, x) + 0.5) / n;
+  float tau = texture(preMeanTau, ji).r;
   float kn = preLengths.z;
-  float z = (log(l) - preLengths.x) * preLengths.y;
-  int k = 0;
-  float fz = 0.0;
-  if (z >= kn - 1.0)
-  {
-    k = int(kn) - 2;
-    fz = 1.0;
-  }
-  else if (z > 0.0)
-  {
-    k = int(z);
-    fz = z - float(k);
-  }
-  vec3 rgb = vec3(0.0);
-  for (int c = 0; c < 4; ++c)
-  {
-    if (wt[c] > 0.0)
-    {
-      vec3 r0 = texelFetch(preColor, ivec3(k, corner[c]), 0).rgb;
-      vec3 r1 = texelFetch(preColor, ivec3(k + 1, corner[c]), 0).rgb;
-      rgb += wt[c] * ((1.0 - fz) * r0 + fz * r1);
-    }
-  }
-  return vec4(rgb * (alpha / tau), alpha);
+  float z = clamp((log(l) - preLengths.x) * preLengths.y, 0.0, kn - 1.0);
+  vec3 rgb = texture(preColor, vec3((z + 0.5) / kn, ji)).rgb;
+  float alpha = Opacity(tau * l);
+  return tau > 0.0 ? vec4(rgb * (alpha / tau), alpha) : vec4(0.0);
 }
 
-// vtkPiecewisePreIntegrator::IntegrateInside.
+// vtkPiecewisePreIntegrator::IntegrateInside: longer segments than the
+// table's maximum length as equal sub-segments (the mapper draws with the
+// Linear kernel instead when a cell could need more than 64). One loop with
+// one lookup: llvmpipe runs every inlined copy for every fragment.
 void PreInside(inout vec4 acc, float l, float sf, float sb)
 {
-  float lmax = preLengths.w;
-  if (l <= lmax)
-  {
-    Under(acc, PreLookUp(l, sf, sb));
-    return;
-  }
-  float m = ceil(l / lmax);
-  if (!(m <= 64.0))
-  {
-    Under(acc, IntegrateSegment(l, sf, sb));
-    return;
-  }
-  int parts = int(m);
-  float sub = l / m, ds = (sb - sf) / m;
+  int parts = int(clamp(ceil(l / preLengths.w), 1.0, 64.0));
+  float sub = l / float(parts), ds = (sb - sf) / float(parts);
   for (int p = 0; p < parts && acc.a < OpaqueAlpha; ++p)
   {
     float a = sf + float(p) * ds, b = (p + 1 == parts) ? sb : sf + float(p + 1) * ds;
@@ -453,27 +313,30 @@ void PreInside(inout vec4 acc, float l, float sf, float sb)
   }
 }
 
-// vtkPiecewisePreIntegrator::IntegrateSegment: constant segments exactly,
-// the parts outside the table's range as constant pieces.
+// vtkPiecewisePreIntegrator::IntegrateSegment: constant cells exactly (the
+// slab carries their value), the parts outside the table's range as the
+// model's constant pieces there, the rest looked up.
 vec4 PreSegment(float l, float sf, float sb)
 {
-  vec4 acc = vec4(0.0);
   float smin = preAxes.x, smax = preAxes.y;
-  if (sf == sb)
+  float u0 = 0.0, u1 = 1.0;
+  bool constant = cellInterval.w != 0.0;
+  if (constant)
   {
-    return ConstantPiece(l, Evaluate(sf));
+    u0 = u1 = 1.0; // all of it the front constant piece, with the cell's value
   }
-  if (sf >= smin && sf <= smax && sb >= smin && sb <= smax)
+  else if (!(sf >= smin && sf <= smax && sb >= smin && sb <= smax))
   {
-    PreInside(acc, l, sf, sb);
-    return acc;
+    // Where the segment enters and leaves the range (all outside when flat).
+    float inv = sb != sf ? 1.0 / (sb - sf) : 0.0;
+    float ua = (smin - sf) * inv, ub = (smax - sf) * inv;
+    u0 = sb != sf ? clamp(min(ua, ub), 0.0, 1.0) : 1.0;
+    u1 = sb != sf ? clamp(max(ua, ub), 0.0, 1.0) : 1.0;
   }
-  float inv = 1.0 / (sb - sf);
-  float ua = (smin - sf) * inv, ub = (smax - sf) * inv;
-  float u0 = clamp(min(ua, ub), 0.0, 1.0), u1 = clamp(max(ua, ub), 0.0, 1.0);
+  vec4 acc = vec4(0.0);
   if (u0 > 0.0)
   {
-    Under(acc, ConstantPiece(u0 * l, Evaluate(sf)));
+    Under(acc, ConstantPiece(u0 * l, constant ? cellValue : (sf < smin ? preBelow : preAbove)));
   }
   if (u1 > u0)
   {
@@ -483,7 +346,7 @@ vec4 PreSegment(float l, float sf, float sb)
   }
   if (u1 < 1.0)
   {
-    Under(acc, ConstantPiece((1.0 - u1) * l, Evaluate(sb)));
+    Under(acc, ConstantPiece((1.0 - u1) * l, sb < smin ? preBelow : preAbove));
   }
   return acc;
 }
