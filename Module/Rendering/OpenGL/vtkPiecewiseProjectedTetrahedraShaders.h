@@ -33,8 +33,12 @@ constexpr int SeriesTerms = 10;
 
 // Each tetrahedron is drawn as its own four outward faces; culling keeps the
 // ones facing away from the eye, which cover the footprint exactly once. The
-// cell's data rides on its four vertices and reaches the fragments flat
-// (cheaper than buffer-texture fetches per fragment on llvmpipe).
+// cell's data rides on its four vertices. Everything a fragment needs that
+// is affine in its position (the ray-plane terms, the scalar and its rate
+// along the ray) is computed per vertex and interpolated, which is exact
+// for affine functions under perspective-correct interpolation; what is the
+// same for the whole cell is flat. Few varyings: llvmpipe sets up every one
+// per triangle.
 constexpr const char* VertexShader = R"GLSL(//VTK::System::Dec
 in vec3 vertexMC; // position relative to the mesh centre
 in vec4 cellCenterIn;
@@ -44,30 +48,34 @@ in vec4 cellValueIn, cellSlopeIn, cellIntervalIn;
 uniform mat4 MCDCMatrix;
 #if defined(PARALLEL)
 uniform vec3 directionLocal;
+out vec3 positionLocal;
 #else
 uniform vec3 eyeLocal;
+out vec3 rayDirection; // x - eye: the ray leaves the cell at t = 1
 #endif
-out vec3 positionLocal;
-flat out vec3 cellCenter;
-flat out mat4 cellPlanes;
-flat out vec4 cellGradient; // s(x) = dot(xyz, x - centroid) + w
-// The part of the ray-plane terms that is the same for every fragment of
-// the cell: n_k . v along parallel rays, n_k . (eye - centroid) + d_k from
-// the eye.
+// Plane k meets the ray x(t) at t = -num_k / den_k, num_k = n_k.x(0) + d_k,
+// den_k = n_k.v (centroid-relative planes): the term that varies over the
+// face is interpolated, the other is flat.
+out vec4 planeTerm;
 flat out vec4 cellRayTerm;
+out vec2 scalarTerm; // the scalar at this point, its rate along the ray
 flat out vec4 cellValue, cellSlope, cellInterval;
 void main()
 {
-  positionLocal = vertexMC;
-  cellCenter = cellCenterIn.xyz;
-  cellPlanes = mat4(cellPlane0, cellPlane1, cellPlane2, cellPlane3);
-  // s = sum_k lambda_k s_k with lambda_k = -(n_k.x + d_k): one linear form,
-  // so a fragment needs two dot products instead of three 4 x 4 products.
-  cellGradient = -(cellPlanes * cellScalarsIn);
+  mat4 planes = mat4(cellPlane0, cellPlane1, cellPlane2, cellPlane3);
+  // s = sum_k lambda_k s_k with lambda_k = -(n_k.x + d_k): one linear form.
+  vec4 gradient = -(planes * cellScalarsIn);
+  vec3 p = vertexMC - cellCenterIn.xyz;
 #if defined(PARALLEL)
-  cellRayTerm = vec4(directionLocal, 0.0) * cellPlanes;
+  positionLocal = vertexMC;
+  planeTerm = vec4(p, 1.0) * planes;                 // num
+  cellRayTerm = vec4(directionLocal, 0.0) * planes;  // den
+  scalarTerm = vec2(dot(gradient.xyz, p) + gradient.w, dot(gradient.xyz, directionLocal));
 #else
-  cellRayTerm = vec4(eyeLocal - cellCenterIn.xyz, 1.0) * cellPlanes;
+  rayDirection = vertexMC - eyeLocal;
+  planeTerm = vec4(rayDirection, 0.0) * planes;                       // den
+  cellRayTerm = vec4(eyeLocal - cellCenterIn.xyz, 1.0) * planes;      // num
+  scalarTerm = vec2(dot(gradient.xyz, p) + gradient.w, dot(gradient.xyz, rayDirection));
 #endif
   cellValue = cellValueIn;
   cellSlope = cellSlopeIn;
@@ -77,14 +85,17 @@ void main()
 )GLSL";
 
 constexpr const char* FragmentShader = R"GLSL(//VTK::System::Dec
+#if defined(PARALLEL)
 in vec3 positionLocal;
-// The cell: its centroid; its 4 face planes relative to the centroid (the
-// columns), outward and scaled so that -(n.x + d) is the barycentric
-// coordinate of the opposite vertex; the scalar field's linear form.
-flat in vec3 cellCenter;
-flat in mat4 cellPlanes;
-flat in vec4 cellGradient;
+#else
+in vec3 rayDirection;
+#endif
+in vec4 planeTerm;
 flat in vec4 cellRayTerm;
+in vec2 scalarTerm;
+// The cell's 4 face planes (relative to its centroid, outward, scaled so
+// that -(n.x + d) is the barycentric coordinate of the opposite vertex) meet
+// the ray at -num_k / den_k: see the vertex shader.
 // The slab (the cell's part with cellInterval.y <= s <= cellInterval.z) lies
 // in one interval of the model: L and tau there are cellValue +
 // (s - cellInterval.x) cellSlope.
@@ -354,20 +365,18 @@ vec4 PreSegment(float l, float sf, float sb)
 
 void main()
 {
-  // The ray, relative to the centroid: x(t) = o + t v, leaving the cell at
-  // t = tExit through the face being drawn.
-  vec3 p = positionLocal - cellCenter;
-  // Plane k meets the ray at t = -(n_k.o + d_k) / (n_k.v).
+  // The ray x(t) = x0 + t v leaves the cell at t = tExit through the face
+  // being drawn.
 #if defined(PARALLEL)
-  vec3 v = directionLocal, o = p;
+  vec3 v = directionLocal;
   float tExit = 0.0;
-  float nearOffset = dot(nearPlaneLocal.xyz, positionLocal) + nearPlaneLocal.w;
-  vec4 num = vec4(p, 1.0) * cellPlanes, den = cellRayTerm;
+  vec3 x0 = positionLocal;
+  vec4 num = planeTerm, den = cellRayTerm;
 #else
-  vec3 o = eyeLocal - cellCenter, v = p - o;
+  vec3 v = rayDirection;
   float tExit = 1.0;
-  float nearOffset = dot(nearPlaneLocal.xyz, eyeLocal) + nearPlaneLocal.w;
-  vec4 num = cellRayTerm, den = vec4(v, 0.0) * cellPlanes;
+  vec3 x0 = eyeLocal;
+  vec4 num = cellRayTerm, den = planeTerm;
 #endif
   // Entry: the last of the entering face planes, clamped at the near plane.
   float tEnter = -3.0e38;
@@ -383,13 +392,12 @@ void main()
   float nearDen = dot(nearPlaneLocal.xyz, v);
   if (nearDen > 0.0)
   {
-    tEnter = max(tEnter, -nearOffset / nearDen);
+    tEnter = max(tEnter, -(dot(nearPlaneLocal.xyz, x0) + nearPlaneLocal.w) / nearDen);
   }
 #endif
   // The slab's iso-planes: the scalar along the ray is sExit + (t - tExit) rate.
   float lo = cellInterval.y, hi = cellInterval.z;
-  float sExit = dot(cellGradient.xyz, p) + cellGradient.w;
-  float rate = dot(cellGradient.xyz, v);
+  float sExit = scalarTerm.x, rate = scalarTerm.y;
   if (rate != 0.0)
   {
     // Rising towards the exit: the entry is at lo at the earliest; falling: hi.
@@ -406,7 +414,7 @@ void main()
   float depth = texelFetch(sceneDepth, ivec2(gl_FragCoord.xy), 0).r;
   if (depth < 1.0)
   {
-    vec4 c0 = MCDCMatrix * vec4(cellCenter + o, 1.0), c1 = MCDCMatrix * vec4(v, 0.0);
+    vec4 c0 = MCDCMatrix * vec4(x0, 1.0), c1 = MCDCMatrix * vec4(v, 0.0);
     float z = 2.0 * depth - 1.0;
     float dz = c1.z - z * c1.w;
     float tOpaque = dz != 0.0 ? (z * c0.w - c0.z) / dz : tExit;
