@@ -428,6 +428,51 @@ int TestPiecewiseProjectedTetrahedraFilterMatch(int, char*[])
     "two-component scalars refused with one error");
   mapper->RemoveObserver(errors);
 
+  // Four dependent components: RGB direct (linear fields, one channel
+  // negative somewhere, clamped at 0 as the C++ core does), opacity from
+  // the fourth through the opacity function.
+  {
+    outside(false);
+    vtkNew<vtkUnstructuredGrid> rgba;
+    rgba->DeepCopy(source->GetOutput());
+    vtkDataArray* scalar = source->GetOutput()->GetPointData()->GetScalars();
+    vtkNew<vtkFloatArray> direct;
+    direct->SetName("RGBA");
+    direct->SetNumberOfComponents(4);
+    direct->SetNumberOfTuples(rgba->GetNumberOfPoints());
+    for (vtkIdType i = 0; i < rgba->GetNumberOfPoints(); ++i)
+    {
+      double x[3];
+      rgba->GetPoint(i, x);
+      direct->SetTuple4(i, 0.5 + 0.4 * x[0], 0.6 * x[1], 0.5 - 0.3 * x[2], scalar->GetTuple1(i));
+    }
+    rgba->GetPointData()->SetScalars(direct);
+    vtkNew<vtkVolumeProperty> dependent;
+    dependent->DeepCopy(property);
+    dependent->IndependentComponentsOff();
+    volume->SetProperty(dependent);
+    mapper->SetInputData(rgba);
+    filter->SetInputData(rgba);
+    filter->SetVolumeProperty(dependent);
+    for (const char* name : { "Linear", "PartialPre", "Pre" })
+    {
+      mapper->SetRayIntegrator(Make(name));
+      window->Render();
+      filter->SetRayIntegrator(Make(name));
+      filter->Update();
+      const Error e = Compare(Pixels(mapper->GetFloatImage()), Pixels(filter->GetOutput()));
+      std::cout << "dependent RGBA " << name << ": max " << e.Max << ", RMS " << e.Rms << ", kernel "
+                << mapper->GetKernel() << "\n";
+      Check(within(e) && e.Rms > 0.0, std::string("dependent RGBA ") + name + " matches the filter");
+    }
+    Check(mapper->GetKernel() == vtkPiecewiseProjectedTetrahedraMapper::KERNEL_LINEAR,
+      "Pre on dependent components is drawn with the Linear kernel (no tables there)");
+    volume->SetProperty(property);
+    mapper->SetInputConnection(source->GetOutputPort());
+    filter->SetInputConnection(source->GetOutputPort());
+    filter->SetVolumeProperty(property);
+  }
+
   // MPVO against the cell-centre order on an irregular convex mesh (the
   // Delaunay tetrahedralisation of random points, where neighbouring cells
   // differ in size and the centroid order is wrong for some pairs).

@@ -60,12 +60,14 @@ namespace
 // Local vertices of the face opposite each vertex of a tetrahedron.
 constexpr int FaceVertices[4][3] = { { 1, 2, 3 }, { 0, 2, 3 }, { 0, 1, 3 }, { 0, 1, 2 } };
 
-// Per-cell data, in vec4s: centroid, 4 scaled face planes, vertex scalars.
+// Per-cell data, in vec4s: centroid, 4 scaled face planes, vertex scalars,
+// then for dependent RGBA data only the vertices' direct colours R, G, B.
 constexpr int CellVec4s = 6;
+constexpr int ColorVec4s = 3;
 // Floats per vertex: the position (padded to 4), its cell's data and its
 // slab's transfer-function interval (value, slope, (x0, lo, hi, constant));
 // a constant cell carries its exact value, slope 0 and constant = 1.
-constexpr int VertexFloats = 4 + 4 * CellVec4s + 12;
+// (4 + 4 * (CellVec4s + colour vec4s) + 12: vtkInternals::VertexFloats().)
 // The unbounded scalar interval of an unsplit cell (the pre-integration kernel).
 constexpr double Unbounded = 3e38;
 // vtkPiecewisePreIntegrator integrates segments longer than this many
@@ -206,6 +208,12 @@ public:
   const void* MeshScalars = nullptr;
   vtkMTimeType MeshScalarsTime = 0;
   int MeshCellFlag = -1;
+  double MeshColorScale = -1.0; // > 0: dependent RGBA (direct colours), 0: one component
+  /// Floats per vertex: the colours only for direct-colour data.
+  int VertexFloats() const
+  {
+    return 4 + 4 * (CellVec4s + (this->MeshColorScale > 0.0 ? ColorVec4s : 0)) + 12;
+  }
   double Shift[3] = { 0.0, 0.0, 0.0 };
   // One record per drawn tetrahedron (local coordinates).
   struct Tet
@@ -216,7 +224,7 @@ public:
     double G[3];        // scalar gradient
     double Centroid[3];
     int Face[4][3];     // outward windings, local vertex indices
-    float Data[4 * CellVec4s]; // centroid, scaled face planes, vertex scalars
+    float Data[4 * (CellVec4s + ColorVec4s)]; // centroid, face planes, scalars, colours
   };
   std::vector<Tet> Tets;
   double LongestChord = 0.0; // the largest cell bounding-box diagonal
@@ -259,8 +267,10 @@ public:
 
   bool WarnedSkipped = false;
 
+  /// colorScale > 0: four dependent components, RGB direct (times it) and
+  /// the opacity's scalar from the fourth; 0: one component.
   bool UpdateMesh(vtkPiecewiseProjectedTetrahedraMapper* self, vtkUnstructuredGridBase* input,
-    vtkDataArray* scalars, int cellFlag);
+    vtkDataArray* scalars, int cellFlag, double colorScale);
   void BuildSlabs(const vtkPiecewiseTransferFunction* model, bool split);
   void AppendSlab(const Tet& tet, const vtkPiecewiseTransferFunction* model, int j, double a,
     double b, bool whole);
@@ -269,21 +279,25 @@ public:
   /// at the near plane, a similarity transform, rays ending at opaque
   /// geometry): llvmpipe runs both sides of every branch.
   vtkShaderProgram* ReadyProgram(vtkOpenGLRenderWindow* renWin, int kernel,
-    bool parallel, bool nearClip, bool lengthScale, bool sceneDepth);
+    bool parallel, bool nearClip, bool lengthScale, bool sceneDepth, bool directColor);
   void ReleaseGraphicsResources(vtkWindow* window);
 };
 
 //------------------------------------------------------------------------------
 bool vtkPiecewiseProjectedTetrahedraMapper::vtkInternals::UpdateMesh(
   vtkPiecewiseProjectedTetrahedraMapper* self, vtkUnstructuredGridBase* input,
-  vtkDataArray* scalars, int cellFlag)
+  vtkDataArray* scalars, int cellFlag, double colorScale)
 {
   if (this->MeshInput == input && this->MeshTime == input->GetMTime() &&
     this->MeshScalars == scalars && this->MeshScalarsTime == scalars->GetMTime() &&
-    this->MeshCellFlag == cellFlag)
+    this->MeshCellFlag == cellFlag && this->MeshColorScale == colorScale)
   {
     return true;
   }
+  this->MeshColorScale = colorScale;
+  // The scalar the slabs and the opacity follow: the fourth component of
+  // direct-colour data.
+  const int scalarComponent = colorScale > 0.0 ? 3 : 0;
   this->MeshInput = input;
   this->MeshTime = input->GetMTime();
   this->MeshScalars = scalars;
@@ -332,7 +346,7 @@ bool vtkPiecewiseProjectedTetrahedraMapper::vtkInternals::UpdateMesh(
     {
       pid[v] = ids->GetId(v);
       p[v] = points.data() + 3 * pid[v];
-      s[v] = scalars->GetComponent(cellFlag ? c : pid[v], 0);
+      s[v] = scalars->GetComponent(cellFlag ? c : pid[v], scalarComponent);
       finite = finite && std::isfinite(s[v]);
     }
     double e[3][3], longest = 0.0;
@@ -440,6 +454,18 @@ bool vtkPiecewiseProjectedTetrahedraMapper::vtkInternals::UpdateMesh(
     {
       *data++ = static_cast<float>(tet.S[v]);
     }
+    // Direct colours at the vertices, per channel (as the C++ core reads
+    // them: component times the scale).
+    for (int channel = 0; channel < 3; ++channel)
+    {
+      for (int v = 0; v < 4; ++v)
+      {
+        *data++ = colorScale > 0.0
+          ? static_cast<float>(
+              scalars->GetComponent(cellFlag ? c : pid[v], channel) * colorScale)
+          : 0.0f;
+      }
+    }
     double diagonal = 0.0;
     for (int k = 0; k < 3; ++k)
     {
@@ -492,13 +518,14 @@ void vtkPiecewiseProjectedTetrahedraMapper::vtkInternals::AppendSlab(const Tet& 
 
   using Point = std::array<double, 3>;
   auto vertex = [this, &tet, &extra](const double* x) {
-    const auto index = static_cast<std::uint32_t>(this->Vertices.size() / VertexFloats);
+    const auto index = static_cast<std::uint32_t>(this->Vertices.size() / this->VertexFloats());
     for (int k = 0; k < 3; ++k)
     {
       this->Vertices.push_back(static_cast<float>(x[k]));
     }
     this->Vertices.push_back(0.0f);
-    this->Vertices.insert(this->Vertices.end(), tet.Data, tet.Data + 4 * CellVec4s);
+    this->Vertices.insert(
+      this->Vertices.end(), tet.Data, tet.Data + (this->VertexFloats() - 16));
     this->Vertices.insert(this->Vertices.end(), extra, extra + 12);
     return index;
   };
@@ -734,7 +761,7 @@ void vtkPiecewiseProjectedTetrahedraMapper::vtkInternals::BuildSlabs(
 //------------------------------------------------------------------------------
 vtkShaderProgram* vtkPiecewiseProjectedTetrahedraMapper::vtkInternals::ReadyProgram(
   vtkOpenGLRenderWindow* renWin, int kernel, bool parallel, bool nearClip,
-  bool lengthScale, bool sceneDepth)
+  bool lengthScale, bool sceneDepth, bool directColor)
 {
   static const char* defines[] = { "", "#define KERNEL_HOMOGENEOUS\n", "#define KERNEL_LINEAR\n",
     "#define KERNEL_PSI_TABLE\n", "#define KERNEL_PRE_INTEGRATION\n" };
@@ -746,11 +773,14 @@ vtkShaderProgram* vtkPiecewiseProjectedTetrahedraMapper::vtkInternals::ReadyProg
     "#define SERIES_MAXIMUM " + std::to_string(Shaders::SeriesMaximum) + "\n" +
     "#define SERIES_TERMS " + std::to_string(Shaders::SeriesTerms) + "\n" +
     (nearClip ? "#define NEAR_CLIP\n" : "") + (lengthScale ? "#define LENGTH_SCALE\n" : "") +
-    (parallel ? "#define PARALLEL\n" : "") + (sceneDepth ? "#define SCENE_DEPTH\n" : "");
+    (parallel ? "#define PARALLEL\n" : "") + (sceneDepth ? "#define SCENE_DEPTH\n" : "") +
+    (directColor ? "#define DIRECT_COLOR\n" : "");
   vtkShaderProgram::Substitute(fs, "//VTK::System::Dec\n", header, false);
   std::string vs = Shaders::VertexShader;
-  vtkShaderProgram::Substitute(
-    vs, "//VTK::System::Dec\n", std::string("//VTK::System::Dec\n") + (parallel ? "#define PARALLEL\n" : ""), false);
+  vtkShaderProgram::Substitute(vs, "//VTK::System::Dec\n",
+    std::string("//VTK::System::Dec\n") + (parallel ? "#define PARALLEL\n" : "") +
+      (directColor ? "#define DIRECT_COLOR\n" : ""),
+    false);
   return renWin->GetShaderCache()->ReadyShaderProgram(vs.c_str(), fs.c_str(), "");
 }
 
@@ -930,11 +960,23 @@ void vtkPiecewiseProjectedTetrahedraMapper::Render(vtkRenderer* renderer, vtkVol
     vtkErrorMacro("No scalars to render. Nothing drawn.");
     return;
   }
-  if (scalars->GetNumberOfComponents() != 1)
+  // One component, or four dependent ones (RGB direct, opacity from the
+  // fourth through the opacity function), as the C++ core reads them.
+  const int components = scalars->GetNumberOfComponents();
+  const bool directColor = components == 4 && !volume->GetProperty()->GetIndependentComponents();
+  if (components != 1 && !directColor)
   {
-    vtkErrorMacro("Only one-component scalars are supported (got "
-      << scalars->GetNumberOfComponents() << "). Nothing drawn.");
+    vtkErrorMacro("Scalars with " << components << " components"
+                  << (components == 4 ? " and independent components" : "")
+                  << ": one component or four dependent ones (RGBA) are supported. "
+                     "Nothing drawn.");
     return;
+  }
+  double colorScale = 0.0;
+  if (directColor)
+  {
+    const int type = scalars->GetDataType();
+    colorScale = (type == VTK_FLOAT || type == VTK_DOUBLE) ? 1.0 : 1.0 / scalars->GetDataTypeMax();
   }
   auto* integrator = vtkPiecewiseRayIntegrator::SafeDownCast(this->RayIntegrator);
   integrator->Initialize(volume, scalars);
@@ -944,11 +986,17 @@ void vtkPiecewiseProjectedTetrahedraMapper::Render(vtkRenderer* renderer, vtkVol
   {
     return; // the integrator reported why; it would add nothing to any ray
   }
-  if (!internals->UpdateMesh(this, input, scalars, cellFlag))
+  if (!internals->UpdateMesh(this, input, scalars, cellFlag, colorScale))
   {
     return;
   }
   auto* pre = vtkPiecewisePreIntegrator::SafeDownCast(integrator);
+  if (pre && directColor)
+  {
+    // Pre-integration tables are for one component; its C++ integrator
+    // integrates other layouts exactly.
+    kernel = KERNEL_LINEAR;
+  }
   if (pre && pre->GetNumberOfExactCells() > 0)
   {
     // Tables chosen from a TableTolerance leave cells that no lookup serves
@@ -1288,7 +1336,7 @@ void vtkPiecewiseProjectedTetrahedraMapper::Render(vtkRenderer* renderer, vtkVol
     depth->CopyFromFrameBuffer(originX, originY, 0, 0, width, height);
   }
   vtkShaderProgram* program = internals->ReadyProgram(
-    renWin, useKernel, parallel, nearClip, lengthScale > 0.0f, sceneDepth);
+    renWin, useKernel, parallel, nearClip, lengthScale > 0.0f, sceneDepth, directColor);
   if (!program)
   {
     vtkErrorMacro("The shader program did not compile. Nothing drawn.");
@@ -1300,15 +1348,19 @@ void vtkPiecewiseProjectedTetrahedraMapper::Render(vtkRenderer* renderer, vtkVol
     internals->VAO->Bind();
     internals->VBO->Bind();
     const char* attributes[] = { "vertexMC", "cellCenterIn", "cellPlane0", "cellPlane1",
-      "cellPlane2", "cellPlane3", "cellScalarsIn", "cellValueIn", "cellSlopeIn",
-      "cellIntervalIn" };
-    for (int a = 0; a < 10; ++a)
+      "cellPlane2", "cellPlane3", "cellScalarsIn", "cellColorRIn", "cellColorGIn", "cellColorBIn",
+      "cellValueIn", "cellSlopeIn", "cellIntervalIn" };
+    const int colors = directColor ? ColorVec4s : 0;
+    for (int a = 0; a < 13; ++a)
     {
-      if (program->IsAttributeUsed(attributes[a])) // the kernels read different ones
+      const bool color = a >= 1 + CellVec4s && a < 1 + CellVec4s + ColorVec4s;
+      // The kernels read different ones; the colours exist for RGBA data only.
+      if ((!color || colors) && program->IsAttributeUsed(attributes[a]))
       {
+        const int vec4 = a < 1 + CellVec4s + ColorVec4s ? a : a - ColorVec4s + colors;
         internals->VAO->AddAttributeArray(program, internals->VBO, attributes[a],
-          4 * a * static_cast<int>(sizeof(float)), VertexFloats * sizeof(float), VTK_FLOAT,
-          a == 0 ? 3 : 4, false);
+          4 * vec4 * static_cast<int>(sizeof(float)), internals->VertexFloats() * sizeof(float),
+          VTK_FLOAT, a == 0 ? 3 : 4, false);
       }
     }
     internals->VAO->Release();

@@ -63,8 +63,12 @@
  *
  * Input: tetrahedra (other cells are skipped with one warning, as are
  * degenerate cells and cells with NaN scalars), one-component point or cell
- * scalars (cell scalars: a constant field per cell); multi-component
- * scalars are refused with an error.
+ * scalars (cell scalars: a constant field per cell), or four dependent
+ * components (IndependentComponents off): RGB direct (times 1/max of the
+ * type for integer arrays, clamped at 0) and the opacity function of
+ * component 0 on the fourth, as vtkPiecewiseRayIntegrator reads them; the
+ * slabs follow the fourth component. Other multi-component layouts (two
+ * dependent components, independent components) are refused with an error.
  *
  * @sa vtkProjectedTetrahedraMapper vtkPiecewiseRayCastImageFilter
  * vtkPiecewiseLinearIntegrator

@@ -45,6 +45,10 @@ in vec4 cellCenterIn;
 in vec4 cellPlane0, cellPlane1, cellPlane2, cellPlane3;
 in vec4 cellScalarsIn;
 in vec4 cellValueIn, cellSlopeIn, cellIntervalIn;
+#if defined(DIRECT_COLOR)
+in vec4 cellColorRIn, cellColorGIn, cellColorBIn; // at the 4 vertices
+out vec3 colorTerm, colorRate; // the direct colour here, its rate along the ray
+#endif
 uniform mat4 MCDCMatrix;
 #if defined(PARALLEL)
 uniform vec3 directionLocal;
@@ -77,6 +81,17 @@ void main()
   cellRayTerm = vec4(eyeLocal - cellCenterIn.xyz, 1.0) * planes;      // num
   scalarTerm = vec2(dot(gradient.xyz, p) + gradient.w, dot(gradient.xyz, rayDirection));
 #endif
+#if defined(DIRECT_COLOR)
+  // Each channel is a linear field too.
+#if defined(PARALLEL)
+  vec3 along = directionLocal;
+#else
+  vec3 along = rayDirection;
+#endif
+  vec4 gr = -(planes * cellColorRIn), gg = -(planes * cellColorGIn), gb = -(planes * cellColorBIn);
+  colorTerm = vec3(dot(gr.xyz, p) + gr.w, dot(gg.xyz, p) + gg.w, dot(gb.xyz, p) + gb.w);
+  colorRate = vec3(dot(gr.xyz, along), dot(gg.xyz, along), dot(gb.xyz, along));
+#endif
   cellValue = cellValueIn;
   cellSlope = cellSlopeIn;
   cellInterval = cellIntervalIn;
@@ -93,6 +108,9 @@ in vec3 rayDirection;
 in vec4 planeTerm;
 flat in vec4 cellRayTerm;
 in vec2 scalarTerm;
+#if defined(DIRECT_COLOR)
+in vec3 colorTerm, colorRate;
+#endif
 // The cell's 4 face planes (relative to its centroid, outward, scaled so
 // that -(n.x + d) is the barycentric coordinate of the opposite vertex) meet
 // the ray at -num_k / den_k: see the vertex shader.
@@ -407,6 +425,9 @@ void main()
   {
     discard;
   }
+#if defined(DIRECT_COLOR)
+  vec3 colorExit = colorTerm;
+#endif
 #if defined(SCENE_DEPTH)
   // Opaque geometry in front of the exit ends the segment there: the ray
   // point whose window depth is the pixel's, from its clip coordinates
@@ -421,6 +442,9 @@ void main()
     if (tOpaque < tExit)
     {
       sExit += (tOpaque - tExit) * rate;
+#if defined(DIRECT_COLOR)
+      colorExit += (tOpaque - tExit) * colorRate;
+#endif
       tExit = tOpaque;
       if (!(tEnter < tExit))
       {
@@ -439,6 +463,13 @@ void main()
 #endif
 #if defined(KERNEL_PRE_INTEGRATION)
   vec4 color = PreSegment(l, sFront, sBack);
+#elif defined(DIRECT_COLOR)
+  // RGB direct (clamped at 0 as the C++ core does), tau from the fourth
+  // component's opacity function.
+  vec3 colorFront = colorExit + (tEnter - tExit) * colorRate;
+  vec4 color = Kernel(l,
+    vec4(max(colorFront, 0.0), cellValue.a + (sFront - cellInterval.x) * cellSlope.a),
+    vec4(max(colorExit, 0.0), cellValue.a + (sBack - cellInterval.x) * cellSlope.a));
 #else
   vec4 color = Kernel(l, cellValue + (sFront - cellInterval.x) * cellSlope,
     cellValue + (sBack - cellInterval.x) * cellSlope);
