@@ -71,6 +71,23 @@ rgb = prop.GetRGBTransferFunction().GetColor(0.45)
 for c in range(3):
     check(abs(color[c] - rgb[c] * expected) < 1e-6, "premultiplied colour channel %d" % c)
 
+# Full pre-integration with its resolutions chosen from a pixel tolerance
+# (capped small to keep the test quick): the looked-up cells within half of it.
+pre = piecewise.vtkPiecewisePreIntegrator()
+pre.SetScalarResolution(64)
+pre.SetLengthResolution(16)
+pre.SetTableTolerance(1.0 / 256)
+pre.Initialize(vol, scalars)
+check(pre.IsValid(), "Pre with a TableTolerance initializes")
+check(16 <= pre.GetTableScalarResolution() <= 64 and 4 <= pre.GetTableLengthResolution() <= 16,
+      "resolutions chosen within the caps: %d x %d"
+      % (pre.GetTableScalarResolution(), pre.GetTableLengthResolution()))
+check(pre.GetTableError() <= 0.5 / 256, "measured error %g" % pre.GetTableError())
+n, k = pre.GetTableScalarResolution(), pre.GetTableLengthResolution()
+check(pre.GetTableMemory() == 4 * n * n * (1 + 3 * k) + (n - 1) * (n - 1),
+      "memory reported with the exact-cell flags")
+check(0.0 <= pre.GetExactShare() <= 1.0 and pre.GetNumberOfExactCells() >= 0, "exact share")
+
 # A float render through the pipeline filter, from Python.
 from vtkmodules.vtkRenderingCore import vtkCamera
 
