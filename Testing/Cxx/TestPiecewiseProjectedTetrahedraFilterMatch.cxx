@@ -266,14 +266,14 @@ int TestPiecewiseProjectedTetrahedraFilterMatch(int, char*[])
   // exact image's RGB; ours through the same 8-bit window for fairness.
   vtkNew<vtkProjectedTetrahedraMapper> vtkMapper;
   vtkMapper->SetInputConnection(source->GetOutputPort());
-  vtkNew<vtkVolume> vtkVolume;
-  vtkVolume->SetMapper(vtkMapper);
-  vtkVolume->SetProperty(property);
+  vtkNew<vtkVolume> vtkPTVolume;
+  vtkPTVolume->SetMapper(vtkMapper);
+  vtkPTVolume->SetProperty(property);
   renderer->RemoveVolume(volume);
-  renderer->AddVolume(vtkVolume);
+  renderer->AddVolume(vtkPTVolume);
   window->Render();
   const std::vector<float> theirs8 = WindowRGB(window);
-  renderer->RemoveVolume(vtkVolume);
+  renderer->RemoveVolume(vtkPTVolume);
   renderer->AddVolume(volume);
   const std::vector<float> exactRGB = RGBOf(exactLinear);
   const Error ours = Compare(ours8, exactRGB, 3);
@@ -376,6 +376,39 @@ int TestPiecewiseProjectedTetrahedraFilterMatch(int, char*[])
     renderer->ResetCameraClippingRange(source->GetOutput()->GetBounds());
     window->Render();
     const std::vector<float> cut = Pixels(mapper->GetFloatImage());
+
+    // The same in a multisampled window (VTK's default): its depth buffer
+    // cannot be copied, the mapper resolves it by a blit, which keeps one
+    // sample's depth per pixel (up to half a pixel off the pixel centre along
+    // the oblique quad). So the image must be the truncated one up to that
+    // shift: far closer to it than the untruncated image is.
+    const Error shift = Compare(whole, cut);
+    {
+      vtkNew<vtkRenderWindow> msaaWindow;
+      msaaWindow->SetSize(Size, Size);
+      msaaWindow->SetMultiSamples(8);
+      vtkNew<vtkRenderer> msaaRenderer;
+      msaaWindow->AddRenderer(msaaRenderer);
+      vtkNew<vtkPiecewiseProjectedTetrahedraMapper> msaaMapper;
+      msaaMapper->SetInputConnection(source->GetOutputPort());
+      msaaMapper->SetRayIntegrator(Make("Linear"));
+      vtkNew<vtkVolume> msaaVolume;
+      msaaVolume->SetMapper(msaaMapper);
+      msaaVolume->SetProperty(property);
+      msaaRenderer->AddVolume(msaaVolume);
+      vtkNew<vtkActor> msaaWall;
+      msaaWall->SetMapper(wallMapper);
+      msaaRenderer->AddActor(msaaWall);
+      msaaRenderer->GetActiveCamera()->DeepCopy(camera);
+      msaaWindow->Render();
+      const Error m = Compare(Pixels(msaaMapper->GetFloatImage()), cut);
+      std::cout << "opaque quad, multisampled: max " << m.Max << ", RMS " << m.Rms
+                << " against one sample per pixel (the quad changes the image by RMS "
+                << shift.Rms << "; " << msaaWindow->GetMultiSamples() << " samples per pixel)\n";
+      Check(msaaWindow->GetMultiSamples() > 1 && m.Rms <= 0.01 * shift.Rms &&
+          m.Max <= 0.05 * shift.Max,
+        "a multisampled window's depth is honoured too");
+    }
     renderer->RemoveActor(wallActor);
 
     // The part of the mesh on the camera's side of the plane.

@@ -254,6 +254,17 @@ public:
   vtkNew<vtkTextureObject> PreTauTexture;
   vtkNew<vtkTextureObject> PreColorTexture;
   vtkNew<vtkTextureObject> SceneDepth; // the opaque geometry's depth, this frame
+  // A multisampled depth buffer cannot be copied into a texture: it is
+  // resolved by a blit into this framebuffer (SceneDepth its depth, a
+  // colour texture for completeness), whose depth format matches the source.
+  vtkNew<vtkOpenGLFramebufferObject> SceneDepthFBO;
+  vtkNew<vtkTextureObject> SceneDepthColor;
+  int SceneDepthFormat[3] = { -1, 0, 0 }; // the source's (bits, float, stencil bits)
+  bool WarnedSceneDepth = false;
+
+  /// The renderer's depth in [x, x + w) x [y, y + h) into SceneDepth; false
+  /// (and SceneDepth unusable) when it cannot be read.
+  bool CaptureSceneDepth(vtkOpenGLRenderWindow* renWin, int x, int y, int w, int h);
   vtkMTimeType PreKey = 0;
   const void* PreIntegrator = nullptr;
   vtkNew<vtkOpenGLFramebufferObject> FBO;
@@ -759,6 +770,104 @@ void vtkPiecewiseProjectedTetrahedraMapper::vtkInternals::BuildSlabs(
 }
 
 //------------------------------------------------------------------------------
+bool vtkPiecewiseProjectedTetrahedraMapper::vtkInternals::CaptureSceneDepth(
+  vtkOpenGLRenderWindow* renWin, int x, int y, int w, int h)
+{
+  vtkOpenGLState* ostate = renWin->GetState();
+  vtkTextureObject* depth = this->SceneDepth;
+  depth->SetContext(renWin);
+  vtkOpenGLClearErrorMacro();
+  // The source: the renderer's framebuffer, still bound for reading.
+  GLint readFramebuffer = 0, samples = 0;
+  glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &readFramebuffer);
+  glGetIntegerv(GL_SAMPLES, &samples);
+  int format[3] = { 24, 0, 0 };
+  if (readFramebuffer != 0)
+  {
+    GLint type = GL_NONE, bits = 0, stencil = 0;
+    glGetFramebufferAttachmentParameteriv(
+      GL_READ_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE, &type);
+    if (type == GL_NONE)
+    {
+      return false; // no depth attachment: nothing to honour
+    }
+    glGetFramebufferAttachmentParameteriv(
+      GL_READ_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_FRAMEBUFFER_ATTACHMENT_DEPTH_SIZE, &bits);
+    glGetFramebufferAttachmentParameteriv(GL_READ_FRAMEBUFFER, GL_DEPTH_ATTACHMENT,
+      GL_FRAMEBUFFER_ATTACHMENT_COMPONENT_TYPE, &type);
+    glGetFramebufferAttachmentParameteriv(
+      GL_READ_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_FRAMEBUFFER_ATTACHMENT_STENCIL_SIZE, &stencil);
+    format[0] = bits;
+    format[1] = type == GL_FLOAT ? 1 : 0;
+    format[2] = stencil;
+  }
+  const bool sizeChanged = static_cast<int>(depth->GetWidth()) != w ||
+    static_cast<int>(depth->GetHeight()) != h || !depth->GetHandle();
+  const bool formatChanged = !std::equal(format, format + 3, this->SceneDepthFormat);
+  if (sizeChanged || formatChanged)
+  {
+    depth->ReleaseGraphicsResources(renWin);
+    depth->SetWrapS(vtkTextureObject::ClampToEdge);
+    depth->SetWrapT(vtkTextureObject::ClampToEdge);
+    depth->SetMinificationFilter(vtkTextureObject::Nearest);
+    depth->SetMagnificationFilter(vtkTextureObject::Nearest);
+    if (samples == 0)
+    {
+      // Copied below: any depth format converts.
+      depth->AllocateDepth(w, h, vtkTextureObject::Float32);
+    }
+    else if (format[2] > 0)
+    {
+      depth->AllocateDepthStencil(w, h); // a blit needs the source's format
+    }
+    else
+    {
+      depth->AllocateDepth(w, h,
+        format[1] ? vtkTextureObject::Float32
+                  : (format[0] <= 16 ? vtkTextureObject::Fixed16
+                                     : (format[0] <= 24 ? vtkTextureObject::Fixed24
+                                                        : vtkTextureObject::Fixed32)));
+    }
+    std::copy(format, format + 3, this->SceneDepthFormat);
+    this->SceneDepthFBO->ReleaseGraphicsResources(renWin);
+  }
+  if (samples == 0)
+  {
+    depth->CopyFromFrameBuffer(x, y, 0, 0, w, h);
+  }
+  else
+  {
+    // Resolve by a blit (one sample per pixel) into our depth texture.
+    vtkTextureObject* color = this->SceneDepthColor;
+    color->SetContext(renWin);
+    if (static_cast<int>(color->GetWidth()) != w || static_cast<int>(color->GetHeight()) != h ||
+      !color->GetHandle())
+    {
+      color->ReleaseGraphicsResources(renWin);
+      color->Allocate2D(w, h, 4, VTK_UNSIGNED_CHAR);
+    }
+    this->SceneDepthFBO->SetContext(renWin);
+    ostate->PushDrawFramebufferBinding();
+    this->SceneDepthFBO->Bind(GL_DRAW_FRAMEBUFFER);
+    this->SceneDepthFBO->AddColorAttachment(0, color);
+    this->SceneDepthFBO->AddDepthAttachment(depth);
+    const bool complete =
+      this->SceneDepthFBO->CheckFrameBufferStatus(GL_DRAW_FRAMEBUFFER) != 0;
+    if (complete)
+    {
+      ostate->vtkglBlitFramebuffer(
+        x, y, x + w, y + h, 0, 0, w, h, GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+    }
+    ostate->PopDrawFramebufferBinding();
+    if (!complete)
+    {
+      return false;
+    }
+  }
+  return glGetError() == GL_NO_ERROR;
+}
+
+//------------------------------------------------------------------------------
 vtkShaderProgram* vtkPiecewiseProjectedTetrahedraMapper::vtkInternals::ReadyProgram(
   vtkOpenGLRenderWindow* renWin, int kernel, bool parallel, bool nearClip,
   bool lengthScale, bool sceneDepth, bool directColor)
@@ -795,7 +904,7 @@ void vtkPiecewiseProjectedTetrahedraMapper::vtkInternals::ReleaseGraphicsResourc
   this->VAOProgram = nullptr;
   for (vtkTextureObject* t :
     { this->PsiTexture.Get(), this->PreTauTexture.Get(), this->PreColorTexture.Get(),
-      this->SceneDepth.Get() })
+      this->SceneDepth.Get(), this->SceneDepthColor.Get() })
   {
     t->ReleaseGraphicsResources(window);
   }
@@ -803,6 +912,8 @@ void vtkPiecewiseProjectedTetrahedraMapper::vtkInternals::ReleaseGraphicsResourc
   this->PreIntegrator = nullptr;
   this->PreKey = 0;
   this->FBO->ReleaseGraphicsResources(window);
+  this->SceneDepthFBO->ReleaseGraphicsResources(window);
+  this->SceneDepthFormat[0] = -1;
   this->ImageStale = false; // its framebuffer is gone
   this->FBOSize[0] = this->FBOSize[1] = 0;
   this->Quad.reset();
@@ -1318,22 +1429,15 @@ void vtkPiecewiseProjectedTetrahedraMapper::Render(vtkRenderer* renderer, vtkVol
         (prop->GetVisibility() && vtkProp3D::SafeDownCast(prop) && !vtkVolume::SafeDownCast(prop));
     }
   }
-  if (sceneDepth)
+  if (sceneDepth && !internals->CaptureSceneDepth(renWin, originX, originY, width, height))
   {
-    vtkTextureObject* depth = internals->SceneDepth;
-    depth->SetContext(renWin);
-    if (static_cast<int>(depth->GetWidth()) != width ||
-      static_cast<int>(depth->GetHeight()) != height || !depth->GetHandle())
+    if (!internals->WarnedSceneDepth)
     {
-      depth->ReleaseGraphicsResources(renWin);
-      depth->SetWrapS(vtkTextureObject::ClampToEdge);
-      depth->SetWrapT(vtkTextureObject::ClampToEdge);
-      depth->SetMinificationFilter(vtkTextureObject::Nearest);
-      depth->SetMagnificationFilter(vtkTextureObject::Nearest);
-      depth->AllocateDepth(width, height, vtkTextureObject::Float32);
+      vtkWarningMacro("The renderer's depth buffer cannot be read: opaque geometry does not "
+                      "occlude the volume.");
+      internals->WarnedSceneDepth = true;
     }
-    // From the renderer's framebuffer, still bound for reading.
-    depth->CopyFromFrameBuffer(originX, originY, 0, 0, width, height);
+    sceneDepth = false;
   }
   vtkShaderProgram* program = internals->ReadyProgram(
     renWin, useKernel, parallel, nearClip, lengthScale > 0.0f, sceneDepth, directColor);

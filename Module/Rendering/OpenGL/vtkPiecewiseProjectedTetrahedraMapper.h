@@ -56,7 +56,8 @@
  * on demand (GetFloatImage()).
  *
  * Opaque geometry: when the renderer has visible props other than volumes,
- * its depth buffer is copied before the volume is drawn, and every segment
+ * its depth buffer is copied before the volume is drawn (a multisampled one
+ * resolved by a blit, one sample per pixel), and every segment
  * ends where its ray meets that depth (the exact point along the ray, with
  * the scalar there), as VTK's ray-cast mappers do with the z-buffer. The
  * float image is then the volume in front of the geometry.
