@@ -262,9 +262,10 @@ public:
   int SceneDepthFormat[3] = { -1, 0, 0 }; // the source's (bits, float, stencil bits)
   bool WarnedSceneDepth = false;
 
-  /// The renderer's depth in [x, x + w) x [y, y + h) into SceneDepth; false
-  /// (and SceneDepth unusable) when it cannot be read.
-  bool CaptureSceneDepth(vtkOpenGLRenderWindow* renWin, int x, int y, int w, int h);
+  /// The renderer's depth in [x, x + w) x [y, y + h) into SceneDepth: 1
+  /// captured, 0 the framebuffer has no depth (nothing occludes), -1 it
+  /// cannot be read.
+  int CaptureSceneDepth(vtkOpenGLRenderWindow* renWin, int x, int y, int w, int h);
   vtkMTimeType PreKey = 0;
   const void* PreIntegrator = nullptr;
   vtkNew<vtkOpenGLFramebufferObject> FBO;
@@ -770,7 +771,7 @@ void vtkPiecewiseProjectedTetrahedraMapper::vtkInternals::BuildSlabs(
 }
 
 //------------------------------------------------------------------------------
-bool vtkPiecewiseProjectedTetrahedraMapper::vtkInternals::CaptureSceneDepth(
+int vtkPiecewiseProjectedTetrahedraMapper::vtkInternals::CaptureSceneDepth(
   vtkOpenGLRenderWindow* renWin, int x, int y, int w, int h)
 {
   vtkOpenGLState* ostate = renWin->GetState();
@@ -789,7 +790,7 @@ bool vtkPiecewiseProjectedTetrahedraMapper::vtkInternals::CaptureSceneDepth(
       GL_READ_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE, &type);
     if (type == GL_NONE)
     {
-      return false; // no depth attachment: nothing to honour
+      return 0; // no depth attachment: nothing to honour
     }
     glGetFramebufferAttachmentParameteriv(
       GL_READ_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_FRAMEBUFFER_ATTACHMENT_DEPTH_SIZE, &bits);
@@ -861,10 +862,10 @@ bool vtkPiecewiseProjectedTetrahedraMapper::vtkInternals::CaptureSceneDepth(
     ostate->PopDrawFramebufferBinding();
     if (!complete)
     {
-      return false;
+      return -1;
     }
   }
-  return glGetError() == GL_NO_ERROR;
+  return glGetError() == GL_NO_ERROR ? 1 : -1;
 }
 
 //------------------------------------------------------------------------------
@@ -1429,7 +1430,9 @@ void vtkPiecewiseProjectedTetrahedraMapper::Render(vtkRenderer* renderer, vtkVol
         (prop->GetVisibility() && vtkProp3D::SafeDownCast(prop) && !vtkVolume::SafeDownCast(prop));
     }
   }
-  if (sceneDepth && !internals->CaptureSceneDepth(renWin, originX, originY, width, height))
+  const int captured =
+    sceneDepth ? internals->CaptureSceneDepth(renWin, originX, originY, width, height) : 0;
+  if (sceneDepth && captured < 0)
   {
     if (!internals->WarnedSceneDepth)
     {
@@ -1437,8 +1440,8 @@ void vtkPiecewiseProjectedTetrahedraMapper::Render(vtkRenderer* renderer, vtkVol
                       "occlude the volume.");
       internals->WarnedSceneDepth = true;
     }
-    sceneDepth = false;
   }
+  sceneDepth = captured > 0;
   vtkShaderProgram* program = internals->ReadyProgram(
     renWin, useKernel, parallel, nearClip, lengthScale > 0.0f, sceneDepth, directColor);
   if (!program)
