@@ -212,6 +212,14 @@ bool vtkPiecewiseRayIntegrator::BuildModel(vtkVolume* volume, vtkDataArray* scal
                                  << ": nothing will be rendered.");
       return false;
     }
+    if (!this->Functions[k].IsWithinTolerance())
+    {
+      vtkWarningMacro("Component "
+        << unitComponent << ": the transfer functions could not be followed within "
+        << this->GetBuildTolerance() << " by "
+        << vtkPiecewiseTransferFunction::MaximumRefinedBreakpoints
+        << " breakpoints (not continuous, or rough at that scale); the model is coarser there.");
+    }
   }
   return true;
 }

@@ -177,6 +177,7 @@ bool vtkPiecewiseTransferFunction::Build(vtkColorTransferFunction* color,
   this->Left.clear();
   this->Right.clear();
   this->Finish();
+  this->WithinTolerance = true;
   auto fail = [error](const char* why) {
     if (error)
     {
@@ -332,7 +333,12 @@ bool vtkPiecewiseTransferFunction::Build(vtkColorTransferFunction* color,
     Value V0, V1;
     int Depth;
   };
-  std::vector<Interval> stack;
+  // A budget per node interval, so that a function no chord can follow
+  // (discontinuous, or noisy at the tolerance's scale) cannot take 2^24
+  // points per interval: the intervals share MaximumRefinedBreakpoints.
+  const size_t budget = std::max<size_t>(
+    64, MaximumRefinedBreakpoints / std::max<size_t>(1, nodes.size()));
+  this->WithinTolerance = true;
   for (size_t j = 0; j < nodes.size(); ++j)
   {
     this->X.push_back(nodes[j]);
@@ -342,32 +348,53 @@ bool vtkPiecewiseTransferFunction::Build(vtkColorTransferFunction* color,
     {
       continue;
     }
-    // Depth-first, upper half pushed first, so points come out ascending.
-    stack.push_back({ nodes[j], nodes[j + 1], right[j], left[j + 1], 0 });
-    while (!stack.empty())
+    // Level by level, so that a budget cut leaves the interval evenly
+    // refined; the leaves are emitted in ascending order at the end.
+    std::vector<Interval> level = { { nodes[j], nodes[j + 1], right[j], left[j + 1], 0 } };
+    std::vector<Interval> next, leaves;
+    while (!level.empty())
     {
-      Interval iv = stack.back();
-      stack.pop_back();
-      double worst = 0.0;
-      for (double t : probes)
+      next.clear();
+      for (const Interval& iv : level)
       {
-        const double s = iv.X0 + t * (iv.X1 - iv.X0);
-        worst = std::max(worst, b.Deviation(b.Exact(s), Blend(iv.V0, iv.V1, t)));
-      }
-      const double mid = 0.5 * (iv.X0 + iv.X1);
-      if (worst <= b.Tolerance || iv.Depth >= MaximumDepth || !(mid > iv.X0 && mid < iv.X1))
-      {
-        if (iv.X0 != nodes[j])
+        double worst = 0.0;
+        for (double t : probes)
         {
-          this->X.push_back(iv.X0);
-          this->Left.push_back(iv.V0);
-          this->Right.push_back(iv.V0);
+          const double s = iv.X0 + t * (iv.X1 - iv.X0);
+          worst = std::max(worst, b.Deviation(b.Exact(s), Blend(iv.V0, iv.V1, t)));
         }
-        continue;
+        const double mid = 0.5 * (iv.X0 + iv.X1);
+        if (worst <= b.Tolerance || iv.Depth >= MaximumDepth || !(mid > iv.X0 && mid < iv.X1))
+        {
+          leaves.push_back(iv);
+          continue;
+        }
+        const Value vm = b.Exact(mid);
+        next.push_back({ iv.X0, mid, iv.V0, vm, iv.Depth + 1 });
+        next.push_back({ mid, iv.X1, vm, iv.V1, iv.Depth + 1 });
       }
-      const Value vm = b.Exact(mid);
-      stack.push_back({ mid, iv.X1, vm, iv.V1, iv.Depth + 1 });
-      stack.push_back({ iv.X0, mid, iv.V0, vm, iv.Depth + 1 });
+      if (leaves.size() + next.size() > budget)
+      {
+        // Over budget: the intervals that would split stay as they are.
+        this->WithinTolerance = false;
+        for (size_t q = 0; q + 1 < next.size(); q += 2)
+        {
+          leaves.push_back({ next[q].X0, next[q + 1].X1, next[q].V0, next[q + 1].V1, 0 });
+        }
+        break;
+      }
+      level.swap(next);
+    }
+    std::sort(leaves.begin(), leaves.end(),
+      [](const Interval& a, const Interval& c) { return a.X0 < c.X0; });
+    for (const Interval& iv : leaves)
+    {
+      if (iv.X0 != nodes[j])
+      {
+        this->X.push_back(iv.X0);
+        this->Left.push_back(iv.V0);
+        this->Right.push_back(iv.V0);
+      }
     }
   }
   this->Finish();

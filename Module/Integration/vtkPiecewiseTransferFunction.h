@@ -93,6 +93,15 @@ public:
   double GetBreakpoint(int j) const { return this->X[j]; }
   /// True when nothing is emitted or absorbed anywhere.
   bool IsTransparent() const { return this->Transparent; }
+  /**
+   * False when Build()'s bisection stopped at its breakpoint budget
+   * (MaximumRefinedBreakpoints in all) before every chord met the tolerance:
+   * a function that is not continuous or not smooth at the scale of the
+   * tolerance everywhere. The model is still valid, only coarser.
+   */
+  bool IsWithinTolerance() const { return this->WithinTolerance; }
+  /// The refinement budget of Build(): breakpoints added by bisection, in all.
+  static constexpr int MaximumRefinedBreakpoints = 1 << 18;
   /// Largest tau anywhere (for table ranges and adaptive choices).
   double GetMaximumTau() const { return this->MaxTau; }
   /// Range of the breakpoints.
@@ -205,6 +214,7 @@ private:
   double GridMax = 0.0;     // last cell index
   double MaxTau = 0.0;
   bool Transparent = true;
+  bool WithinTolerance = true;
 };
 
 //------------------------------------------------------------------------------

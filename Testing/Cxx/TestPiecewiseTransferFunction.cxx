@@ -163,5 +163,23 @@ int TestPiecewiseTransferFunction(int, char*[])
   Check(model.Evaluate(-5).Tau == 0.25 && model.Evaluate(5).Tau == 0.25,
     "a single clamped opacity node is constant");
 
+  // 8. A tolerance no chord can meet (below rounding) on a curved
+  // colour space: the bisection stops at its breakpoint budget instead of
+  // 2^24 points per interval (gigabytes; the fuzzer's out-of-memory case),
+  // the model stays usable and says it is coarser than asked.
+  color->SetColorSpaceToHSV();
+  Check(model.Build(color, nullptr, opacity, 1.0, 0, 1e-300, &error), "build with tolerance 1e-300");
+  const int budget = vtkPiecewiseTransferFunction::MaximumRefinedBreakpoints;
+  std::cout << "tolerance 1e-300: " << model.GetNumberOfBreakpoints() << " breakpoints (budget "
+            << budget << "), within tolerance " << model.IsWithinTolerance() << "\n";
+  Check(!model.IsWithinTolerance() && model.GetNumberOfBreakpoints() > budget / 2 &&
+      model.GetNumberOfBreakpoints() <= budget + 16,
+    "the refinement stops at its budget and reports it");
+  Check(MaxDeviation(model, color, opacity, 1.0, -0.2, 1.2) < 1e-9,
+    "the capped model is still a fine one");
+  Check(model.Build(color, nullptr, opacity, 1.0, 0, 1e-5, &error) && model.IsWithinTolerance(),
+    "a reachable tolerance is met and reported so");
+  color->SetColorSpaceToRGB();
+
   return PiecewiseTest::Result();
 }

@@ -15,6 +15,7 @@
 #include "vtkPiecewisePartialPreIntegrator.h"
 #include "vtkPiecewisePreIntegrator.h"
 #include "vtkPiecewiseQuadratureIntegrator.h"
+#include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
@@ -55,6 +56,11 @@ struct Input
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
 {
+  // One thread: coverage from SMP worker threads (the pre-integration
+  // chooser measures in parallel) would add to the run-to-run variation of
+  // what the seeded run explores; one thread is also faster here.
+  static const bool sequential = (vtkSMPTools::Initialize(1), true);
+  (void)sequential;
   static bool quiet = [] {
     vtkObject::GlobalWarningDisplayOff(); // errors on bad input are expected
     return true;
