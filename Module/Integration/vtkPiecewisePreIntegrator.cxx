@@ -688,10 +688,17 @@ void vtkPiecewisePreIntegrator::LocateCell(
 //------------------------------------------------------------------------------
 void vtkPiecewisePreIntegrator::LookUp(double length, double sf, double sb, double rgba[4]) const
 {
-  const int n = this->TableScalarResolution, nk = this->TableLengthResolution;
   int i, j;
   double fx, fy;
   this->LocateCell(sf, sb, i, j, fx, fy);
+  this->LookUpCell(length, i, j, fx, fy, rgba);
+}
+
+//------------------------------------------------------------------------------
+void vtkPiecewisePreIntegrator::LookUpCell(
+  double length, int i, int j, double fx, double fy, double rgba[4]) const
+{
+  const int n = this->TableScalarResolution, nk = this->TableLengthResolution;
   const size_t corner[4] = { static_cast<size_t>(i) * n + j, static_cast<size_t>(i) * n + j + 1,
     static_cast<size_t>(i + 1) * n + j, static_cast<size_t>(i + 1) * n + j + 1 };
   const double w[4] = { (1.0 - fx) * (1.0 - fy), (1.0 - fx) * fy, fx * (1.0 - fy), fx * fy };
@@ -757,19 +764,17 @@ void vtkPiecewisePreIntegrator::IntegrateExactly(
 void vtkPiecewisePreIntegrator::LookUpOrExact(
   double length, double sf, double sb, double acc[4]) const
 {
-  if (!this->ExactCells.empty())
+  int i, j;
+  double fx, fy;
+  this->LocateCell(sf, sb, i, j, fx, fy); // once: the flag and the lookup share the cell
+  if (!this->ExactCells.empty() &&
+    this->ExactCells[static_cast<size_t>(i) * (this->TableScalarResolution - 1) + j])
   {
-    int i, j;
-    double fx, fy;
-    this->LocateCell(sf, sb, i, j, fx, fy);
-    if (this->ExactCells[static_cast<size_t>(i) * (this->TableScalarResolution - 1) + j])
-    {
-      this->IntegrateExactly(length, sf, sb, acc);
-      return;
-    }
+    this->IntegrateExactly(length, sf, sb, acc);
+    return;
   }
   double rgba[4];
-  this->LookUp(length, sf, sb, rgba);
+  this->LookUpCell(length, i, j, fx, fy, rgba);
   vtkPiecewiseCompositing::Under(acc, rgba);
 }
 

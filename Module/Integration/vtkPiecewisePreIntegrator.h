@@ -260,6 +260,8 @@ protected:
   void IntegrateInside(double length, double sf, double sb, double acc[4]) const;
   /// Table lookup of a segment inside the range and no longer than the maximum.
   void LookUp(double length, double sf, double sb, double rgba[4]) const;
+  /// The same in the located cell (i, j) at fractions (fx, fy).
+  void LookUpCell(double length, int i, int j, double fx, double fy, double rgba[4]) const;
   /// The grid cell (i, j) and fractions of a scalar pair inside the range.
   void LocateCell(double sf, double sb, int& i, int& j, double& fx, double& fy) const;
   /// A segment inside the range no longer than the maximum: looked up, or

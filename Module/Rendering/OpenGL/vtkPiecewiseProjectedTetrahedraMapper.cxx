@@ -154,6 +154,20 @@ const SpecialFunctionFits& Fits()
   return fits;
 }
 
+/// Release a texture's storage and set its sampling: `filter` both ways,
+/// clamped to the edge on every axis (the kernels' tables and the depth).
+void ResetTexture(vtkTextureObject* t, vtkOpenGLRenderWindow* renWin, int filter)
+{
+  t->SetContext(renWin);
+  t->ReleaseGraphicsResources(renWin);
+  t->ResetFormatAndType();
+  t->SetMinificationFilter(filter);
+  t->SetMagnificationFilter(filter);
+  t->SetWrapS(vtkTextureObject::ClampToEdge);
+  t->SetWrapT(vtkTextureObject::ClampToEdge);
+  t->SetWrapR(vtkTextureObject::ClampToEdge);
+}
+
 /**
  * Interval j (-1..n-1) of the model, as the GLSL reads it: L, tau =
  * value + (s - x0) slope (L rgb, tau; tau capped to stay finite in float).
@@ -807,11 +821,7 @@ int vtkPiecewiseProjectedTetrahedraMapper::vtkInternals::CaptureSceneDepth(
   const bool formatChanged = !std::equal(format, format + 3, this->SceneDepthFormat);
   if (sizeChanged || formatChanged)
   {
-    depth->ReleaseGraphicsResources(renWin);
-    depth->SetWrapS(vtkTextureObject::ClampToEdge);
-    depth->SetWrapT(vtkTextureObject::ClampToEdge);
-    depth->SetMinificationFilter(vtkTextureObject::Nearest);
-    depth->SetMagnificationFilter(vtkTextureObject::Nearest);
+    ResetTexture(depth, renWin, vtkTextureObject::Nearest);
     if (samples == 0)
     {
       // Copied below: any depth format converts.
@@ -1343,13 +1353,7 @@ void vtkPiecewiseProjectedTetrahedraMapper::Render(vtkRenderer* renderer, vtkVol
     {
       internals->PsiTable = table;
       vtkTextureObject* t = internals->PsiTexture;
-      t->SetContext(renWin);
-      t->ReleaseGraphicsResources(renWin);
-      t->ResetFormatAndType();
-      t->SetMinificationFilter(vtkTextureObject::Linear);
-      t->SetMagnificationFilter(vtkTextureObject::Linear);
-      t->SetWrapS(vtkTextureObject::ClampToEdge);
-      t->SetWrapT(vtkTextureObject::ClampToEdge);
+      ResetTexture(t, renWin, vtkTextureObject::Linear);
       // beta[i * NR + j]: rows along w (NG), columns along q (NR).
       t->Create2DFromRaw(size[1], size[0], 1, VTK_FLOAT, const_cast<float*>(table->data()));
     }
@@ -1374,18 +1378,9 @@ void vtkPiecewiseProjectedTetrahedraMapper::Render(vtkRenderer* renderer, vtkVol
       {
         internals->PreKey = key;
         internals->PreIntegrator = pre;
-        for (vtkTextureObject* t : { internals->PreTauTexture.Get(), internals->PreColorTexture.Get() })
-        {
-          t->SetContext(renWin);
-          t->ReleaseGraphicsResources(renWin);
-          t->ResetFormatAndType();
-          // The hardware's (tri)linear filter is the lookup's interpolation.
-          t->SetMinificationFilter(vtkTextureObject::Linear);
-          t->SetMagnificationFilter(vtkTextureObject::Linear);
-          t->SetWrapS(vtkTextureObject::ClampToEdge);
-          t->SetWrapT(vtkTextureObject::ClampToEdge);
-          t->SetWrapR(vtkTextureObject::ClampToEdge);
-        }
+        // The hardware's (tri)linear filter is the lookup's interpolation.
+        ResetTexture(internals->PreTauTexture, renWin, vtkTextureObject::Linear);
+        ResetTexture(internals->PreColorTexture, renWin, vtkTextureObject::Linear);
         const std::vector<float>& tau = pre->GetMeanTauTable();
         const std::vector<float>& ratio = pre->GetColorPerOpacityTable();
         internals->PreTauTexture->Create2DFromRaw(n, n, 1, VTK_FLOAT, const_cast<float*>(tau.data()));
