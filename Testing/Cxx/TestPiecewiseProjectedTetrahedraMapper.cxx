@@ -6,12 +6,14 @@
 // checks the kernel the mapper chose, the float image it kept and that the
 // MPVO order needed no fallback on the convex generated mesh.
 //
-// With --benchmark [--data-dir DIR] [--size N] [--frames F]: ms per frame
-// (median of F renders, default 11, the camera turning 1 degree per frame so
-// every frame sorts) of VTK's vtkProjectedTetrahedraMapper and of this mapper
-// with each kernel, on the generated scene (resolution 16) and the real
-// scenes, in one N x N window (default 512); prints a Markdown table. Nothing
-// is asserted on timings.
+// With --benchmark [--data-dir DIR] [--size N] [--frames F] [--only SCENE]
+// [--kernel NAME]: ms per frame (median of F renders, default 11, the camera
+// turning 1 degree per frame so every frame sorts) of VTK's
+// vtkProjectedTetrahedraMapper and of this mapper with each kernel (or only
+// NAME), on the generated scene (resolution 16) and the real scenes (or only
+// the one named SCENE: scene(16), post.vtk, disk_out_ref.ex2), in one N x N
+// window (default 512); prints a Markdown table. Nothing is asserted on
+// timings. The filters are for profiling one mapper.
 #include "vtkCamera.h"
 #include "vtkDataSet.h"
 #include "vtkFloatArray.h"
@@ -162,9 +164,18 @@ std::vector<double> MillisecondsPerFrame(vtkRenderWindow* window, vtkRenderer* r
 int Benchmark(int argc, char* argv[])
 {
   int size = 512, frames = 11;
+  std::string only, onlyKernel;
   for (int i = 1; i + 1 < argc; ++i)
   {
-    if (!std::strcmp(argv[i], "--size"))
+    if (!std::strcmp(argv[i], "--only"))
+    {
+      only = argv[i + 1];
+    }
+    else if (!std::strcmp(argv[i], "--kernel"))
+    {
+      onlyKernel = argv[i + 1];
+    }
+    else if (!std::strcmp(argv[i], "--size"))
     {
       size = std::max(16, std::atoi(argv[i + 1]));
     }
@@ -231,31 +242,57 @@ int Benchmark(int argc, char* argv[])
   std::cout << std::fixed;
   for (const Input& in : inputs)
   {
+    if (!only.empty() && in.Name != only)
+    {
+      continue;
+    }
     std::vector<vtkSmartPointer<vtkAbstractVolumeMapper>> mappers;
     std::vector<bool> readBack;
+    std::vector<int> columns; // of the table: 0 VTK, 1 + k kernel k, 5 Linear with read-back
     auto reference = vtkSmartPointer<vtkProjectedTetrahedraMapper>::New();
     reference->SetInputData(in.Data);
     mappers.push_back(reference);
     readBack.push_back(false);
+    columns.push_back(0);
+    vtkIdType slabs = 0;
     for (int k = 0; k < 5; ++k)
     {
+      const char* name = Choices[k < 4 ? k : 1].Name;
+      if (!onlyKernel.empty() && (onlyKernel != name || k == 4))
+      {
+        continue;
+      }
       auto mapper = vtkSmartPointer<vtkPiecewiseProjectedTetrahedraMapper>::New();
       mapper->SetInputData(in.Data);
-      mapper->SetRayIntegrator(MakeIntegrator(Choices[k < 4 ? k : 1].Name));
+      mapper->SetRayIntegrator(MakeIntegrator(name));
       mappers.push_back(mapper);
       readBack.push_back(k == 4);
+      columns.push_back(1 + k);
     }
     const std::vector<double> ms =
       MillisecondsPerFrame(window, renderer, mappers, readBack, in.Property, in.Camera, frames);
-    // Slabs: the cells cut at the model's breakpoints, transparent ones left out.
-    const vtkIdType slabs =
-      vtkPiecewiseProjectedTetrahedraMapper::SafeDownCast(mappers[2])->GetNumberOfSlabs();
+    for (size_t m = 1; m < mappers.size(); ++m)
+    {
+      // Slabs: the cells cut at the model's breakpoints, transparent ones
+      // left out (the splitting kernels' count, the largest).
+      slabs = std::max(slabs,
+        vtkPiecewiseProjectedTetrahedraMapper::SafeDownCast(mappers[m])->GetNumberOfSlabs());
+    }
     std::cout << "| " << in.Name << " | " << in.Data->GetNumberOfCells() << " | " << slabs
               << " | " << std::setprecision(1) << ms[0];
-    for (size_t k = 1; k < ms.size(); ++k)
+    size_t m = 1;
+    for (int column = 1; column < 6; ++column)
     {
-      std::cout << " | " << std::setprecision(1) << ms[k] << " (" << std::setprecision(2)
-                << ms[k] / ms[0] << "x)";
+      if (m < columns.size() && columns[m] == column)
+      {
+        std::cout << " | " << std::setprecision(1) << ms[m] << " (" << std::setprecision(2)
+                  << ms[m] / ms[0] << "x)";
+        ++m;
+      }
+      else
+      {
+        std::cout << " | -";
+      }
     }
     std::cout << " |\n";
   }

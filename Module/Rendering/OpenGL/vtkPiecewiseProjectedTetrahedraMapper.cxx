@@ -250,6 +250,12 @@ public:
   std::vector<float> Vertices;              // VertexFloats per vertex
   std::vector<std::uint32_t> SlabTriangles; // back-to-front order within a slab irrelevant
   std::vector<std::uint32_t> SlabFirst;     // per slab: first index into SlabTriangles
+  // Per slab triangle: its unit outward normal and offset (n.x = d on it),
+  // from the float positions GL draws, to leave the faces turned towards
+  // the eye out of the frame's index buffer (GL culls them anyway).
+  std::vector<std::array<double, 4>> TrianglePlanes;
+  std::vector<std::uint8_t> Keep; // this frame: the triangle may face away
+  double MeshScale = 0.0; // the largest coordinate of the mesh (local)
   std::vector<std::array<double, 2>> SlabRange; // per slab: its scalar range
   std::vector<std::uint32_t> TetSlabs;      // per cell: first slab (size cells + 1)
   bool SlabsUploaded = false;
@@ -543,8 +549,19 @@ void vtkPiecewiseProjectedTetrahedraMapper::vtkInternals::AppendSlab(const Tet& 
   }
 
   using Point = std::array<double, 3>;
-  auto vertex = [this, &tet, &extra](const double* x) {
+  // The slab's faces share its corners (bit-identical by construction):
+  // one vertex each, so llvmpipe shades each corner once.
+  std::vector<std::pair<Point, std::uint32_t>> corners;
+  auto vertex = [this, &tet, &extra, &corners](const double* x) {
+    for (const auto& c : corners)
+    {
+      if (c.first[0] == x[0] && c.first[1] == x[1] && c.first[2] == x[2])
+      {
+        return c.second;
+      }
+    }
     const auto index = static_cast<std::uint32_t>(this->Vertices.size() / this->VertexFloats());
+    corners.push_back({ { { x[0], x[1], x[2] } }, index });
     for (int k = 0; k < 3; ++k)
     {
       this->Vertices.push_back(static_cast<float>(x[k]));
@@ -782,6 +799,34 @@ void vtkPiecewiseProjectedTetrahedraMapper::vtkInternals::BuildSlabs(
     this->TetSlabs.push_back(static_cast<std::uint32_t>(this->SlabFirst.size()));
   }
   this->SlabFirst.push_back(static_cast<std::uint32_t>(this->SlabTriangles.size()));
+  const int stride = this->VertexFloats();
+  this->TrianglePlanes.resize(this->SlabTriangles.size() / 3);
+  this->MeshScale = 0.0;
+  for (size_t t = 0; t < this->TrianglePlanes.size(); ++t)
+  {
+    double p[3][3];
+    for (int v = 0; v < 3; ++v)
+    {
+      const size_t first = static_cast<size_t>(this->SlabTriangles[3 * t + v]) * stride;
+      const float* x = &this->Vertices[first];
+      for (int k = 0; k < 3; ++k)
+      {
+        p[v][k] = x[k];
+        this->MeshScale = std::max(this->MeshScale, std::abs(p[v][k]));
+      }
+    }
+    const double e[2][3] = { { p[1][0] - p[0][0], p[1][1] - p[0][1], p[1][2] - p[0][2] },
+      { p[2][0] - p[0][0], p[2][1] - p[0][1], p[2][2] - p[0][2] } };
+    double n[3] = { e[0][1] * e[1][2] - e[0][2] * e[1][1], e[0][2] * e[1][0] - e[0][0] * e[1][2],
+      e[0][0] * e[1][1] - e[0][1] * e[1][0] };
+    const double norm = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    for (double& c : n)
+    {
+      c = norm > 0.0 ? c / norm : 0.0; // degenerate: always kept, GL drops it
+    }
+    const double d = n[0] * p[0][0] + n[1] * p[0][1] + n[2] * p[0][2];
+    this->TrianglePlanes[t] = { { n[0], n[1], n[2], d } };
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -1279,13 +1324,36 @@ void vtkPiecewiseProjectedTetrahedraMapper::Render(vtkRenderer* renderer, vtkVol
   timer->StartTimer();
   internals->Sort.Sort(eyeLocal, directionLocal, parallel, this->VisibilitySort == SORT_MPVO,
     internals->Order);
+  // Faces turned towards the eye cover nothing GL keeps (front faces are
+  // culled): they are left out of the frame's index buffer, which halves
+  // llvmpipe's triangles, unless the eye is within cullMargin of their plane
+  // (well above the float rounding of the positions GL transforms, relative
+  // 6e-8, and well below any face that shows), where GL's own test decides.
+  const double eyeNorm =
+    std::sqrt(eyeLocal[0] * eyeLocal[0] + eyeLocal[1] * eyeLocal[1] + eyeLocal[2] * eyeLocal[2]);
+  const double cullMargin = parallel ? 1e-6 : 1e-6 * (internals->MeshScale + eyeNorm);
+  const size_t numTriangles = internals->TrianglePlanes.size();
+  internals->Keep.resize(numTriangles);
+  {
+    const double q[4] = { parallel ? -directionLocal[0] : eyeLocal[0],
+      parallel ? -directionLocal[1] : eyeLocal[1], parallel ? -directionLocal[2] : eyeLocal[2],
+      parallel ? 0.0 : -1.0 };
+    const std::array<double, 4>* n = internals->TrianglePlanes.data();
+    std::uint8_t* keep = internals->Keep.data();
+    for (size_t k = 0; k < numTriangles; ++k)
+    {
+      keep[k] = !(n[k][0] * q[0] + n[k][1] * q[1] + n[k][2] * q[2] + n[k][3] * q[3] > cullMargin);
+    }
+  }
+  const std::uint8_t* keep = internals->Keep.data();
+  internals->Indices.resize(3 * numTriangles);
+  std::uint32_t* out = internals->Indices.data();
   // Within a cell, slabs are separated by parallel iso-planes. Along every
   // ray from the eye the scalar is monotone from the eye's value sEye (the
   // cell's linear field extended), so of two slabs on the same side of sEye
   // the one farther from it in scalar is farther along the ray, and slabs on
   // opposite sides share no ray: sort by the scalar distance from sEye to
   // the slab's range. Parallel: along the gradient's sense.
-  internals->Indices.clear();
   std::vector<std::pair<double, std::uint32_t>> slabs;
   for (const std::uint32_t c : internals->Order)
   {
@@ -1316,10 +1384,20 @@ void vtkPiecewiseProjectedTetrahedraMapper::Render(vtkRenderer* renderer, vtkVol
     for (const auto& slab : slabs)
     {
       const std::uint32_t* t = internals->SlabTriangles.data();
-      internals->Indices.insert(internals->Indices.end(), t + internals->SlabFirst[slab.second],
-        t + internals->SlabFirst[slab.second + 1]);
+      const std::uint32_t t0 = internals->SlabFirst[slab.second] / 3;
+      const std::uint32_t t1 = internals->SlabFirst[slab.second + 1] / 3;
+      for (std::uint32_t k = t0; k < t1; ++k)
+      {
+        if (keep[k])
+        {
+          *out++ = t[3 * k];
+          *out++ = t[3 * k + 1];
+          *out++ = t[3 * k + 2];
+        }
+      }
     }
   }
+  internals->Indices.resize(out - internals->Indices.data());
   timer->StopTimer();
   this->LastSortTime = timer->GetElapsedTime();
   this->NumberOfForcedCells = internals->Sort.GetNumberOfForcedCells();
