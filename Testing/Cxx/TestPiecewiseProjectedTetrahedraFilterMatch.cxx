@@ -458,7 +458,7 @@ int TestPiecewiseProjectedTetrahedraFilterMatch(int, char*[])
   window->Render();
   Check(errors->Count == 2 &&
       mapper->GetKernel() == vtkPiecewiseProjectedTetrahedraMapper::KERNEL_NONE,
-    "two-component scalars refused with one error");
+    "two independent components refused with one error");
   mapper->RemoveObserver(errors);
 
   // Four dependent components: RGB direct (linear fields, one channel
@@ -484,22 +484,87 @@ int TestPiecewiseProjectedTetrahedraFilterMatch(int, char*[])
     dependent->DeepCopy(property);
     dependent->IndependentComponentsOff();
     volume->SetProperty(dependent);
-    mapper->SetInputData(rgba);
-    filter->SetInputData(rgba);
     filter->SetVolumeProperty(dependent);
-    for (const char* name : { "Linear", "PartialPre", "Pre" })
+    // The mapper against the filter on `data` with each table kernel; Pre
+    // has no tables for dependent components and draws with Linear.
+    auto matchFilter = [&](const std::string& label, vtkUnstructuredGrid* data) {
+      mapper->SetInputData(data);
+      filter->SetInputData(data);
+      for (const char* name : { "Linear", "PartialPre", "Pre" })
+      {
+        mapper->SetRayIntegrator(Make(name));
+        window->Render();
+        filter->SetRayIntegrator(Make(name));
+        filter->Update();
+        const Error e = Compare(Pixels(mapper->GetFloatImage()), Pixels(filter->GetOutput()));
+        std::cout << label << " " << name << ": max " << e.Max << ", RMS " << e.Rms << ", "
+                  << e.Outliers << " pixels above " << OutlierLevel << ", kernel "
+                  << mapper->GetKernel() << ", " << mapper->GetNumberOfSlabs() << " slabs\n";
+        Check(within(e) && e.Rms > 0.0, label + " " + name + " matches the filter");
+      }
+      Check(mapper->GetKernel() == vtkPiecewiseProjectedTetrahedraMapper::KERNEL_LINEAR,
+        label + ": Pre is drawn with the Linear kernel (no tables there)");
+    };
+    matchFilter("dependent RGBA", rgba);
+
+    // Two dependent components: colour from the first through the colour
+    // function, opacity from the second through the opacity function. The
+    // colour's field is not the opacity's (its iso-planes cross the
+    // opacity's in every cell), so the slabs are cut by both families of
+    // iso-planes.
+    vtkNew<vtkUnstructuredGrid> la;
+    la->DeepCopy(source->GetOutput());
+    double range[2];
+    scalar->GetRange(range);
+    vtkNew<vtkFloatArray> twoFields;
+    twoFields->SetName("LA");
+    twoFields->SetNumberOfComponents(2);
+    twoFields->SetNumberOfTuples(la->GetNumberOfPoints());
+    for (vtkIdType i = 0; i < la->GetNumberOfPoints(); ++i)
     {
-      mapper->SetRayIntegrator(Make(name));
+      double x[3];
+      la->GetPoint(i, x);
+      const double u = 0.5 + 0.35 * x[0] - 0.25 * x[1] + 0.3 * x[2] * x[2];
+      twoFields->SetTuple2(i, range[0] + (range[1] - range[0]) * u, scalar->GetTuple1(i));
+    }
+    la->GetPointData()->SetScalars(twoFields);
+    matchFilter("dependent LA", la);
+    // The order of slabs cut by two families of planes, in the other views.
+    mapper->SetRayIntegrator(Make("Linear"));
+    filter->SetRayIntegrator(Make("Linear"));
+    for (int view = 1; view < 3; ++view)
+    {
+      view == 1 ? outside(true) : inside();
       window->Render();
-      filter->SetRayIntegrator(Make(name));
       filter->Update();
       const Error e = Compare(Pixels(mapper->GetFloatImage()), Pixels(filter->GetOutput()));
-      std::cout << "dependent RGBA " << name << ": max " << e.Max << ", RMS " << e.Rms << ", kernel "
-                << mapper->GetKernel() << "\n";
-      Check(within(e) && e.Rms > 0.0, std::string("dependent RGBA ") + name + " matches the filter");
+      std::cout << "dependent LA Linear, " << views[view] << ": max " << e.Max << ", RMS " << e.Rms
+                << ", " << e.Outliers << " pixels above " << OutlierLevel << "\n";
+      Check(within(e) && e.Rms > 0.0, std::string("dependent LA matches the filter, ") + views[view]);
     }
-    Check(mapper->GetKernel() == vtkPiecewiseProjectedTetrahedraMapper::KERNEL_LINEAR,
-      "Pre on dependent components is drawn with the Linear kernel (no tables there)");
+    outside(false);
+    // Both components the one scalar: the colour's and the opacity's
+    // breakpoints together are the one-component model's, so the slabs and
+    // the image must be those of one component (the colour then comes from
+    // per-vertex colour fields instead of the interval's expression).
+    for (vtkIdType i = 0; i < la->GetNumberOfPoints(); ++i)
+    {
+      twoFields->SetTuple2(i, scalar->GetTuple1(i), scalar->GetTuple1(i));
+    }
+    twoFields->Modified();
+    mapper->SetRayIntegrator(Make("Linear"));
+    window->Render();
+    const std::vector<float> twoImage = Pixels(mapper->GetFloatImage());
+    const vtkIdType twoSlabs = mapper->GetNumberOfSlabs();
+    volume->SetProperty(property);
+    mapper->SetInputConnection(source->GetOutputPort());
+    window->Render();
+    const Error e = Compare(twoImage, Pixels(mapper->GetFloatImage()));
+    std::cout << "dependent LA, both components the scalar: " << twoSlabs << " slabs (one component: "
+              << mapper->GetNumberOfSlabs() << "), image max " << e.Max << ", RMS " << e.Rms
+              << " against one component\n";
+    Check(twoSlabs == mapper->GetNumberOfSlabs() && e.Max < 1e-5,
+      "two dependent components that are one scalar draw as one component");
     volume->SetProperty(property);
     mapper->SetInputConnection(source->GetOutputPort());
     filter->SetInputConnection(source->GetOutputPort());

@@ -61,13 +61,25 @@ namespace
 constexpr int FaceVertices[4][3] = { { 1, 2, 3 }, { 0, 2, 3 }, { 0, 1, 3 }, { 0, 1, 2 } };
 
 // Per-cell data, in vec4s: centroid, 4 scaled face planes, vertex scalars,
-// then for dependent RGBA data only the vertices' direct colours R, G, B.
+// then for dependent components only the vertices' colours R, G, B.
 constexpr int CellVec4s = 6;
 constexpr int ColorVec4s = 3;
-// Floats per vertex: the position (padded to 4), its cell's data and its
-// slab's transfer-function interval (value, slope, (x0, lo, hi, constant));
-// a constant cell carries its exact value, slope 0 and constant = 1.
-// (4 + 4 * (CellVec4s + colour vec4s) + 12: vtkInternals::VertexFloats().)
+// The scalars' layouts drawn, as the C++ core reads them: one component;
+// four dependent ones (RGB direct, opacity from the fourth); two dependent
+// ones (colour from the first through the colour function, opacity from
+// the second).
+enum Layout
+{
+  LAYOUT_SINGLE = 0,
+  LAYOUT_RGBA = 1,
+  LAYOUT_LA = 2
+};
+// Floats per vertex: the position (padded to 4), its cell's data, its
+// slab's transfer-function interval (value, slope, (x0, lo, hi, constant))
+// and for two dependent components the colour scalar at the cell's
+// vertices and the slab's bounds in it (lo, hi, 0, 0); a constant cell
+// carries its exact value, slope 0 and constant = 1.
+// (4 + 4 * (CellVec4s + colour vec4s) + 12 [+ 8]: vtkInternals::VertexFloats().)
 // The unbounded scalar interval of an unsplit cell (the pre-integration kernel).
 constexpr double Unbounded = 3e38;
 // vtkPiecewisePreIntegrator integrates segments longer than this many
@@ -222,11 +234,14 @@ public:
   const void* MeshScalars = nullptr;
   vtkMTimeType MeshScalarsTime = 0;
   int MeshCellFlag = -1;
-  double MeshColorScale = -1.0; // > 0: dependent RGBA (direct colours), 0: one component
-  /// Floats per vertex: the colours only for direct-colour data.
+  double MeshColorScale = -1.0; // dependent RGBA: direct colours times it
+  int MeshLayout = -1;           // LAYOUT_*
+  /// Floats per vertex: the colours only for dependent components, the
+  /// colour scalar only for two.
   int VertexFloats() const
   {
-    return 4 + 4 * (CellVec4s + (this->MeshColorScale > 0.0 ? ColorVec4s : 0)) + 12;
+    return 4 + 4 * (CellVec4s + (this->MeshLayout != LAYOUT_SINGLE ? ColorVec4s : 0)) + 12 +
+      (this->MeshLayout == LAYOUT_LA ? 8 : 0);
   }
   double Shift[3] = { 0.0, 0.0, 0.0 };
   // One record per drawn tetrahedron (local coordinates).
@@ -234,8 +249,11 @@ public:
   {
     double P[4][3];
     std::int64_t Id[4]; // point ids (orders edges the same way in every cell)
-    double S[4];        // scalars at the vertices (cell scalars: four equal)
-    double G[3];        // scalar gradient
+    // The scalars at the vertices (cell scalars: four equal): field 1 the
+    // opacity's, field 0 the colour's (two dependent components; else a
+    // copy of field 1), and their gradients.
+    double S[2][4];
+    double G[2][3];
     double Centroid[3];
     int Face[4][3];     // outward windings, local vertex indices
     float Data[4 * (CellVec4s + ColorVec4s)]; // centroid, face planes, scalars, colours
@@ -256,7 +274,8 @@ public:
   std::vector<std::array<double, 4>> TrianglePlanes;
   std::vector<std::uint8_t> Keep; // this frame: the triangle may face away
   double MeshScale = 0.0; // the largest coordinate of the mesh (local)
-  std::vector<std::array<double, 2>> SlabRange; // per slab: its scalar range
+  // Per slab: its range in field 1 and in field 0 (for a colour field).
+  std::vector<std::array<double, 4>> SlabRange;
   std::vector<std::uint32_t> TetSlabs;      // per cell: first slab (size cells + 1)
   bool SlabsUploaded = false;
   vtkIdType SkippedCells = 0;              // not tetrahedra, degenerate or NaN
@@ -299,37 +318,52 @@ public:
 
   bool WarnedSkipped = false;
 
-  /// colorScale > 0: four dependent components, RGB direct (times it) and
-  /// the opacity's scalar from the fourth; 0: one component.
+  /// `layout` one of LAYOUT_*; for LAYOUT_RGBA the direct colours are the
+  /// components times colorScale.
   bool UpdateMesh(vtkPiecewiseProjectedTetrahedraMapper* self, vtkUnstructuredGridBase* input,
-    vtkDataArray* scalars, int cellFlag, double colorScale);
-  void BuildSlabs(const vtkPiecewiseTransferFunction* model, bool split);
-  void AppendSlab(const Tet& tet, const vtkPiecewiseTransferFunction* model, int j, double a,
-    double b, bool whole);
+    vtkDataArray* scalars, int cellFlag, int layout, double colorScale);
+  /// `colorModel`: the colour's model of two dependent components (their
+  /// slabs are cut at its breakpoints in field 0 too), or nullptr.
+  void BuildSlabs(const vtkPiecewiseTransferFunction* model, bool split,
+    const vtkPiecewiseTransferFunction* colorModel);
+  /// A slab's interval of one model: scalars [A, B] in interval Interval,
+  /// or the whole cell (no bounds).
+  struct Piece
+  {
+    const vtkPiecewiseTransferFunction* Model;
+    int Interval;
+    double A, B;
+    bool Whole;
+  };
+  /// The cell's part in `piece` of field 1 and in `colorPiece` of field 0.
+  void AppendSlab(const Tet& tet, const Piece& piece, const Piece* colorPiece);
   /// The program for a kernel; parallel, nearClip, lengthScale and
   /// sceneDepth select the shaders' variants (parallel projection, clipping
   /// at the near plane, a similarity transform, rays ending at opaque
   /// geometry): llvmpipe runs both sides of every branch.
   vtkShaderProgram* ReadyProgram(vtkOpenGLRenderWindow* renWin, int kernel,
-    bool parallel, bool nearClip, bool lengthScale, bool sceneDepth, bool directColor);
+    bool parallel, bool nearClip, bool lengthScale, bool sceneDepth, bool directColor,
+    bool twoFields);
   void ReleaseGraphicsResources(vtkWindow* window);
 };
 
 //------------------------------------------------------------------------------
 bool vtkPiecewiseProjectedTetrahedraMapper::vtkInternals::UpdateMesh(
   vtkPiecewiseProjectedTetrahedraMapper* self, vtkUnstructuredGridBase* input,
-  vtkDataArray* scalars, int cellFlag, double colorScale)
+  vtkDataArray* scalars, int cellFlag, int layout, double colorScale)
 {
   if (this->MeshInput == input && this->MeshTime == input->GetMTime() &&
     this->MeshScalars == scalars && this->MeshScalarsTime == scalars->GetMTime() &&
-    this->MeshCellFlag == cellFlag && this->MeshColorScale == colorScale)
+    this->MeshCellFlag == cellFlag && this->MeshLayout == layout &&
+    this->MeshColorScale == colorScale)
   {
     return true;
   }
   this->MeshColorScale = colorScale;
-  // The scalar the slabs and the opacity follow: the fourth component of
-  // direct-colour data.
-  const int scalarComponent = colorScale > 0.0 ? 3 : 0;
+  this->MeshLayout = layout;
+  // The scalars the slabs follow: the opacity's (field 1: the fourth
+  // component of RGBA, the second of two) and the colour's (field 0).
+  const int scalarComponent = layout == LAYOUT_RGBA ? 3 : (layout == LAYOUT_LA ? 1 : 0);
   this->MeshInput = input;
   this->MeshTime = input->GetMTime();
   this->MeshScalars = scalars;
@@ -372,14 +406,15 @@ bool vtkPiecewiseProjectedTetrahedraMapper::vtkInternals::UpdateMesh(
     input->GetCellPoints(c, ids);
     std::array<std::int64_t, 4> pid;
     const double* p[4];
-    double s[4];
+    double s[4], s0[4];
     bool finite = true;
     for (int v = 0; v < 4; ++v)
     {
       pid[v] = ids->GetId(v);
       p[v] = points.data() + 3 * pid[v];
       s[v] = scalars->GetComponent(cellFlag ? c : pid[v], scalarComponent);
-      finite = finite && std::isfinite(s[v]);
+      s0[v] = layout == LAYOUT_LA ? scalars->GetComponent(cellFlag ? c : pid[v], 0) : s[v];
+      finite = finite && std::isfinite(s[v]) && std::isfinite(s0[v]);
     }
     double e[3][3], longest = 0.0;
     for (int v = 0; v < 3; ++v)
@@ -413,15 +448,18 @@ bool vtkPiecewiseProjectedTetrahedraMapper::vtkInternals::UpdateMesh(
     {
       std::copy_n(p[v], 3, tet.P[v]);
       tet.Id[v] = pid[v];
-      tet.S[v] = cellFlag ? s[0] : s[v];
+      tet.S[1][v] = cellFlag ? s[0] : s[v];
+      tet.S[0][v] = cellFlag ? s0[0] : s0[v];
     }
     for (int k = 0; k < 3; ++k)
     {
       tet.Centroid[k] = 0.25 * (p[0][k] + p[1][k] + p[2][k] + p[3][k]);
     }
-    // Gradient (for ordering and orienting the slabs only): J^-T ds.
+    // Gradients (for ordering and orienting the slabs only): J^-T ds.
+    for (int f = 0; f < 2; ++f)
     {
-      const double ds[3] = { tet.S[1] - tet.S[0], tet.S[2] - tet.S[0], tet.S[3] - tet.S[0] };
+      const double* sf = tet.S[f];
+      const double ds[3] = { sf[1] - sf[0], sf[2] - sf[0], sf[3] - sf[0] };
       const double c12[3] = { e[1][1] * e[2][2] - e[1][2] * e[2][1],
         e[1][2] * e[2][0] - e[1][0] * e[2][2], e[1][0] * e[2][1] - e[1][1] * e[2][0] };
       const double c20[3] = { e[2][1] * e[0][2] - e[2][2] * e[0][1],
@@ -430,7 +468,7 @@ bool vtkPiecewiseProjectedTetrahedraMapper::vtkInternals::UpdateMesh(
         e[0][2] * e[1][0] - e[0][0] * e[1][2], e[0][0] * e[1][1] - e[0][1] * e[1][0] };
       for (int k = 0; k < 3; ++k)
       {
-        tet.G[k] = (ds[0] * c12[k] + ds[1] * c20[k] + ds[2] * c01[k]) / det;
+        tet.G[f][k] = (ds[0] * c12[k] + ds[1] * c20[k] + ds[2] * c01[k]) / det;
       }
     }
     float* data = tet.Data;
@@ -484,15 +522,15 @@ bool vtkPiecewiseProjectedTetrahedraMapper::vtkInternals::UpdateMesh(
     }
     for (int v = 0; v < 4; ++v)
     {
-      *data++ = static_cast<float>(tet.S[v]);
+      *data++ = static_cast<float>(tet.S[1][v]);
     }
     // Direct colours at the vertices, per channel (as the C++ core reads
-    // them: component times the scale).
+    // them: component times the scale); a colour field's are per slab.
     for (int channel = 0; channel < 3; ++channel)
     {
       for (int v = 0; v < 4; ++v)
       {
-        *data++ = colorScale > 0.0
+        *data++ = layout == LAYOUT_RGBA
           ? static_cast<float>(
               scalars->GetComponent(cellFlag ? c : pid[v], channel) * colorScale)
           : 0.0f;
@@ -520,23 +558,25 @@ bool vtkPiecewiseProjectedTetrahedraMapper::vtkInternals::UpdateMesh(
 }
 
 //------------------------------------------------------------------------------
-void vtkPiecewiseProjectedTetrahedraMapper::vtkInternals::AppendSlab(const Tet& tet,
-  const vtkPiecewiseTransferFunction* model, int j, double a, double b, bool whole)
+void vtkPiecewiseProjectedTetrahedraMapper::vtkInternals::AppendSlab(
+  const Tet& tet, const Piece& piece, const Piece* colorPiece)
 {
+  const vtkPiecewiseTransferFunction* model = piece.Model;
+  const int j = piece.Interval;
   // The interval's linear expression, then the slab's scalar bounds.
   float extra[12];
   extra[8] = static_cast<float>(IntervalOf(model, j, extra, extra + 4));
   // A whole cell has no iso-plane faces: unbounded, so that the shader's
   // iso-plane test, ill-conditioned where the field is (nearly) constant,
   // never applies to it.
-  extra[9] = static_cast<float>(whole ? -Unbounded : a);
-  extra[10] = static_cast<float>(whole ? Unbounded : b);
+  extra[9] = static_cast<float>(piece.Whole ? -Unbounded : piece.A);
+  extra[10] = static_cast<float>(piece.Whole ? Unbounded : piece.B);
   extra[11] = 0.0f;
-  if (tet.S[0] == tet.S[1] && tet.S[1] == tet.S[2] && tet.S[2] == tet.S[3])
+  if (tet.S[1][0] == tet.S[1][1] && tet.S[1][1] == tet.S[1][2] && tet.S[1][2] == tet.S[1][3])
   {
     // A constant cell (cell scalars among them): its exact value, which the
     // pre-integration kernel integrates as vtkPiecewisePreIntegrator does.
-    const vtkPiecewiseTransferFunction::Value v = model->ValueIn(j, tet.S[0]);
+    const vtkPiecewiseTransferFunction::Value v = model->ValueIn(j, tet.S[1][0]);
     for (int k = 0; k < 3; ++k)
     {
       extra[k] = static_cast<float>(v.L[k]);
@@ -544,44 +584,213 @@ void vtkPiecewiseProjectedTetrahedraMapper::vtkInternals::AppendSlab(const Tet& 
     }
     extra[3] = static_cast<float>(std::min(v.Tau, MaximumStoredTau));
     extra[7] = 0.0f;
-    extra[8] = static_cast<float>(tet.S[0]);
+    extra[8] = static_cast<float>(tet.S[1][0]);
     extra[11] = 1.0f;
+  }
+  // The cell's data; for a colour field (two dependent components) the
+  // colour interval's linear expression of L at the four vertices (extended
+  // beyond the piece: L is linear in the cell there), and that piece's bounds.
+  const int dataFloats = 4 * (CellVec4s + (this->MeshLayout != LAYOUT_SINGLE ? ColorVec4s : 0));
+  float data[4 * (CellVec4s + ColorVec4s)];
+  std::copy_n(tet.Data, dataFloats, data);
+  float tail[8] = { 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f };
+  if (colorPiece)
+  {
+    float value[4], slope[4];
+    const double x0 = IntervalOf(colorPiece->Model, colorPiece->Interval, value, slope);
+    for (int channel = 0; channel < 3; ++channel)
+    {
+      for (int v = 0; v < 4; ++v)
+      {
+        data[4 * (CellVec4s + channel) + v] =
+          static_cast<float>(value[channel] + (tet.S[0][v] - x0) * slope[channel]);
+      }
+    }
+    for (int v = 0; v < 4; ++v)
+    {
+      tail[v] = static_cast<float>(tet.S[0][v]);
+    }
+    tail[4] = static_cast<float>(colorPiece->Whole ? -Unbounded : colorPiece->A);
+    tail[5] = static_cast<float>(colorPiece->Whole ? Unbounded : colorPiece->B);
   }
 
   using Point = std::array<double, 3>;
   // The slab's faces share its corners (bit-identical by construction):
   // one vertex each, so llvmpipe shades each corner once.
-  std::vector<std::pair<Point, std::uint32_t>> corners;
-  auto vertex = [this, &tet, &extra, &corners](const double* x) {
-    for (const auto& c : corners)
+  std::vector<std::pair<Point, std::uint32_t>> shared;
+  auto vertex = [&](const Point& x) {
+    for (const auto& c : shared)
     {
-      if (c.first[0] == x[0] && c.first[1] == x[1] && c.first[2] == x[2])
+      if (c.first == x)
       {
         return c.second;
       }
     }
     const auto index = static_cast<std::uint32_t>(this->Vertices.size() / this->VertexFloats());
-    corners.push_back({ { { x[0], x[1], x[2] } }, index });
+    shared.emplace_back(x, index);
     for (int k = 0; k < 3; ++k)
     {
       this->Vertices.push_back(static_cast<float>(x[k]));
     }
     this->Vertices.push_back(0.0f);
-    this->Vertices.insert(
-      this->Vertices.end(), tet.Data, tet.Data + (this->VertexFloats() - 16));
+    this->Vertices.insert(this->Vertices.end(), data, data + dataFloats);
     this->Vertices.insert(this->Vertices.end(), extra, extra + 12);
+    if (this->MeshLayout == LAYOUT_LA)
+    {
+      this->Vertices.insert(this->Vertices.end(), tail, tail + 8);
+    }
     return index;
   };
+
+  // A corner of the slab: its position, the two fields there (field 1 the
+  // opacity's scalar, field 0 the colour's), and the cell vertices whose
+  // span it lies on (a vertex, an edge, or a face). Every corner not at a
+  // cell vertex is computed from its edge or face in point-id order, so the
+  // faces, the iso-polygons and the neighbouring cells share bit-identical
+  // vertices: GL rasterises their common edges without cracks or overlaps.
+  struct Corner
+  {
+    Point X;
+    double V[2];
+    int Span[3];
+    int N;
+  };
+  auto atVertex = [&tet](int v) {
+    return Corner{ { { tet.P[v][0], tet.P[v][1], tet.P[v][2] } }, { tet.S[0][v], tet.S[1][v] },
+      { v, -1, -1 }, 1 };
+  };
+  // On edge (v, w) where field f is at `level`.
+  auto onEdge = [&tet](int v, int w, int f, double level) {
+    if (tet.Id[w] < tet.Id[v])
+    {
+      std::swap(v, w);
+    }
+    const double t = (level - tet.S[f][v]) / (tet.S[f][w] - tet.S[f][v]);
+    Corner c{ { { tet.P[v][0] + t * (tet.P[w][0] - tet.P[v][0]),
+                tet.P[v][1] + t * (tet.P[w][1] - tet.P[v][1]),
+                tet.P[v][2] + t * (tet.P[w][2] - tet.P[v][2]) } },
+      { 0.0, 0.0 }, { v, w, -1 }, 2 };
+    c.V[f] = level;
+    c.V[1 - f] = tet.S[1 - f][v] + t * (tet.S[1 - f][w] - tet.S[1 - f][v]);
+    return c;
+  };
+  // On the face spanned by (u, v, w) where field 1 is at `level1` and
+  // field 0 at `level0`.
+  auto onFace = [&tet](int u, int v, int w, double level0, double level1) {
+    int q[3] = { u, v, w };
+    std::sort(q, q + 3, [&tet](int x, int y) { return tet.Id[x] < tet.Id[y]; });
+    const double m[2][2] = { { tet.S[1][q[1]] - tet.S[1][q[0]], tet.S[1][q[2]] - tet.S[1][q[0]] },
+      { tet.S[0][q[1]] - tet.S[0][q[0]], tet.S[0][q[2]] - tet.S[0][q[0]] } };
+    const double r[2] = { level1 - tet.S[1][q[0]], level0 - tet.S[0][q[0]] };
+    const double det = m[0][0] * m[1][1] - m[0][1] * m[1][0];
+    // Met only where the level lines cross inside the face; nearly parallel
+    // ones are ill-conditioned, so the point is kept on the face (the same
+    // in every slab and cell: no cracks either way).
+    double x = det != 0.0 ? (r[0] * m[1][1] - m[0][1] * r[1]) / det : 0.0;
+    double y = det != 0.0 ? (m[0][0] * r[1] - m[1][0] * r[0]) / det : 0.0;
+    x = std::min(std::max(x, 0.0), 1.0);
+    y = std::min(std::max(y, 0.0), 1.0 - x);
+    Corner c{ {}, { level0, level1 }, { q[0], q[1], q[2] }, 3 };
+    for (int k = 0; k < 3; ++k)
+    {
+      c.X[k] = tet.P[q[0]][k] + x * (tet.P[q[1]][k] - tet.P[q[0]][k]) +
+        y * (tet.P[q[2]][k] - tet.P[q[0]][k]);
+    }
+    return c;
+  };
+  // Sutherland-Hodgman: keep sign (V[f] - level) >= 0. A new corner lies on
+  // the span of its segment's two ends: an edge, or a face (the segment then
+  // runs along the other field's level line on it).
+  auto clip = [&](const std::vector<Corner>& in, int f, double level, double sign) {
+    std::vector<Corner> out;
+    for (size_t i = 0; i < in.size(); ++i)
+    {
+      const Corner& c0 = in[i];
+      const Corner& c1 = in[(i + 1) % in.size()];
+      const double d0 = sign * (c0.V[f] - level), d1 = sign * (c1.V[f] - level);
+      if (d0 >= 0.0)
+      {
+        out.push_back(c0);
+      }
+      if ((d0 >= 0.0) == (d1 >= 0.0))
+      {
+        continue;
+      }
+      int span[6], n = 0;
+      for (const Corner* c : { &c0, &c1 })
+      {
+        for (int k = 0; k < c->N; ++k)
+        {
+          if (std::find(span, span + n, c->Span[k]) == span + n)
+          {
+            span[n++] = c->Span[k];
+          }
+        }
+      }
+      if (n == 2)
+      {
+        out.push_back(onEdge(span[0], span[1], f, level));
+      }
+      else if (n == 3)
+      {
+        const double other = c0.V[1 - f];
+        out.push_back(f == 1 ? onFace(span[0], span[1], span[2], other, level)
+                             : onFace(span[0], span[1], span[2], level, other));
+      }
+      else
+      {
+        // Inside the cell: never met, the iso-polygons are clipped by the
+        // other field only, and along its level lines no bound is crossed.
+        const double t = d0 / (d0 - d1);
+        Corner c = c0;
+        for (int k = 0; k < 3; ++k)
+        {
+          c.X[k] = c0.X[k] + t * (c1.X[k] - c0.X[k]);
+        }
+        c.V[f] = level;
+        c.V[1 - f] = c0.V[1 - f] + t * (c1.V[1 - f] - c0.V[1 - f]);
+        out.push_back(c);
+      }
+    }
+    return out;
+  };
+  // The slab's bounds per field (none where the piece spans the cell).
+  struct Bound
+  {
+    int F;
+    double Level, Sign;
+  };
+  std::vector<Bound> bounds;
+  const Piece* pieces[2] = { colorPiece, &piece };
+  for (int f = 0; f < 2; ++f)
+  {
+    if (pieces[f] && !pieces[f]->Whole)
+    {
+      bounds.push_back({ f, pieces[f]->A, 1.0 });
+      bounds.push_back({ f, pieces[f]->B, -1.0 });
+    }
+  }
+  auto clipAll = [&](std::vector<Corner> polygon, int skip) {
+    for (const Bound& bound : bounds)
+    {
+      if (bound.F != skip && polygon.size() >= 3)
+      {
+        polygon = clip(polygon, bound.F, bound.Level, bound.Sign);
+      }
+    }
+    return polygon;
+  };
   // A convex polygon, counter-clockwise seen from outside the slab: a fan.
-  auto polygon = [this, &vertex](const std::vector<Point>& points) {
-    if (points.size() < 3)
+  const size_t firstTriangle = this->SlabTriangles.size();
+  auto polygon = [&](const std::vector<Corner>& corners) {
+    if (corners.size() < 3)
     {
       return;
     }
     std::vector<std::uint32_t> ids;
-    for (const Point& q : points)
+    for (const Corner& c : corners)
     {
-      ids.push_back(vertex(q.data()));
+      ids.push_back(vertex(c.X));
     }
     for (size_t i = 1; i + 1 < ids.size(); ++i)
     {
@@ -589,158 +798,94 @@ void vtkPiecewiseProjectedTetrahedraMapper::vtkInternals::AppendSlab(const Tet& 
     }
   };
 
-  this->SlabFirst.push_back(static_cast<std::uint32_t>(this->SlabTriangles.size()));
-  this->SlabRange.push_back({ { a, b } });
-  if (whole)
-  {
-    std::uint32_t ids[4];
-    for (int v = 0; v < 4; ++v)
-    {
-      ids[v] = vertex(tet.P[v]);
-    }
-    for (const auto& face : tet.Face)
-    {
-      this->SlabTriangles.insert(
-        this->SlabTriangles.end(), { ids[face[0]], ids[face[1]], ids[face[2]] });
-    }
-    return;
-  }
-  // The tetrahedron's faces clipped to a <= s <= b (Sutherland-Hodgman on
-  // the linear scalar), then the iso-polygons at a and b that close it.
-  // Every point at a level lies on an edge of the tetrahedron and is
-  // computed from that edge's end points in point-id order, so the faces,
-  // the iso-polygons and the neighbouring cells share bit-identical
-  // vertices: GL rasterises their common edges without cracks or overlaps.
-  auto edgePoint = [&tet](int v, int w, double level) {
-    if (tet.Id[w] < tet.Id[v])
-    {
-      std::swap(v, w);
-    }
-    const double t = (level - tet.S[v]) / (tet.S[w] - tet.S[v]);
-    return Point{ { tet.P[v][0] + t * (tet.P[w][0] - tet.P[v][0]),
-      tet.P[v][1] + t * (tet.P[w][1] - tet.P[v][1]),
-      tet.P[v][2] + t * (tet.P[w][2] - tet.P[v][2]) } };
-  };
-  struct Corner
-  {
-    Point X;
-    double S;
-    int A, B; // the vertex (A == B) or the edge it lies on
-  };
-  auto clip = [&edgePoint](const std::vector<Corner>& in, double level, double sign) {
-    std::vector<Corner> out;
-    for (size_t i = 0; i < in.size(); ++i)
-    {
-      const Corner& c0 = in[i];
-      const Corner& c1 = in[(i + 1) % in.size()];
-      const double d0 = sign * (c0.S - level), d1 = sign * (c1.S - level);
-      if (d0 >= 0.0)
-      {
-        out.push_back(c0);
-      }
-      if ((d0 >= 0.0) != (d1 >= 0.0))
-      {
-        // Both corners lie on one edge of the face: its two vertices.
-        int ends[4] = { c0.A, c0.B, c1.A, c1.B };
-        std::sort(ends, ends + 4);
-        const int v = ends[0], w = *std::find_if(ends, ends + 4, [v](int x) { return x != v; });
-        out.push_back({ edgePoint(v, w, level), level, v, w });
-      }
-    }
-    return out;
-  };
+  // The tetrahedron's faces clipped to the bounds.
   for (const auto& face : tet.Face)
   {
-    std::vector<Corner> corners;
-    for (const int v : face)
-    {
-      corners.push_back({ { { tet.P[v][0], tet.P[v][1], tet.P[v][2] } }, tet.S[v], v, v });
-    }
-    corners = clip(clip(corners, a, 1.0), b, -1.0);
-    std::vector<Point> points;
-    for (const Corner& c : corners)
-    {
-      points.push_back(c.X);
-    }
-    polygon(points);
+    polygon(clipAll({ atVertex(face[0]), atVertex(face[1]), atVertex(face[2]) }, -1));
   }
-  const double* g = tet.G;
-  const double gg = std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
-  const double lo = *std::min_element(tet.S, tet.S + 4), hi = *std::max_element(tet.S, tet.S + 4);
-  for (int side = 0; side < 2; ++side)
+  // The iso-polygons that close it: the cell's section at each bound,
+  // clipped to the other field's bounds.
+  for (const Bound& bound : bounds)
   {
-    const double level = side ? b : a;
-    if (!(gg > 0.0) || (side ? !(level < hi) : !(level > lo)))
+    const int f = bound.F;
+    const double level = bound.Level;
+    const double* g = tet.G[f];
+    const double gg = std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
+    const double lo = *std::min_element(tet.S[f], tet.S[f] + 4);
+    const double hi = *std::max_element(tet.S[f], tet.S[f] + 4);
+    if (!(gg > 0.0) || !(level > lo && level < hi))
     {
       continue; // the slab reaches the cell's boundary on this side
     }
-    // The tetrahedron's section at the level: 3 or 4 points on its edges.
-    std::vector<Point> points;
+    // The section at the level: 3 or 4 points on the cell's edges.
+    std::vector<Corner> corners;
     for (int v = 0; v < 4; ++v)
     {
       for (int w = v + 1; w < 4; ++w)
       {
-        const double dv = tet.S[v] - level, dw = tet.S[w] - level;
+        const double dv = tet.S[f][v] - level, dw = tet.S[f][w] - level;
         if ((dv < 0.0 && dw > 0.0) || (dv > 0.0 && dw < 0.0))
         {
-          points.push_back(edgePoint(v, w, level));
-        }
-        else if (dv == 0.0 && w == v + 1)
-        {
-          points.push_back({ { tet.P[v][0], tet.P[v][1], tet.P[v][2] } });
+          corners.push_back(onEdge(v, w, f, level));
         }
       }
+      if (tet.S[f][v] == level)
+      {
+        corners.push_back(atVertex(v));
+      }
     }
-    if (tet.S[3] == level)
-    {
-      points.push_back({ { tet.P[3][0], tet.P[3][1], tet.P[3][2] } });
-    }
-    if (points.size() < 3)
+    if (corners.size() < 3)
     {
       continue;
     }
-    // Counter-clockwise about the outward normal: +g at the top level b,
-    // -g at the bottom level a.
+    // Counter-clockwise about the outward normal: -g at a lower bound, +g
+    // at an upper one.
     Point c = { { 0.0, 0.0, 0.0 } };
-    for (const Point& q : points)
+    for (const Corner& q : corners)
     {
       for (int k = 0; k < 3; ++k)
       {
-        c[k] += q[k] / points.size();
+        c[k] += q.X[k] / corners.size();
       }
     }
     const double nrm[3] = { g[0] / gg, g[1] / gg, g[2] / gg };
-    double u[3] = { points[0][0] - c[0], points[0][1] - c[1], points[0][2] - c[2] };
+    const double u[3] = { corners[0].X[0] - c[0], corners[0].X[1] - c[1], corners[0].X[2] - c[2] };
     const double w[3] = { nrm[1] * u[2] - nrm[2] * u[1], nrm[2] * u[0] - nrm[0] * u[2],
       nrm[0] * u[1] - nrm[1] * u[0] };
-    std::vector<std::pair<double, Point>> sorted;
-    for (const Point& q : points)
+    std::vector<std::pair<double, size_t>> sorted;
+    for (size_t i = 0; i < corners.size(); ++i)
     {
-      const double r[3] = { q[0] - c[0], q[1] - c[1], q[2] - c[2] };
+      const Point& x = corners[i].X;
+      const double r[3] = { x[0] - c[0], x[1] - c[1], x[2] - c[2] };
       sorted.emplace_back(std::atan2(r[0] * w[0] + r[1] * w[1] + r[2] * w[2],
                             r[0] * u[0] + r[1] * u[1] + r[2] * u[2]),
-        q);
+        i);
     }
-    std::sort(sorted.begin(), sorted.end(),
-      [](const std::pair<double, Point>& x, const std::pair<double, Point>& y) {
-        return x.first < y.first;
-      });
-    points.clear();
+    std::sort(sorted.begin(), sorted.end());
+    std::vector<Corner> ordered;
     for (const auto& e : sorted)
     {
-      points.push_back(e.second);
+      ordered.push_back(corners[e.second]);
     }
-    if (!side)
+    if (bound.Sign > 0.0)
     {
-      std::reverse(points.begin(), points.end());
+      std::reverse(ordered.begin(), ordered.end());
     }
-    polygon(points);
+    polygon(clipAll(ordered, f));
   }
+  if (this->SlabTriangles.size() == firstTriangle)
+  {
+    return; // the pieces' bounds do not meet inside the cell
+  }
+  this->SlabFirst.push_back(static_cast<std::uint32_t>(firstTriangle));
+  this->SlabRange.push_back({ { piece.A, piece.B, colorPiece ? colorPiece->A : 0.0,
+    colorPiece ? colorPiece->B : 0.0 } });
 }
 
 //------------------------------------------------------------------------------
 void vtkPiecewiseProjectedTetrahedraMapper::vtkInternals::BuildSlabs(
-  const vtkPiecewiseTransferFunction* model, bool split)
+  const vtkPiecewiseTransferFunction* model, bool split,
+  const vtkPiecewiseTransferFunction* colorModel)
 {
   this->Vertices.clear();
   this->SlabTriangles.clear();
@@ -748,50 +893,62 @@ void vtkPiecewiseProjectedTetrahedraMapper::vtkInternals::BuildSlabs(
   this->SlabRange.clear();
   this->TetSlabs.assign(1, 0);
   this->SlabsUploaded = false;
-  const int n = model->GetNumberOfBreakpoints();
-  // tau is linear on an interval and not negative: zero at both ends of a
-  // range inside it means the range is transparent.
-  auto clearOn = [model](int j, double a, double b) {
-    return model->ValueIn(j, a).Tau == 0.0 && model->ValueIn(j, b).Tau == 0.0;
-  };
-  for (const Tet& tet : this->Tets)
-  {
-    const double lo = *std::min_element(tet.S, tet.S + 4);
-    const double hi = *std::max_element(tet.S, tet.S + 4);
-    // Pieces [a, b] of the range, one per interval of the model it meets.
+  // The pieces [a, b] of a cell's range of `values`, one per interval of
+  // `m` it meets.
+  auto piecesOf = [](const vtkPiecewiseTransferFunction* m, const double* values) {
+    const double lo = *std::min_element(values, values + 4);
+    const double hi = *std::max_element(values, values + 4);
+    const int n = m->GetNumberOfBreakpoints();
     std::vector<double> cuts = { lo };
-    for (int j = model->Locate(lo) + 1; j < n && model->GetBreakpoint(j) < hi; ++j)
+    for (int j = m->Locate(lo) + 1; j < n && m->GetBreakpoint(j) < hi; ++j)
     {
-      if (model->GetBreakpoint(j) > lo)
+      if (m->GetBreakpoint(j) > lo)
       {
-        cuts.push_back(model->GetBreakpoint(j));
+        cuts.push_back(m->GetBreakpoint(j));
       }
     }
     cuts.push_back(hi);
-    const size_t pieces = std::max<size_t>(1, cuts.size() - 1);
-    bool transparent = true;
-    std::vector<int> intervals(pieces);
-    for (size_t i = 0; i < pieces; ++i)
+    std::vector<Piece> pieces;
+    for (size_t i = 0; i + 1 < std::max<size_t>(2, cuts.size()); ++i)
     {
       const double a = cuts[i], b = cuts[std::min(i + 1, cuts.size() - 1)];
-      intervals[i] = model->Locate(0.5 * (a + b));
-      transparent = transparent && clearOn(intervals[i], a, b);
+      pieces.push_back({ m, m->Locate(0.5 * (a + b)), a, b, cuts.size() <= 2 });
     }
-    if (!transparent)
+    return pieces;
+  };
+  // tau is linear on an interval and not negative: zero at both ends of a
+  // range inside it means the range is transparent.
+  auto clear = [](const Piece& q) {
+    return q.Model->ValueIn(q.Interval, q.A).Tau == 0.0 &&
+      q.Model->ValueIn(q.Interval, q.B).Tau == 0.0;
+  };
+  for (const Tet& tet : this->Tets)
+  {
+    const std::vector<Piece> pieces = piecesOf(model, tet.S[1]);
+    if (!std::all_of(pieces.begin(), pieces.end(), clear))
     {
       if (!split)
       {
         // The whole cell, unbounded: the kernel integrates across breakpoints.
-        this->AppendSlab(tet, model, intervals[0], -Unbounded, Unbounded, true);
+        this->AppendSlab(tet, { model, pieces[0].Interval, -Unbounded, Unbounded, true }, nullptr);
       }
       else
       {
-        for (size_t i = 0; i < pieces; ++i)
+        const std::vector<Piece> colors =
+          colorModel ? piecesOf(colorModel, tet.S[0]) : std::vector<Piece>();
+        for (const Piece& piece : pieces)
         {
-          const double a = cuts[i], b = cuts[std::min(i + 1, cuts.size() - 1)];
-          if (!clearOn(intervals[i], a, b))
+          if (clear(piece))
           {
-            this->AppendSlab(tet, model, intervals[i], a, b, pieces == 1);
+            continue;
+          }
+          if (colors.empty())
+          {
+            this->AppendSlab(tet, piece, nullptr);
+          }
+          for (const Piece& color : colors)
+          {
+            this->AppendSlab(tet, piece, &color);
           }
         }
       }
@@ -926,7 +1083,7 @@ int vtkPiecewiseProjectedTetrahedraMapper::vtkInternals::CaptureSceneDepth(
 //------------------------------------------------------------------------------
 vtkShaderProgram* vtkPiecewiseProjectedTetrahedraMapper::vtkInternals::ReadyProgram(
   vtkOpenGLRenderWindow* renWin, int kernel, bool parallel, bool nearClip,
-  bool lengthScale, bool sceneDepth, bool directColor)
+  bool lengthScale, bool sceneDepth, bool directColor, bool twoFields)
 {
   static const char* defines[] = { "", "#define KERNEL_HOMOGENEOUS\n", "#define KERNEL_LINEAR\n",
     "#define KERNEL_PSI_TABLE\n", "#define KERNEL_PRE_INTEGRATION\n" };
@@ -939,12 +1096,12 @@ vtkShaderProgram* vtkPiecewiseProjectedTetrahedraMapper::vtkInternals::ReadyProg
     "#define SERIES_TERMS " + std::to_string(Shaders::SeriesTerms) + "\n" +
     (nearClip ? "#define NEAR_CLIP\n" : "") + (lengthScale ? "#define LENGTH_SCALE\n" : "") +
     (parallel ? "#define PARALLEL\n" : "") + (sceneDepth ? "#define SCENE_DEPTH\n" : "") +
-    (directColor ? "#define DIRECT_COLOR\n" : "");
+    (directColor ? "#define DIRECT_COLOR\n" : "") + (twoFields ? "#define TWO_FIELDS\n" : "");
   vtkShaderProgram::Substitute(fs, "//VTK::System::Dec\n", header, false);
   std::string vs = Shaders::VertexShader;
   vtkShaderProgram::Substitute(vs, "//VTK::System::Dec\n",
     std::string("//VTK::System::Dec\n") + (parallel ? "#define PARALLEL\n" : "") +
-      (directColor ? "#define DIRECT_COLOR\n" : ""),
+      (directColor ? "#define DIRECT_COLOR\n" : "") + (twoFields ? "#define TWO_FIELDS\n" : ""),
     false);
   return renWin->GetShaderCache()->ReadyShaderProgram(vs.c_str(), fs.c_str(), "");
 }
@@ -1127,33 +1284,46 @@ void vtkPiecewiseProjectedTetrahedraMapper::Render(vtkRenderer* renderer, vtkVol
     vtkErrorMacro("No scalars to render. Nothing drawn.");
     return;
   }
-  // One component, or four dependent ones (RGB direct, opacity from the
-  // fourth through the opacity function), as the C++ core reads them.
+  // One component, four dependent ones (RGB direct, opacity from the
+  // fourth through the opacity function) or two (colour from the first
+  // through the colour function, opacity from the second), as the C++ core
+  // reads them.
   const int components = scalars->GetNumberOfComponents();
-  const bool directColor = components == 4 && !volume->GetProperty()->GetIndependentComponents();
-  if (components != 1 && !directColor)
+  const bool dependent = !volume->GetProperty()->GetIndependentComponents();
+  int layout = components == 1 ? LAYOUT_SINGLE : -1;
+  if (dependent && (components == 2 || components == 4))
   {
-    vtkErrorMacro("Scalars with " << components << " components"
-                  << (components == 4 ? " and independent components" : "")
-                  << ": one component or four dependent ones (RGBA) are supported. "
-                     "Nothing drawn.");
+    layout = components == 4 ? LAYOUT_RGBA : LAYOUT_LA;
+  }
+  if (layout < 0)
+  {
+    vtkErrorMacro("Scalars with " << components << (dependent ? " dependent" : " independent")
+                                  << " components: one component, or two or four dependent ones, "
+                                     "are supported. Nothing drawn.");
     return;
   }
+  const bool directColor = layout != LAYOUT_SINGLE;
   double colorScale = 0.0;
-  if (directColor)
+  if (layout == LAYOUT_RGBA)
   {
     const int type = scalars->GetDataType();
     colorScale = (type == VTK_FLOAT || type == VTK_DOUBLE) ? 1.0 : 1.0 / scalars->GetDataTypeMax();
   }
   auto* integrator = vtkPiecewiseRayIntegrator::SafeDownCast(this->RayIntegrator);
   integrator->Initialize(volume, scalars);
-  const vtkPiecewiseTransferFunction* model =
-    integrator->IsValid() ? integrator->GetTransferFunctionModel(0) : nullptr;
-  if (!model || model->GetNumberOfBreakpoints() == 0)
+  // The opacity's model (the second of two dependent components' models)
+  // and for two dependent components the colour's.
+  const vtkPiecewiseTransferFunction* model = integrator->IsValid()
+    ? integrator->GetTransferFunctionModel(layout == LAYOUT_LA ? 1 : 0)
+    : nullptr;
+  const vtkPiecewiseTransferFunction* colorModel =
+    layout == LAYOUT_LA && model ? integrator->GetTransferFunctionModel(0) : nullptr;
+  if (!model || model->GetNumberOfBreakpoints() == 0 ||
+    (layout == LAYOUT_LA && (!colorModel || colorModel->GetNumberOfBreakpoints() == 0)))
   {
     return; // the integrator reported why; it would add nothing to any ray
   }
-  if (!internals->UpdateMesh(this, input, scalars, cellFlag, colorScale))
+  if (!internals->UpdateMesh(this, input, scalars, cellFlag, layout, colorScale))
   {
     return;
   }
@@ -1312,9 +1482,20 @@ void vtkPiecewiseProjectedTetrahedraMapper::Render(vtkRenderer* renderer, vtkVol
     std::vector<float> signature(breakpoints);
     signature.insert(signature.end(), intervals.begin(), intervals.end());
     signature.push_back(split ? 1.0f : 0.0f);
+    if (colorModel)
+    {
+      // The colour's model cuts the slabs too.
+      for (int j = -1; j < colorModel->GetNumberOfBreakpoints(); ++j)
+      {
+        float value[4], slope[4];
+        signature.push_back(static_cast<float>(IntervalOf(colorModel, j, value, slope)));
+        signature.insert(signature.end(), value, value + 4);
+        signature.insert(signature.end(), slope, slope + 4);
+      }
+    }
     if (signature != internals->SlabSignature)
     {
-      internals->BuildSlabs(model, split);
+      internals->BuildSlabs(model, split, colorModel);
       internals->SlabSignature.swap(signature);
     }
   }
@@ -1348,12 +1529,16 @@ void vtkPiecewiseProjectedTetrahedraMapper::Render(vtkRenderer* renderer, vtkVol
   const std::uint8_t* keep = internals->Keep.data();
   internals->Indices.resize(3 * numTriangles);
   std::uint32_t* out = internals->Indices.data();
-  // Within a cell, slabs are separated by parallel iso-planes. Along every
-  // ray from the eye the scalar is monotone from the eye's value sEye (the
-  // cell's linear field extended), so of two slabs on the same side of sEye
-  // the one farther from it in scalar is farther along the ray, and slabs on
-  // opposite sides share no ray: sort by the scalar distance from sEye to
-  // the slab's range. Parallel: along the gradient's sense.
+  // Within a cell, slabs are separated by parallel iso-planes (of each
+  // field, for two dependent components). Along every ray from the eye a
+  // field is monotone from the eye's value sEye (the cell's linear field
+  // extended), so of two slabs on the same side of sEye the one farther
+  // from it in scalar is farther along the ray, and slabs on opposite sides
+  // share no ray: sort by the scalar distance from sEye to the slab's range
+  // (parallel: its position along the gradient's sense). With two fields a
+  // farther slab is at least as far in both, so the sum of the distances,
+  // each relative to the cell's range in that field, orders them.
+  const int fields = layout == LAYOUT_LA ? 2 : 1;
   std::vector<std::pair<double, std::uint32_t>> slabs;
   for (const std::uint32_t c : internals->Order)
   {
@@ -1362,18 +1547,33 @@ void vtkPiecewiseProjectedTetrahedraMapper::Render(vtkRenderer* renderer, vtkVol
     if (last - first > 1)
     {
       const vtkInternals::Tet& tet = internals->Tets[c];
-      const double* g = tet.G;
-      double sEye = 0.25 * (tet.S[0] + tet.S[1] + tet.S[2] + tet.S[3]);
-      double sense = g[0] * directionLocal[0] + g[1] * directionLocal[1] + g[2] * directionLocal[2];
-      for (int k = 0; k < 3; ++k)
+      double sEye[2], sense[2], span[2];
+      for (int f = 0; f < 2; ++f)
       {
-        sEye += g[k] * (eyeLocal[k] - tet.Centroid[k]);
+        const double* g = tet.G[f];
+        const double* sf = tet.S[f];
+        sEye[f] = 0.25 * (sf[0] + sf[1] + sf[2] + sf[3]);
+        sense[f] = g[0] * directionLocal[0] + g[1] * directionLocal[1] + g[2] * directionLocal[2];
+        for (int k = 0; k < 3; ++k)
+        {
+          sEye[f] += g[k] * (eyeLocal[k] - tet.Centroid[k]);
+        }
+        span[f] = *std::max_element(sf, sf + 4) - *std::min_element(sf, sf + 4);
+        span[f] = fields > 1 && span[f] > 0.0 ? span[f] : 1.0;
       }
       for (std::uint32_t q = first; q < last; ++q)
       {
-        const double a = internals->SlabRange[q][0], b = internals->SlabRange[q][1];
-        slabs.emplace_back(
-          parallel ? (sense > 0.0 ? a : -b) : std::max({ a - sEye, sEye - b, 0.0 }), q);
+        double key = 0.0;
+        for (int f = 2 - fields; f < 2; ++f)
+        {
+          // Field 1's range first in SlabRange, then field 0's.
+          const double a = internals->SlabRange[q][2 - 2 * f];
+          const double b = internals->SlabRange[q][3 - 2 * f];
+          const double distance = parallel ? (sense[f] > 0.0 ? a : -b)
+                                           : std::max({ a - sEye[f], sEye[f] - b, 0.0 });
+          key += distance / span[f];
+        }
+        slabs.emplace_back(key, q);
       }
       std::sort(slabs.begin(), slabs.end(), std::greater<std::pair<double, std::uint32_t>>());
     }
@@ -1516,7 +1716,8 @@ void vtkPiecewiseProjectedTetrahedraMapper::Render(vtkRenderer* renderer, vtkVol
   }
   sceneDepth = captured > 0;
   vtkShaderProgram* program = internals->ReadyProgram(
-    renWin, useKernel, parallel, nearClip, lengthScale > 0.0f, sceneDepth, directColor);
+    renWin, useKernel, parallel, nearClip, lengthScale > 0.0f, sceneDepth, directColor,
+    layout == LAYOUT_LA);
   if (!program)
   {
     vtkErrorMacro("The shader program did not compile. Nothing drawn.");
@@ -1527,21 +1728,29 @@ void vtkPiecewiseProjectedTetrahedraMapper::Render(vtkRenderer* renderer, vtkVol
     internals->VAO->ShaderProgramChanged();
     internals->VAO->Bind();
     internals->VBO->Bind();
+    // The vertex record in vec4s (vtkInternals::VertexFloats()); the
+    // colours exist for dependent components only, the colour scalar and
+    // its bounds for two.
     const char* attributes[] = { "vertexMC", "cellCenterIn", "cellPlane0", "cellPlane1",
       "cellPlane2", "cellPlane3", "cellScalarsIn", "cellColorRIn", "cellColorGIn", "cellColorBIn",
-      "cellValueIn", "cellSlopeIn", "cellIntervalIn" };
-    const int colors = directColor ? ColorVec4s : 0;
-    for (int a = 0; a < 13; ++a)
+      "cellValueIn", "cellSlopeIn", "cellIntervalIn", "cellScalars0In", "cellBounds0In" };
+    int vec4 = 0;
+    for (int a = 0; a < 15; ++a)
     {
       const bool color = a >= 1 + CellVec4s && a < 1 + CellVec4s + ColorVec4s;
-      // The kernels read different ones; the colours exist for RGBA data only.
-      if ((!color || colors) && program->IsAttributeUsed(attributes[a]))
+      const bool field0 = a >= 13;
+      if ((color && !directColor) || (field0 && layout != LAYOUT_LA))
       {
-        const int vec4 = a < 1 + CellVec4s + ColorVec4s ? a : a - ColorVec4s + colors;
+        continue; // not in the record
+      }
+      // The kernels read different ones.
+      if (program->IsAttributeUsed(attributes[a]))
+      {
         internals->VAO->AddAttributeArray(program, internals->VBO, attributes[a],
           4 * vec4 * static_cast<int>(sizeof(float)), internals->VertexFloats() * sizeof(float),
           VTK_FLOAT, a == 0 ? 3 : 4, false);
       }
+      ++vec4;
     }
     internals->VAO->Release();
     internals->VAOProgram = program;

@@ -64,12 +64,15 @@
  *
  * Input: tetrahedra (other cells are skipped with one warning, as are
  * degenerate cells and cells with NaN scalars), one-component point or cell
- * scalars (cell scalars: a constant field per cell), or four dependent
- * components (IndependentComponents off): RGB direct (times 1/max of the
- * type for integer arrays, clamped at 0) and the opacity function of
- * component 0 on the fourth, as vtkPiecewiseRayIntegrator reads them; the
- * slabs follow the fourth component. Other multi-component layouts (two
- * dependent components, independent components) are refused with an error.
+ * scalars (cell scalars: a constant field per cell), or dependent
+ * components (IndependentComponents off), as vtkPiecewiseRayIntegrator reads
+ * them: four (RGB direct, times 1/max of the type for integer arrays,
+ * clamped at 0, and the opacity function of component 0 on the fourth; the
+ * slabs follow the fourth component) or two (colour from the first through
+ * the colour function, opacity from the second through the opacity
+ * function; the slabs are cut at the breakpoints of both, each field's
+ * iso-planes, so L and tau are linear on every slab). Independent
+ * components and other counts are refused with an error.
  *
  * @sa vtkProjectedTetrahedraMapper vtkPiecewiseRayCastImageFilter
  * vtkPiecewiseLinearIntegrator

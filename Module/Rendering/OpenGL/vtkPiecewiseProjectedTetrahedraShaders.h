@@ -49,6 +49,12 @@ in vec4 cellValueIn, cellSlopeIn, cellIntervalIn;
 in vec4 cellColorRIn, cellColorGIn, cellColorBIn; // at the 4 vertices
 out vec3 colorTerm, colorRate; // the direct colour here, its rate along the ray
 #endif
+#if defined(TWO_FIELDS)
+// The colour's scalar at the 4 vertices and the slab's bounds in it.
+in vec4 cellScalars0In, cellBounds0In;
+out vec2 scalar0Term; // the colour's scalar here, its rate along the ray
+flat out vec2 cellBounds0;
+#endif
 uniform mat4 MCDCMatrix;
 #if defined(PARALLEL)
 uniform vec3 directionLocal;
@@ -92,6 +98,11 @@ void main()
   colorTerm = vec3(dot(gr.xyz, p) + gr.w, dot(gg.xyz, p) + gg.w, dot(gb.xyz, p) + gb.w);
   colorRate = vec3(dot(gr.xyz, along), dot(gg.xyz, along), dot(gb.xyz, along));
 #endif
+#if defined(TWO_FIELDS)
+  vec4 g0 = -(planes * cellScalars0In);
+  scalar0Term = vec2(dot(g0.xyz, p) + g0.w, dot(g0.xyz, along));
+  cellBounds0 = cellBounds0In.xy;
+#endif
   cellValue = cellValueIn;
   cellSlope = cellSlopeIn;
   cellInterval = cellIntervalIn;
@@ -110,6 +121,13 @@ flat in vec4 cellRayTerm;
 in vec2 scalarTerm;
 #if defined(DIRECT_COLOR)
 in vec3 colorTerm, colorRate;
+#endif
+#if defined(TWO_FIELDS)
+// Two dependent components: the slab lies in one interval of the colour's
+// model too, cellBounds0.x <= s0 <= cellBounds0.y, on which the colour is
+// the linear field colorTerm.
+in vec2 scalar0Term;
+flat in vec2 cellBounds0;
 #endif
 // The cell's 4 face planes (relative to its centroid, outward, scaled so
 // that -(n.x + d) is the barycentric coordinate of the opposite vertex) meet
@@ -421,6 +439,13 @@ void main()
     // Rising towards the exit: the entry is at lo at the earliest; falling: hi.
     tEnter = max(tEnter, tExit + ((rate > 0.0 ? lo : hi) - sExit) / rate);
   }
+#if defined(TWO_FIELDS)
+  if (scalar0Term.y != 0.0)
+  {
+    tEnter = max(tEnter, tExit +
+      ((scalar0Term.y > 0.0 ? cellBounds0.x : cellBounds0.y) - scalar0Term.x) / scalar0Term.y);
+  }
+#endif
   if (!(tEnter < tExit) || tEnter < -1.0e38)
   {
     discard;
