@@ -13,6 +13,7 @@
 #include "vtkDataSetTriangleFilter.h"
 #include "vtkMath.h"
 #include "vtkPlane.h"
+#include "vtkSphere.h"
 #include "vtkPolyDataMapper.h"
 #include "vtkDelaunay3D.h"
 #include "vtkMinimalStandardRandomSequence.h"
@@ -604,29 +605,61 @@ int TestPiecewiseProjectedTetrahedraFilterMatch(int, char*[])
   vtkNew<vtkDelaunay3D> delaunay;
   delaunay->SetInputData(cloud);
   delaunay->Update();
-  mapper->SetInputConnection(delaunay->GetOutputPort());
-  filter->SetInputConnection(delaunay->GetOutputPort());
-  outside(false);
-  mapper->SetRayIntegrator(Make("Linear"));
-  window->Render();
-  filter->SetRayIntegrator(Make("Linear"));
-  filter->Update();
-  const std::vector<float> exactDelaunay = Pixels(filter->GetOutput());
-  const Error mpvo = Compare(Pixels(mapper->GetFloatImage()), exactDelaunay);
-  const vtkIdType forced = mapper->GetNumberOfForcedCells();
-  const vtkIdType drawn = mapper->GetNumberOfTetrahedra();
-  mapper->SetVisibilitySortToCentroid();
-  window->Render();
-  const Error centroid = Compare(Pixels(mapper->GetFloatImage()), exactDelaunay);
-  mapper->SetVisibilitySortToMPVO();
-  std::cout << "Delaunay mesh (" << drawn << " cells, " << forced
-            << " forced): MPVO max " << mpvo.Max << " RMS " << mpvo.Rms
-            << " (" << mpvo.Outliers << " pixels above 1e-4); cell-centre sort max " << centroid.Max
-            << " RMS " << centroid.Rms << "\n";
-  Check(drawn > 5000 && forced == 0, "MPVO: acyclic on the Delaunay mesh, no fallback");
-  Check(within(mpvo), "MPVO order exact on the convex Delaunay mesh (the float tolerance)");
-  Check(centroid.Rms > 10.0 * mpvo.Rms && centroid.Max > 5.0 * mpvo.Max,
+  // MPVO and the cell-centre order on `mesh` against the exact image.
+  struct OrderErrors
+  {
+    Error Mpvo, Centroid;
+    vtkIdType Forced, Drawn;
+  };
+  auto orders = [&](vtkAlgorithmOutput* mesh) {
+    mapper->SetInputConnection(mesh);
+    filter->SetInputConnection(mesh);
+    outside(false);
+    mapper->SetRayIntegrator(Make("Linear"));
+    window->Render();
+    filter->SetRayIntegrator(Make("Linear"));
+    filter->Update();
+    const std::vector<float> exact = Pixels(filter->GetOutput());
+    OrderErrors r;
+    r.Mpvo = Compare(Pixels(mapper->GetFloatImage()), exact);
+    r.Forced = mapper->GetNumberOfForcedCells();
+    r.Drawn = mapper->GetNumberOfTetrahedra();
+    mapper->SetVisibilitySortToCentroid();
+    window->Render();
+    r.Centroid = Compare(Pixels(mapper->GetFloatImage()), exact);
+    mapper->SetVisibilitySortToMPVO();
+    return r;
+  };
+  const OrderErrors d = orders(delaunay->GetOutputPort());
+  std::cout << "Delaunay mesh (" << d.Drawn << " cells, " << d.Forced
+            << " forced): MPVO max " << d.Mpvo.Max << " RMS " << d.Mpvo.Rms << " ("
+            << d.Mpvo.Outliers << " pixels above 1e-4); cell-centre sort max " << d.Centroid.Max
+            << " RMS " << d.Centroid.Rms << "\n";
+  Check(d.Drawn > 5000 && d.Forced == 0, "MPVO: acyclic on the Delaunay mesh, no fallback");
+  Check(within(d.Mpvo), "MPVO order exact on the convex Delaunay mesh (the float tolerance)");
+  Check(d.Centroid.Rms > 10.0 * d.Mpvo.Rms && d.Centroid.Max > 5.0 * d.Mpvo.Max,
     "the cell-centre order is measurably wrong there");
+
+  // A non-convex mesh: the generated one with a spherical bite out of an
+  // edge, so rays leave the mesh and re-enter it. MPVO is not exact there in
+  // general (no MPVONC: the boundary faces impose nothing); on this mesh it
+  // is, and the cell-centre order is not.
+  vtkNew<vtkSphere> bite;
+  bite->SetCenter(1.0, 1.0, 0.0);
+  bite->SetRadius(1.2);
+  vtkNew<vtkClipDataSet> bitten;
+  bitten->SetInputConnection(source->GetOutputPort());
+  bitten->SetClipFunction(bite);
+  vtkNew<vtkDataSetTriangleFilter> concave;
+  concave->SetInputConnection(bitten->GetOutputPort());
+  const OrderErrors n = orders(concave->GetOutputPort());
+  std::cout << "non-convex mesh (" << n.Drawn << " cells, " << n.Forced
+            << " forced): MPVO max " << n.Mpvo.Max << " RMS " << n.Mpvo.Rms << " ("
+            << n.Mpvo.Outliers << " pixels above 1e-4); cell-centre sort max " << n.Centroid.Max
+            << " RMS " << n.Centroid.Rms << " (" << n.Centroid.Outliers << " pixels above 1e-4)\n";
+  Check(within(n.Mpvo), "MPVO matches the filter on the bitten mesh");
+  Check(n.Centroid.Rms > 10.0 * n.Mpvo.Rms && n.Centroid.Max > 5.0 * n.Mpvo.Max,
+    "the cell-centre order is measurably wrong on the bitten mesh");
 
   return PiecewiseTest::Result();
 }
