@@ -661,5 +661,48 @@ int TestPiecewiseProjectedTetrahedraFilterMatch(int, char*[])
   Check(n.Centroid.Rms > 10.0 * n.Mpvo.Rms && n.Centroid.Max > 5.0 * n.Mpvo.Max,
     "the cell-centre order is measurably wrong on the bitten mesh");
 
+  // A visibility cycle: three tetrahedra around one edge, each sharing a
+  // face with the other two, placed so that they overlap (an invalid mesh;
+  // the points and the eye were found by a random search). No cell is
+  // ready, MPVO emits the farthest one (its fallback) and draws all three.
+  {
+    const double corners[5][3] = { { 0.4414, 0.7133, -0.1995 }, { 0.4672, 0.9205, -0.0652 },
+      { -0.5408, -0.5304, 0.4354 }, { 0.3507, 0.9174, 0.7078 }, { -0.5158, -0.6208, -0.4828 } };
+    vtkNew<vtkUnstructuredGrid> ring;
+    vtkNew<vtkPoints> ringPoints;
+    vtkNew<vtkFloatArray> ringScalars;
+    for (int i = 0; i < 5; ++i)
+    {
+      ringPoints->InsertNextPoint(corners[i]);
+      ringScalars->InsertNextValue(static_cast<float>(-0.4 + 0.2 * i));
+    }
+    ring->SetPoints(ringPoints);
+    ring->GetPointData()->SetScalars(ringScalars);
+    const vtkIdType tets[3][4] = { { 0, 1, 2, 3 }, { 1, 2, 3, 4 }, { 0, 2, 3, 4 } };
+    for (const auto& t : tets)
+    {
+      ring->InsertNextCell(VTK_TETRA, 4, t);
+    }
+    mapper->SetInputData(ring);
+    camera->SetParallelProjection(false);
+    camera->SetPosition(2.9208, -1.4927, -0.6136);
+    camera->SetFocalPoint(0, 0, 0);
+    camera->SetViewUp(0, 0, 1);
+    camera->SetViewAngle(30);
+    renderer->ResetCameraClippingRange();
+    window->Render();
+    const std::vector<float> image = Pixels(mapper->GetFloatImage());
+    float peak = 0.0f;
+    for (size_t i = 3; i < image.size(); i += 4)
+    {
+      peak = std::max(peak, image[i]);
+    }
+    std::cout << "visibility cycle: " << mapper->GetNumberOfForcedCells() << " forced of "
+              << mapper->GetNumberOfTetrahedra() << " cells, peak alpha " << peak << "\n";
+    Check(mapper->GetNumberOfForcedCells() >= 1 && mapper->GetNumberOfTetrahedra() == 3 &&
+        peak > 0.0f,
+      "a visibility cycle falls back to the farthest cell and draws every cell");
+  }
+
   return PiecewiseTest::Result();
 }

@@ -122,13 +122,18 @@ void vtkPiecewiseVisibilitySort::Sort(const double eye[3], const double directio
       this->Key[c] = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
     }
   }
-  this->ByDistance.resize(n);
-  std::iota(this->ByDistance.begin(), this->ByDistance.end(), 0u);
   const std::vector<double>& key = this->Key;
-  std::sort(this->ByDistance.begin(), this->ByDistance.end(),
-    [&key](std::uint32_t a, std::uint32_t b) { return key[a] > key[b]; });
+  // All cells by decreasing distance: the cell-centre order, and MPVO's
+  // fallback on a cycle (sorted only then).
+  auto byDistance = [this, &key, n]() {
+    this->ByDistance.resize(n);
+    std::iota(this->ByDistance.begin(), this->ByDistance.end(), 0u);
+    std::sort(this->ByDistance.begin(), this->ByDistance.end(),
+      [&key](std::uint32_t a, std::uint32_t b) { return key[a] > key[b]; });
+  };
   if (!mpvo)
   {
+    byDistance();
     order = this->ByDistance;
     return;
   }
@@ -182,6 +187,10 @@ void vtkPiecewiseVisibilitySort::Sort(const double eye[3], const double directio
     else
     {
       // A cycle: emit the farthest cell not yet emitted.
+      if (this->ForcedCells == 0)
+      {
+        byDistance();
+      }
       while (this->Emitted[this->ByDistance[next]])
       {
         ++next;
