@@ -60,8 +60,10 @@ namespace
 // Local vertices of the face opposite each vertex of a tetrahedron.
 constexpr int FaceVertices[4][3] = { { 1, 2, 3 }, { 0, 2, 3 }, { 0, 1, 3 }, { 0, 1, 2 } };
 
-// Per-cell data, in vec4s: centroid, 4 scaled face planes, vertex scalars,
-// then for dependent components only the vertices' colours R, G, B.
+// Per-cell data, in vec4s: centroid, 4 scaled face planes, the scalar's
+// linear form, then for dependent components only the linear forms of the
+// colours R, G, B (a linear form f: f(x) = f.xyz . (x - centroid) + f.w,
+// made in double from the vertex values: the vertex shader evaluates it).
 constexpr int CellVec4s = 6;
 constexpr int ColorVec4s = 3;
 // The scalars' layouts drawn, as the C++ core reads them: one component;
@@ -76,8 +78,8 @@ enum Layout
 };
 // Floats per vertex: the position (padded to 4), its cell's data, its
 // slab's transfer-function interval (value, slope, (x0, lo, hi, constant))
-// and for two dependent components the colour scalar at the cell's
-// vertices and the slab's bounds in it (lo, hi, 0, 0); a constant cell
+// and for two dependent components the colour scalar's linear form and the
+// slab's bounds in it (lo, hi, 0, 0); a constant cell
 // carries its exact value, slope 0 and constant = 1.
 // (4 + 4 * (CellVec4s + colour vec4s) + 12 [+ 8]: vtkInternals::VertexFloats().)
 // The unbounded scalar interval of an unsplit cell (the pre-integration kernel).
@@ -211,6 +213,18 @@ double IntervalOf(const vtkPiecewiseTransferFunction* model, int j, float value[
   return x0;
 }
 
+/// The linear form f of the field with `values` at a cell's vertices, from
+/// its scaled face planes (-(n_k.x + d_k) the barycentric coordinate of
+/// vertex k): f(x) = f.xyz . (x - centroid) + f.w.
+void LinearForm(const double plane[4][4], const double values[4], float out[4])
+{
+  for (int k = 0; k < 4; ++k)
+  {
+    out[k] = static_cast<float>(-(values[0] * plane[0][k] + values[1] * plane[1][k] +
+      values[2] * plane[2][k] + values[3] * plane[3][k]));
+  }
+}
+
 /// Column-major float copy of a 4x4 matrix for glUniformMatrix4fv.
 void ColumnMajor(const vtkMatrix4x4* m, float out[16])
 {
@@ -256,7 +270,8 @@ public:
     double G[2][3];
     double Centroid[3];
     int Face[4][3];     // outward windings, local vertex indices
-    float Data[4 * (CellVec4s + ColorVec4s)]; // centroid, face planes, scalars, colours
+    double Plane[4][4]; // the scaled face planes (centroid-relative), in double
+    float Data[4 * (CellVec4s + ColorVec4s)]; // centroid, planes, linear forms
   };
   std::vector<Tet> Tets;
   double LongestChord = 0.0; // the largest cell bounding-box diagonal
@@ -513,28 +528,28 @@ bool vtkPiecewiseProjectedTetrahedraMapper::vtkInternals::UpdateMesh(
       h -= d;
       for (int k = 0; k < 3; ++k)
       {
-        *data++ = static_cast<float>(n[k] / h);
+        tet.Plane[f][k] = n[k] / h;
+        *data++ = static_cast<float>(tet.Plane[f][k]);
       }
-      *data++ = static_cast<float>(d / h);
+      tet.Plane[f][3] = d / h;
+      *data++ = static_cast<float>(tet.Plane[f][3]);
       tet.Face[f][0] = a;
       tet.Face[f][1] = b;
       tet.Face[f][2] = c2;
     }
-    for (int v = 0; v < 4; ++v)
-    {
-      *data++ = static_cast<float>(tet.S[1][v]);
-    }
-    // Direct colours at the vertices, per channel (as the C++ core reads
-    // them: component times the scale); a colour field's are per slab.
+    LinearForm(tet.Plane, tet.S[1], data);
+    data += 4;
+    // Direct colours, per channel (as the C++ core reads them: component
+    // times the scale); a colour field's are per slab.
     for (int channel = 0; channel < 3; ++channel)
     {
-      for (int v = 0; v < 4; ++v)
+      double colour[4] = { 0.0, 0.0, 0.0, 0.0 };
+      for (int v = 0; v < 4 && layout == LAYOUT_RGBA; ++v)
       {
-        *data++ = layout == LAYOUT_RGBA
-          ? static_cast<float>(
-              scalars->GetComponent(cellFlag ? c : pid[v], channel) * colorScale)
-          : 0.0f;
+        colour[v] = scalars->GetComponent(cellFlag ? c : pid[v], channel) * colorScale;
       }
+      LinearForm(tet.Plane, colour, data);
+      data += 4;
     }
     double diagonal = 0.0;
     for (int k = 0; k < 3; ++k)
@@ -600,16 +615,14 @@ void vtkPiecewiseProjectedTetrahedraMapper::vtkInternals::AppendSlab(
     const double x0 = IntervalOf(colorPiece->Model, colorPiece->Interval, value, slope);
     for (int channel = 0; channel < 3; ++channel)
     {
+      double colour[4];
       for (int v = 0; v < 4; ++v)
       {
-        data[4 * (CellVec4s + channel) + v] =
-          static_cast<float>(value[channel] + (tet.S[0][v] - x0) * slope[channel]);
+        colour[v] = value[channel] + (tet.S[0][v] - x0) * slope[channel];
       }
+      LinearForm(tet.Plane, colour, data + 4 * (CellVec4s + channel));
     }
-    for (int v = 0; v < 4; ++v)
-    {
-      tail[v] = static_cast<float>(tet.S[0][v]);
-    }
+    LinearForm(tet.Plane, tet.S[0], tail);
     tail[4] = static_cast<float>(colorPiece->Whole ? -Unbounded : colorPiece->A);
     tail[5] = static_cast<float>(colorPiece->Whole ? Unbounded : colorPiece->B);
   }
@@ -1732,8 +1745,8 @@ void vtkPiecewiseProjectedTetrahedraMapper::Render(vtkRenderer* renderer, vtkVol
     // colours exist for dependent components only, the colour scalar and
     // its bounds for two.
     const char* attributes[] = { "vertexMC", "cellCenterIn", "cellPlane0", "cellPlane1",
-      "cellPlane2", "cellPlane3", "cellScalarsIn", "cellColorRIn", "cellColorGIn", "cellColorBIn",
-      "cellValueIn", "cellSlopeIn", "cellIntervalIn", "cellScalars0In", "cellBounds0In" };
+      "cellPlane2", "cellPlane3", "cellFieldIn", "cellColorRIn", "cellColorGIn", "cellColorBIn",
+      "cellValueIn", "cellSlopeIn", "cellIntervalIn", "cellField0In", "cellBounds0In" };
     int vec4 = 0;
     for (int a = 0; a < 15; ++a)
     {

@@ -43,15 +43,15 @@ constexpr const char* VertexShader = R"GLSL(//VTK::System::Dec
 in vec3 vertexMC; // position relative to the mesh centre
 in vec4 cellCenterIn;
 in vec4 cellPlane0, cellPlane1, cellPlane2, cellPlane3;
-in vec4 cellScalarsIn;
+in vec4 cellFieldIn; // the scalar: f(x) = f.xyz . (x - centre) + f.w
 in vec4 cellValueIn, cellSlopeIn, cellIntervalIn;
 #if defined(DIRECT_COLOR)
-in vec4 cellColorRIn, cellColorGIn, cellColorBIn; // at the 4 vertices
+in vec4 cellColorRIn, cellColorGIn, cellColorBIn; // linear forms, as cellFieldIn
 out vec3 colorTerm, colorRate; // the direct colour here, its rate along the ray
 #endif
 #if defined(TWO_FIELDS)
-// The colour's scalar at the 4 vertices and the slab's bounds in it.
-in vec4 cellScalars0In, cellBounds0In;
+// The colour's scalar (a linear form) and the slab's bounds in it.
+in vec4 cellField0In, cellBounds0In;
 out vec2 scalar0Term; // the colour's scalar here, its rate along the ray
 flat out vec2 cellBounds0;
 #endif
@@ -73,8 +73,9 @@ flat out vec4 cellValue, cellSlope, cellInterval;
 void main()
 {
   mat4 planes = mat4(cellPlane0, cellPlane1, cellPlane2, cellPlane3);
-  // s = sum_k lambda_k s_k with lambda_k = -(n_k.x + d_k): one linear form.
-  vec4 gradient = -(planes * cellScalarsIn);
+  // s = sum_k lambda_k s_k with lambda_k = -(n_k.x + d_k): one linear form,
+  // made once in double (the vertex shader's cost is llvmpipe's geometry).
+  vec4 gradient = cellFieldIn;
   vec3 p = vertexMC - cellCenterIn.xyz;
 #if defined(PARALLEL)
   positionLocal = vertexMC;
@@ -94,12 +95,12 @@ void main()
 #else
   vec3 along = rayDirection;
 #endif
-  vec4 gr = -(planes * cellColorRIn), gg = -(planes * cellColorGIn), gb = -(planes * cellColorBIn);
+  vec4 gr = cellColorRIn, gg = cellColorGIn, gb = cellColorBIn;
   colorTerm = vec3(dot(gr.xyz, p) + gr.w, dot(gg.xyz, p) + gg.w, dot(gb.xyz, p) + gb.w);
   colorRate = vec3(dot(gr.xyz, along), dot(gg.xyz, along), dot(gb.xyz, along));
 #endif
 #if defined(TWO_FIELDS)
-  vec4 g0 = -(planes * cellScalars0In);
+  vec4 g0 = cellField0In;
   scalar0Term = vec2(dot(g0.xyz, p) + g0.w, dot(g0.xyz, along));
   cellBounds0 = cellBounds0In.xy;
 #endif
