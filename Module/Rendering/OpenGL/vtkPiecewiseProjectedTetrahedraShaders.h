@@ -63,9 +63,11 @@ out vec3 positionLocal;
 uniform vec3 eyeLocal;
 out vec3 rayDirection; // x - eye: the ray leaves the cell at t = 1
 #endif
-// Plane k meets the ray x(t) at t = -num_k / den_k, num_k = n_k.x(0) + d_k,
-// den_k = n_k.v (centroid-relative planes): the term that varies over the
-// face is interpolated, the other is flat.
+// The barycentric coordinates of this point (lambda_k = -(n_k.x + d_k),
+// centroid-relative planes), interpolated; per cell, flat: the planes'
+// values at the eye (perspective) or their rates n_k.v along the direction
+// of projection (parallel). The fragment finds where its ray enters from
+// these without cancellation (see the fragment shader).
 out vec4 planeTerm;
 flat out vec4 cellRayTerm;
 out vec2 scalarTerm; // the scalar at this point, its rate along the ray
@@ -77,15 +79,14 @@ void main()
   // made once in double (the vertex shader's cost is llvmpipe's geometry).
   vec4 gradient = cellFieldIn;
   vec3 p = vertexMC - cellCenterIn.xyz;
+  planeTerm = -(vec4(p, 1.0) * planes);
 #if defined(PARALLEL)
   positionLocal = vertexMC;
-  planeTerm = vec4(p, 1.0) * planes;                 // num
-  cellRayTerm = vec4(directionLocal, 0.0) * planes;  // den
+  cellRayTerm = vec4(directionLocal, 0.0) * planes;
   scalarTerm = vec2(dot(gradient.xyz, p) + gradient.w, dot(gradient.xyz, directionLocal));
 #else
   rayDirection = vertexMC - eyeLocal;
-  planeTerm = vec4(rayDirection, 0.0) * planes;                       // den
-  cellRayTerm = vec4(eyeLocal - cellCenterIn.xyz, 1.0) * planes;      // num
+  cellRayTerm = vec4(eyeLocal - cellCenterIn.xyz, 1.0) * planes;
   scalarTerm = vec2(dot(gradient.xyz, p) + gradient.w, dot(gradient.xyz, rayDirection));
 #endif
 #if defined(DIRECT_COLOR)
@@ -403,33 +404,51 @@ vec4 PreSegment(float l, float sf, float sb)
 void main()
 {
   // The ray x(t) = x0 + t v leaves the cell at t = tExit through the face
-  // being drawn.
+  // being drawn; the piece is [tExit - u, tExit]. Along the ray plane k's
+  // value is -lambda_k at the exit, so it enters the cell through plane k
+  // u_k before the exit with (perspective, the eye at t = 0, num_k the
+  // plane's value there, entering where the eye is outside: num_k > 0)
+  //   u_k = lambda_k / (num_k + lambda_k),
+  // or (parallel, entering where n_k.v < 0) u_k = lambda_k / -(n_k.v):
+  // sums and ratios of terms of one sign, no cancellation, so thin pieces
+  // far from the eye keep their digits and a ray grazing a face cannot
+  // lose its entry (the difference of plane values at the exit and at the
+  // eye, which this replaced, did both).
+  vec4 lambda = max(planeTerm, 0.0);
 #if defined(PARALLEL)
   vec3 v = directionLocal;
   float tExit = 0.0;
   vec3 x0 = positionLocal;
-  vec4 num = planeTerm, den = cellRayTerm;
+  vec3 xExit = positionLocal;
+  float u = 3.0e38;
+  for (int k = 0; k < 4; ++k)
+  {
+    if (cellRayTerm[k] < 0.0)
+    {
+      u = min(u, lambda[k] / -cellRayTerm[k]);
+    }
+  }
 #else
   vec3 v = rayDirection;
   float tExit = 1.0;
   vec3 x0 = eyeLocal;
-  vec4 num = cellRayTerm, den = planeTerm;
-#endif
-  // Entry: the last of the entering face planes, clamped at the near plane.
-  float tEnter = -3.0e38;
+  vec3 xExit = eyeLocal + rayDirection;
+  float u = 1.0; // no nearer than the eye
   for (int k = 0; k < 4; ++k)
   {
-    if (den[k] < 0.0)
+    if (cellRayTerm[k] > 0.0)
     {
-      tEnter = max(tEnter, -num[k] / den[k]);
+      u = min(u, lambda[k] / (cellRayTerm[k] + lambda[k]));
     }
   }
+#endif
 #if defined(NEAR_CLIP)
-  // Only when some of the mesh lies in front of the near plane.
+  // Only when some of the mesh lies in front of the near plane: the near
+  // plane's value at the exit over its rate along the ray.
   float nearDen = dot(nearPlaneLocal.xyz, v);
   if (nearDen > 0.0)
   {
-    tEnter = max(tEnter, -(dot(nearPlaneLocal.xyz, x0) + nearPlaneLocal.w) / nearDen);
+    u = min(u, (dot(nearPlaneLocal.xyz, xExit) + nearPlaneLocal.w) / nearDen);
   }
 #endif
   // The slab's iso-planes: the scalar along the ray is sExit + (t - tExit) rate.
@@ -438,16 +457,16 @@ void main()
   if (rate != 0.0)
   {
     // Rising towards the exit: the entry is at lo at the earliest; falling: hi.
-    tEnter = max(tEnter, tExit + ((rate > 0.0 ? lo : hi) - sExit) / rate);
+    u = min(u, (sExit - (rate > 0.0 ? lo : hi)) / rate);
   }
 #if defined(TWO_FIELDS)
   if (scalar0Term.y != 0.0)
   {
-    tEnter = max(tEnter, tExit +
-      ((scalar0Term.y > 0.0 ? cellBounds0.x : cellBounds0.y) - scalar0Term.x) / scalar0Term.y);
+    u = min(u, (scalar0Term.x - (scalar0Term.y > 0.0 ? cellBounds0.x : cellBounds0.y)) /
+      scalar0Term.y);
   }
 #endif
-  if (!(tEnter < tExit) || tEnter < -1.0e38)
+  if (!(u > 0.0) || u > 1.0e38)
   {
     discard;
   }
@@ -467,12 +486,13 @@ void main()
     float tOpaque = dz != 0.0 ? (z * c0.w - c0.z) / dz : tExit;
     if (tOpaque < tExit)
     {
-      sExit += (tOpaque - tExit) * rate;
+      float back = tExit - tOpaque;
+      sExit -= back * rate;
 #if defined(DIRECT_COLOR)
-      colorExit += (tOpaque - tExit) * colorRate;
+      colorExit -= back * colorRate;
 #endif
-      tExit = tOpaque;
-      if (!(tEnter < tExit))
+      u -= back;
+      if (!(u > 0.0))
       {
         discard;
       }
@@ -481,18 +501,18 @@ void main()
 #endif
   // The scalars at the ends, within the slab's interval (rounding aside).
   float sBack = clamp(sExit, lo, hi);
-  float sFront = clamp(sExit + (tEnter - tExit) * rate, lo, hi);
+  float sFront = clamp(sExit - u * rate, lo, hi);
 #if defined(LENGTH_SCALE)
-  float l = (tExit - tEnter) * lengthScale * length(v);
+  float l = u * lengthScale * length(v);
 #else
-  float l = (tExit - tEnter) * length(lengthMatrix * v);
+  float l = u * length(lengthMatrix * v);
 #endif
 #if defined(KERNEL_PRE_INTEGRATION)
   vec4 color = PreSegment(l, sFront, sBack);
 #elif defined(DIRECT_COLOR)
   // RGB direct (clamped at 0 as the C++ core does), tau from the fourth
   // component's opacity function.
-  vec3 colorFront = colorExit + (tEnter - tExit) * colorRate;
+  vec3 colorFront = colorExit - u * colorRate;
   vec4 color = Kernel(l,
     vec4(max(colorFront, 0.0), cellValue.a + (sFront - cellInterval.x) * cellSlope.a),
     vec4(max(colorExit, 0.0), cellValue.a + (sBack - cellInterval.x) * cellSlope.a));
