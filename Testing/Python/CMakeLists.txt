@@ -7,3 +7,13 @@ foreach (test IN ITEMS TestPiecewisePython)
     ENVIRONMENT "PYTHONPATH=${PIECEWISE_BUILD_PYTHONPATH};PIECEWISE_DATA_DIR=${PIECEWISE_DATA_DIR}"
     SKIP_RETURN_CODE 125)
 endforeach ()
+# The Python example of the projected-tetrahedra mapper (examples/), on the
+# generated scene: it must draw and agree with the exact float filter.
+foreach (integrator IN ITEMS Linear PartialPre)
+  add_test(NAME "PiecewisePython-ExampleProjectedTetrahedra${integrator}"
+    COMMAND "${PIECEWISE_PYTHON_EXECUTABLE}"
+      "${CMAKE_CURRENT_SOURCE_DIR}/../../examples/projected_tetrahedra.py"
+      --integrator ${integrator} --size 96)
+  set_tests_properties("PiecewisePython-ExampleProjectedTetrahedra${integrator}" PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${PIECEWISE_BUILD_PYTHONPATH}")
+endforeach ()
