@@ -216,11 +216,12 @@ double IntervalOf(const vtkPiecewiseTransferFunction* model, int j, float value[
 /// The linear form f of the field with `values` at a cell's vertices, from
 /// its scaled face planes (-(n_k.x + d_k) the barycentric coordinate of
 /// vertex k): f(x) = f.xyz . (x - centroid) + f.w.
-void LinearForm(const double plane[4][4], const double values[4], float out[4])
+template <typename T>
+void LinearForm(const double plane[4][4], const double values[4], T out[4])
 {
   for (int k = 0; k < 4; ++k)
   {
-    out[k] = static_cast<float>(-(values[0] * plane[0][k] + values[1] * plane[1][k] +
+    out[k] = static_cast<T>(-(values[0] * plane[0][k] + values[1] * plane[1][k] +
       values[2] * plane[2][k] + values[3] * plane[3][k]));
   }
 }
@@ -265,9 +266,10 @@ public:
     std::int64_t Id[4]; // point ids (orders edges the same way in every cell)
     // The scalars at the vertices (cell scalars: four equal): field 1 the
     // opacity's, field 0 the colour's (two dependent components; else a
-    // copy of field 1), and their gradients.
+    // copy of field 1), and their linear forms (the gradient, the value at
+    // the centroid), in double.
     double S[2][4];
-    double G[2][3];
+    double Field[2][4];
     double Centroid[3];
     int Face[4][3];     // outward windings, local vertex indices
     double Plane[4][4]; // the scaled face planes (centroid-relative), in double
@@ -470,22 +472,6 @@ bool vtkPiecewiseProjectedTetrahedraMapper::vtkInternals::UpdateMesh(
     {
       tet.Centroid[k] = 0.25 * (p[0][k] + p[1][k] + p[2][k] + p[3][k]);
     }
-    // Gradients (for ordering and orienting the slabs only): J^-T ds.
-    for (int f = 0; f < 2; ++f)
-    {
-      const double* sf = tet.S[f];
-      const double ds[3] = { sf[1] - sf[0], sf[2] - sf[0], sf[3] - sf[0] };
-      const double c12[3] = { e[1][1] * e[2][2] - e[1][2] * e[2][1],
-        e[1][2] * e[2][0] - e[1][0] * e[2][2], e[1][0] * e[2][1] - e[1][1] * e[2][0] };
-      const double c20[3] = { e[2][1] * e[0][2] - e[2][2] * e[0][1],
-        e[2][2] * e[0][0] - e[2][0] * e[0][2], e[2][0] * e[0][1] - e[2][1] * e[0][0] };
-      const double c01[3] = { e[0][1] * e[1][2] - e[0][2] * e[1][1],
-        e[0][2] * e[1][0] - e[0][0] * e[1][2], e[0][0] * e[1][1] - e[0][1] * e[1][0] };
-      for (int k = 0; k < 3; ++k)
-      {
-        tet.G[f][k] = (ds[0] * c12[k] + ds[1] * c20[k] + ds[2] * c01[k]) / det;
-      }
-    }
     float* data = tet.Data;
     for (int k = 0; k < 3; ++k)
     {
@@ -536,6 +522,10 @@ bool vtkPiecewiseProjectedTetrahedraMapper::vtkInternals::UpdateMesh(
       tet.Face[f][0] = a;
       tet.Face[f][1] = b;
       tet.Face[f][2] = c2;
+    }
+    for (int f = 0; f < 2; ++f)
+    {
+      LinearForm(tet.Plane, tet.S[f], tet.Field[f]);
     }
     LinearForm(tet.Plane, tet.S[1], data);
     data += 4;
@@ -822,7 +812,7 @@ void vtkPiecewiseProjectedTetrahedraMapper::vtkInternals::AppendSlab(
   {
     const int f = bound.F;
     const double level = bound.Level;
-    const double* g = tet.G[f];
+    const double* g = tet.Field[f];
     const double gg = std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
     const double lo = *std::min_element(tet.S[f], tet.S[f] + 4);
     const double hi = *std::max_element(tet.S[f], tet.S[f] + 4);
@@ -1472,36 +1462,17 @@ void vtkPiecewiseProjectedTetrahedraMapper::Render(vtkRenderer* renderer, vtkVol
   }
   const bool mirrored = localToWorld->Determinant() < 0.0;
 
-  // The transfer-function model: breakpoints and per interval (value,
-  // slope); the slabs are rebuilt when the model or the kernel's need to
-  // split changes.
-  const int numBreakpoints = model->GetNumberOfBreakpoints();
-  std::vector<float> breakpoints(numBreakpoints, 0.0f);
-  std::vector<float> intervals;
-  intervals.reserve(8 * static_cast<size_t>(numBreakpoints + 1));
-  for (int j = -1; j < numBreakpoints; ++j)
-  {
-    float value[4], slope[4];
-    const double x0 = IntervalOf(model, j, value, slope);
-    intervals.insert(intervals.end(), value, value + 4);
-    intervals.insert(intervals.end(), slope, slope + 4);
-    if (j >= 0)
-    {
-      breakpoints[j] = static_cast<float>(x0);
-    }
-  }
+  // The slabs are rebuilt when the models (each interval's start, value and
+  // slope, as the slabs carry them) or the kernel's need to split change.
   {
     const bool split = kernel != KERNEL_PRE_INTEGRATION;
-    std::vector<float> signature(breakpoints);
-    signature.insert(signature.end(), intervals.begin(), intervals.end());
-    signature.push_back(split ? 1.0f : 0.0f);
-    if (colorModel)
+    std::vector<float> signature = { split ? 1.0f : 0.0f };
+    for (const vtkPiecewiseTransferFunction* m : { model, colorModel })
     {
-      // The colour's model cuts the slabs too.
-      for (int j = -1; j < colorModel->GetNumberOfBreakpoints(); ++j)
+      for (int j = -1; m && j < m->GetNumberOfBreakpoints(); ++j)
       {
         float value[4], slope[4];
-        signature.push_back(static_cast<float>(IntervalOf(colorModel, j, value, slope)));
+        signature.push_back(static_cast<float>(IntervalOf(m, j, value, slope)));
         signature.insert(signature.end(), value, value + 4);
         signature.insert(signature.end(), slope, slope + 4);
       }
@@ -1563,9 +1534,9 @@ void vtkPiecewiseProjectedTetrahedraMapper::Render(vtkRenderer* renderer, vtkVol
       double sEye[2], sense[2], span[2];
       for (int f = 0; f < 2; ++f)
       {
-        const double* g = tet.G[f];
+        const double* g = tet.Field[f];
         const double* sf = tet.S[f];
-        sEye[f] = 0.25 * (sf[0] + sf[1] + sf[2] + sf[3]);
+        sEye[f] = g[3];
         sense[f] = g[0] * directionLocal[0] + g[1] * directionLocal[1] + g[2] * directionLocal[2];
         for (int k = 0; k < 3; ++k)
         {
@@ -1835,8 +1806,11 @@ void vtkPiecewiseProjectedTetrahedraMapper::Render(vtkRenderer* renderer, vtkVol
     }
     // The model's constant values below and above its breakpoints (the
     // pre-integration kernel's pieces outside the table).
-    program->SetUniform4f("preBelow", intervals.data());
-    program->SetUniform4f("preAbove", intervals.data() + 8 * static_cast<size_t>(numBreakpoints));
+    float below[4], above[4], slope[4];
+    IntervalOf(model, -1, below, slope);
+    IntervalOf(model, model->GetNumberOfBreakpoints() - 1, above, slope);
+    program->SetUniform4f("preBelow", below);
+    program->SetUniform4f("preAbove", above);
     program->SetUniform1fv("erfcxCoefficients", Shaders::DawsonTerms, Fits().Erfcx);
     program->SetUniform1fv("dawsonLow", Shaders::DawsonTerms, Fits().DawsonLow);
     program->SetUniform1fv("dawsonHigh", Shaders::DawsonTerms, Fits().DawsonHigh);

@@ -76,7 +76,7 @@ void main()
 {
   mat4 planes = mat4(cellPlane0, cellPlane1, cellPlane2, cellPlane3);
   // s = sum_k lambda_k s_k with lambda_k = -(n_k.x + d_k): one linear form,
-  // made once in double (the vertex shader's cost is llvmpipe's geometry).
+  // made once per cell in double.
   vec4 gradient = cellFieldIn;
   vec3 p = vertexMC - cellCenterIn.xyz;
   planeTerm = -(vec4(p, 1.0) * planes);
