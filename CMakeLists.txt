@@ -38,6 +38,7 @@ set(piecewise_vtk_components
   IOLegacy
   IOXML
   IOExodus
+  jsoncpp
   InteractionStyle
   RenderingOpenGL2
   RenderingVolumeOpenGL2

@@ -1,7 +1,7 @@
 # Entered by vtk_module_build for Piecewise::Integration (TEST_DIRECTORY_NAME).
-# Tests that read the real datasets find them here, or skip with a reason.
-set(PIECEWISE_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH
-  "Directory of the optional real datasets (post.vtk, disk_out_ref.ex2, ...)")
+# The real datasets the tests read (post.vtk, disk_out_ref.ex2,
+# office.binary.vtk: VTK's test data, Data/README.md).
+set(PIECEWISE_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/Data")
 
 add_subdirectory(Cxx)
 if (PIECEWISE_WRAP_PYTHON)

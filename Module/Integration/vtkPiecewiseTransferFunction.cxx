@@ -1,31 +1,57 @@
 #include "vtkPiecewiseTransferFunction.h"
 
 #include "vtkColorTransferFunction.h"
+#include "vtkDiscretizableColorTransferFunction.h"
 #include "vtkPiecewiseFunction.h"
 
-#include <array>
+#include <chrono>
 #include <cmath>
 #include <limits>
 
 namespace
 {
+using Value = vtkPiecewiseTransferFunction::Value;
+
 // tau beyond this is "opaque" for every length that matters; keeps products
 // like tau*l and the kernels' squares finite (opacity 1 in the per-unit model
 // would be +inf).
 constexpr double MaximumTau = 1e30;
 // Luminance cap: HDR is allowed, overflow to infinity is not.
 constexpr double MaximumLuminance = 1e30;
-// Bisection depth limit: a step (sharpness 1) is resolved to 2^-24 of its
-// node interval.
+// Bisection depth limit: a kink is resolved to 2^-24 of its interval (a
+// step, the only thing that would need more, is never bisected: steps are
+// structure).
 constexpr int MaximumDepth = 24;
+// Discretized maps with more values than this are refused: their steps are
+// the model, and the model has a budget.
+constexpr long long MaximumSteps = vtkPiecewiseTransferFunction::MaximumRefinedBreakpoints;
+// Share of the tolerance left to the bisection's sampling; the merge of the
+// samples into long chords gets the rest.
+constexpr double SampleShare = 0.25;
+// VTK 9.1 returns LabCIEDE2000 colours rounded to 8 bits: the model follows
+// the curve, not its rounding, so half an 8-bit step is allowed on top.
+constexpr double QuantizedColorSlack = 0.5 / 255.0;
 
-// One VTK function (colour, gray or opacity) as the model sees it.
+/// How VTK's evaluation of one function behaves between two consecutive
+/// structural breakpoints: ordered so that the union takes the maximum.
+enum Shape : unsigned char
+{
+  Constant = 0, // steps, bins, sharpness > 0.99, outside the range
+  Linear = 1,   // RGB (or a scalar) interpolated linearly, values in range
+  Smooth = 2    // anything else: colour spaces, Hermite curves, log scale, clamps
+};
+
+// One VTK function (colour, gray or opacity) as the model reads it: VTK's
+// own evaluation, and where and how that evaluation can bend or jump.
 struct Source
 {
   vtkColorTransferFunction* Color = nullptr;
   vtkPiecewiseFunction* Function = nullptr;
-  double Range[2] = { 0.0, 0.0 };
-  bool KnownLinear = true; // every interval linear in the scalar as VTK evaluates it
+  bool Quantized = false;
+  // Points[k] ascending; Shapes[k] holds on (Points[k], Points[k + 1]);
+  // outside [Points.front(), Points.back()] the function is constant.
+  std::vector<double> Points;
+  std::vector<unsigned char> Shapes;
 
   void Eval(double s, double out[3]) const
   {
@@ -42,28 +68,212 @@ struct Source
       out[0] = out[1] = out[2] = 0.0; // absent: no emission / no attenuation
     }
   }
-  // One-sided limits at s. Outside its range VTK returns the end node's
-  // value when clamping, else zero; ask VTK itself there, since its value at
-  // the end node can differ slightly (Lab round trip) from the clamped one.
-  void Limits(double s, double left[3], double right[3]) const
+  /// The shape at s, strictly between two of the points or outside them.
+  int ShapeAt(double s) const
   {
-    this->Eval(s, right);
-    left[0] = right[0];
-    left[1] = right[1];
-    left[2] = right[2];
-    // The nearest doubles outside: any point outside gives the same value,
-    // and these stay finite (s +- |s| would overflow for huge nodes).
-    const double below = std::nextafter(s, -HUGE_VAL), above = std::nextafter(s, HUGE_VAL);
-    if (s == this->Range[0] && std::isfinite(below))
+    if (this->Points.size() < 2 || !(s > this->Points.front()) || !(s < this->Points.back()))
     {
-      this->Eval(below, left);
+      return Constant;
     }
-    if (s == this->Range[1] && std::isfinite(above))
+    const size_t k = std::upper_bound(this->Points.begin(), this->Points.end(), s) -
+      this->Points.begin() - 1;
+    return this->Shapes[std::min(k, this->Shapes.size() - 1)];
+  }
+  /// Add the interval from the last point to x with shape `shape`.
+  void Add(double x, int shape)
+  {
+    if (!std::isfinite(x) || (!this->Points.empty() && !(x > this->Points.back())))
     {
-      this->Eval(above, right);
+      return;
+    }
+    if (!this->Points.empty())
+    {
+      this->Shapes.push_back(static_cast<unsigned char>(shape));
+    }
+    this->Points.push_back(x);
+  }
+  /// One node interval [x0, x1] of shape `shape`. VTK bends an interval at
+  /// its midpoint parameter (a kink for sharpness 0 away from 0.5, the step
+  /// for sharpness above 0.99, Diverging's white point), so the midpoint is
+  /// a breakpoint unless the interval is a straight line or `bends` is false.
+  void AddNodeInterval(double x0, double x1, double midpoint, bool logScale, int shape, bool bends)
+  {
+    this->Add(x0, Constant);
+    if (bends && !(shape == Linear && midpoint == 0.5))
+    {
+      this->Add(MidpointOf(x0, x1, midpoint, logScale), shape);
+    }
+    this->Add(x1, shape);
+  }
+  /// A node interval VTK interpolates linearly (with its midpoint kink)
+  /// between raw node values y0 and y1 (`channels` of them), clamped to
+  /// [lo, hi] afterwards: linear between the points where a channel crosses
+  /// a limit, which become breakpoints, so the model stays exact.
+  void AddLinearInterval(double x0, double x1, double midpoint, const double* y0,
+    const double* y1, int channels, double lo, double hi)
+  {
+    const double xm = MidpointOf(x0, x1, midpoint, false);
+    double ym[3];
+    for (int c = 0; c < channels; ++c)
+    {
+      ym[c] = 0.5 * (y0[c] + y1[c]); // VTK's midpoint value
+    }
+    this->Add(x0, Constant);
+    const double xs[3] = { x0, xm, x1 };
+    const double* ys[3] = { y0, ym, y1 };
+    for (int half = 0; half < 2; ++half)
+    {
+      std::vector<double> cuts;
+      for (int c = 0; c < channels; ++c)
+      {
+        for (double limit : { lo, hi })
+        {
+          const double p = ys[half][c] - limit, q = ys[half + 1][c] - limit;
+          if ((p < 0.0 && q > 0.0) || (p > 0.0 && q < 0.0))
+          {
+            cuts.push_back(xs[half] + p / (p - q) * (xs[half + 1] - xs[half]));
+          }
+        }
+      }
+      std::sort(cuts.begin(), cuts.end());
+      for (double x : cuts)
+      {
+        this->Add(x, Linear);
+      }
+      this->Add(xs[half + 1], Linear);
     }
   }
+  static double MidpointOf(double x0, double x1, double midpoint, bool logScale)
+  {
+    // VTK keeps the midpoint away from the ends, and in log scale it is a
+    // fraction of the interval's logarithmic length.
+    const double m = std::min(0.99999, std::max(0.00001, midpoint));
+    return logScale && x0 > 0.0
+      ? std::pow(10.0, std::log10(x0) + m * (std::log10(x1) - std::log10(x0)))
+      : x0 + m * (x1 - x0);
+  }
+  /// VTK's value at s inside an interval of the union whose middle is
+  /// `mid`: a function constant there is read at `mid`, so that no point
+  /// near a step's edge rounds into the neighbouring step; at its first
+  /// node one double inside, where VTK's value is the clamped outside one.
+  void EvalIn(double s, double mid, double out[3]) const
+  {
+    if (this->ShapeAt(mid) == Constant)
+    {
+      this->Eval(mid, out);
+      return;
+    }
+    this->Eval(s == this->Points.front() ? Nudge(s, mid) : s, out);
+  }
+  static double Nudge(double x, double toward)
+  {
+    const double y = std::nextafter(x, toward);
+    return std::isfinite(y) ? y : x;
+  }
 };
+
+// A discretized colour map is what VTK draws with it: NumberOfValues
+// constant bins over the range (uniform in log10 when the map uses a log
+// scale), each with the lookup table's 8-bit colour; outside, the end bins
+// (or the below/above-range colours).
+bool ReadBins(vtkDiscretizableColorTransferFunction* f, Source& src, std::string& error)
+{
+  const long long n = f->GetNumberOfValues();
+  if (n < 1 || n > MaximumSteps)
+  {
+    error = "a discretized colour map needs 1 to " + std::to_string(MaximumSteps) +
+      " values, not " + std::to_string(n);
+    return false;
+  }
+  double range[2];
+  f->GetRange(range);
+  const bool logScale = f->GetUseLogScale() && (range[0] > 0.0 || range[1] < 0.0);
+  double lo = range[0], hi = range[1];
+  if (logScale)
+  {
+    lo = range[0] > 0.0 ? std::log10(range[0]) : -std::log10(-range[0]);
+    hi = range[0] > 0.0 ? std::log10(range[1]) : -std::log10(-range[1]);
+  }
+  src.Add(range[0], Constant);
+  for (long long i = 1; i < n; ++i)
+  {
+    const double t = lo + (hi - lo) * static_cast<double>(i) / static_cast<double>(n);
+    src.Add(logScale ? (range[0] > 0.0 ? std::pow(10.0, t) : -std::pow(10.0, -t)) : t, Constant);
+  }
+  src.Add(range[1], Constant);
+  return true;
+}
+
+bool ReadColor(vtkColorTransferFunction* f, Source& src, std::string& error)
+{
+  src.Color = f;
+  if (f->GetIndexedLookup())
+  {
+    error = "IndexedLookup colour maps (categorical, annotated values only) have no colour "
+            "between their values and cannot be volume rendered; turn IndexedLookup off";
+    return false;
+  }
+  auto* discretizable = vtkDiscretizableColorTransferFunction::SafeDownCast(f);
+  if (discretizable && discretizable->GetDiscretize())
+  {
+    return ReadBins(discretizable, src, error);
+  }
+  const int space = f->GetColorSpace();
+  double range[2];
+  f->GetRange(range);
+  const bool logScale = f->GetScale() == VTK_CTF_LOG10 && range[0] > 0.0;
+  src.Quantized = space == VTK_CTF_LAB_CIEDE2000;
+  const int n = f->GetSize();
+  double v[6], w[6];
+  for (int i = 0; i + 1 < n; ++i)
+  {
+    f->GetNodeValue(i, v);
+    f->GetNodeValue(i + 1, w);
+    if (space == VTK_CTF_RGB && v[5] < 0.01 && !logScale)
+    {
+      // VTK clamps the interpolated colour to [0, 1].
+      src.AddLinearInterval(v[0], w[0], v[4], v + 1, w + 1, 3, 0.0, 1.0);
+      continue;
+    }
+    // The step colour space takes the next node's colour on the whole
+    // interval: no midpoint.
+    src.AddNodeInterval(v[0], w[0], v[4], logScale,
+      space == VTK_CTF_STEP || v[5] > 0.99 ? Constant : Smooth, space != VTK_CTF_STEP);
+  }
+  if (n == 1)
+  {
+    f->GetNodeValue(0, v);
+    src.Add(v[0], Constant);
+  }
+  return true;
+}
+
+// `nonlinear`: the value is used through a non-linear map (the
+// per-unit-distance opacity model), so no interval is a straight line.
+void ReadFunction(vtkPiecewiseFunction* f, bool opacity, bool nonlinear, Source& src)
+{
+  src.Function = f;
+  const bool logScale = f->GetUseLogScale();
+  const int n = f->GetSize();
+  double v[4], w[4];
+  for (int i = 0; i + 1 < n; ++i)
+  {
+    f->GetNodeValue(i, v);
+    f->GetNodeValue(i + 1, w);
+    if (v[3] < 0.01 && !logScale && !nonlinear)
+    {
+      // Opacities are clamped to [0, 1], luminance at 0.
+      src.AddLinearInterval(v[0], w[0], v[2], v + 1, w + 1, 1, 0.0, opacity ? 1.0 : HUGE_VAL);
+      continue;
+    }
+    src.AddNodeInterval(v[0], w[0], v[2], logScale, v[3] > 0.99 ? Constant : Smooth, true);
+  }
+  if (n == 1)
+  {
+    f->GetNodeValue(0, v);
+    src.Add(v[0], Constant);
+  }
+}
 
 struct Builder
 {
@@ -72,6 +282,7 @@ struct Builder
   double UnitDistance = 1.0;
   int Model = vtkPiecewiseTransferFunction::Extinction;
   double Tolerance = 1e-6;
+  long long Evaluations = 0;
 
   double Tau(double opacity) const
   {
@@ -82,9 +293,9 @@ struct Builder
       : o / this->UnitDistance;
     return tau < MaximumTau ? tau : MaximumTau;
   }
-  vtkPiecewiseTransferFunction::Value Make(const double rgb[3], const double opacity[3]) const
+  Value Make(const double rgb[3], const double opacity[3]) const
   {
-    vtkPiecewiseTransferFunction::Value v;
+    Value v;
     for (int c = 0; c < 3; ++c)
     {
       // Negative colour (Lab/Diverging round-off, bad nodes) would emit
@@ -95,27 +306,28 @@ struct Builder
     v.Tau = this->Tau(opacity[0]);
     return v;
   }
-  vtkPiecewiseTransferFunction::Value Exact(double s) const
+  /// The model's value at s inside the interval whose middle is `mid`: a
+  /// function constant there is read at `mid`, so that no point near a
+  /// step's edge can round into the neighbouring step.
+  Value Exact(double s, double mid)
   {
     double rgb[3], o[3];
-    this->ColorSource.Eval(s, rgb);
-    this->OpacitySource.Eval(s, o);
+    this->ColorSource.EvalIn(s, mid, rgb);
+    this->OpacitySource.EvalIn(s, mid, o);
+    ++this->Evaluations;
     return this->Make(rgb, o);
   }
-  bool KnownLinear() const
-  {
-    return this->ColorSource.KnownLinear && this->OpacitySource.KnownLinear &&
-      this->Model == vtkPiecewiseTransferFunction::Extinction;
-  }
-  // Deviation of the exact function from the chord, in the tolerance's units.
-  double Deviation(const vtkPiecewiseTransferFunction::Value& exact,
-    const vtkPiecewiseTransferFunction::Value& chord) const
+  double ColorSlack() const { return this->ColorSource.Quantized ? QuantizedColorSlack : 0.0; }
+  // Deviation of the exact function from the chord, in the tolerance's
+  // units (beyond the slack of 8-bit colour spaces).
+  double Deviation(const Value& exact, const Value& chord) const
   {
     double d = 0.0;
     for (int c = 0; c < 3; ++c)
     {
       d = std::max(d, std::abs(exact.L[c] - chord.L[c]));
     }
+    d = std::max(0.0, d - this->ColorSlack());
     // Compare attenuation per unit distance: opacity units in VTK's model,
     // relative above 1 in the per-unit-distance model where tau is unbounded.
     const double t = exact.Tau * this->UnitDistance, tc = chord.Tau * this->UnitDistance;
@@ -123,48 +335,13 @@ struct Builder
   }
 };
 
-void ReadNodes(vtkColorTransferFunction* f, std::vector<double>& x, Source& src)
+bool SameValue(const Value& a, const Value& b)
 {
-  const int n = f->GetSize();
-  for (int i = 0; i < n; ++i)
-  {
-    double v[6];
-    f->GetNodeValue(i, v);
-    if (std::isfinite(v[0]))
-    {
-      x.push_back(v[0]);
-    }
-    if (v[4] != 0.5 || v[5] != 0.0)
-    {
-      src.KnownLinear = false;
-    }
-  }
-  if (f->GetColorSpace() != VTK_CTF_RGB || f->GetScale() != VTK_CTF_LINEAR)
-  {
-    src.KnownLinear = false;
-  }
-}
-
-void ReadNodes(vtkPiecewiseFunction* f, std::vector<double>& x, Source& src)
-{
-  const int n = f->GetSize();
-  for (int i = 0; i < n; ++i)
-  {
-    double v[4];
-    f->GetNodeValue(i, v);
-    if (std::isfinite(v[0]))
-    {
-      x.push_back(v[0]);
-    }
-    if (v[2] != 0.5 || v[3] != 0.0)
-    {
-      src.KnownLinear = false;
-    }
-  }
-  if (f->GetUseLogScale())
-  {
-    src.KnownLinear = false;
-  }
+  auto close = [](double p, double q) {
+    return std::abs(p - q) <= 1e-13 * std::max(1.0, std::max(std::abs(p), std::abs(q)));
+  };
+  return close(a.L[0], b.L[0]) && close(a.L[1], b.L[1]) && close(a.L[2], b.L[2]) &&
+    close(a.Tau, b.Tau);
 }
 } // namespace
 
@@ -173,12 +350,16 @@ bool vtkPiecewiseTransferFunction::Build(vtkColorTransferFunction* color,
   vtkPiecewiseFunction* gray, vtkPiecewiseFunction* opacity, double unitDistance,
   int opacityModel, double tolerance, std::string* error)
 {
+  const auto start = std::chrono::steady_clock::now();
   this->X.clear();
   this->Left.clear();
   this->Right.clear();
   this->Finish();
   this->WithinTolerance = true;
-  auto fail = [error](const char* why) {
+  this->MeasuredDeviation = 0.0;
+  this->Evaluations = 0;
+  this->BuildSeconds = 0.0;
+  auto fail = [error](const std::string& why) {
     if (error)
     {
       *error = why;
@@ -227,178 +408,264 @@ bool vtkPiecewiseTransferFunction::Build(vtkColorTransferFunction* color,
   b.UnitDistance = unitDistance;
   b.Model = opacityModel == OpacityPerUnitDistance ? OpacityPerUnitDistance : Extinction;
   b.Tolerance = tolerance > 0.0 ? tolerance : 1e-6;
-
-  std::vector<double> nodes;
-  if (color)
+  std::string why;
+  if (color && !ReadColor(color, b.ColorSource, why))
   {
-    b.ColorSource.Color = color;
-    color->GetRange(b.ColorSource.Range);
-    ReadNodes(color, nodes, b.ColorSource);
+    return fail(why);
   }
-  else if (gray)
+  if (!color && gray)
   {
-    b.ColorSource.Function = gray;
-    gray->GetRange(b.ColorSource.Range);
-    ReadNodes(gray, nodes, b.ColorSource);
+    ReadFunction(gray, false, false, b.ColorSource);
   }
   if (opacity)
   {
-    b.OpacitySource.Function = opacity;
-    opacity->GetRange(b.OpacitySource.Range);
-    ReadNodes(opacity, nodes, b.OpacitySource);
+    ReadFunction(opacity, true, b.Model == OpacityPerUnitDistance, b.OpacitySource);
   }
+
+  // The structural breakpoints: both functions' nodes, midpoints and steps.
+  std::vector<double> nodes = b.ColorSource.Points;
+  nodes.insert(nodes.end(), b.OpacitySource.Points.begin(), b.OpacitySource.Points.end());
+  std::sort(nodes.begin(), nodes.end());
+  nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
   if (nodes.empty())
   {
     return fail("the transfer functions have no finite node");
   }
-  std::sort(nodes.begin(), nodes.end());
-  nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
 
-  // Breakpoint values, one-sided where a range ends without clamping; the
-  // raw (unclamped) values too, for the clamping cuts below.
-  std::vector<Value> left(nodes.size()), right(nodes.size());
-  std::vector<std::array<double, 4>> rawLeft(nodes.size()), rawRight(nodes.size());
-  for (size_t j = 0; j < nodes.size(); ++j)
-  {
-    double cl[3], cr[3], ol[3], orr[3];
-    b.ColorSource.Limits(nodes[j], cl, cr);
-    b.OpacitySource.Limits(nodes[j], ol, orr);
-    left[j] = b.Make(cl, ol);
-    right[j] = b.Make(cr, orr);
-    rawLeft[j] = { cl[0], cl[1], cl[2], ol[0] };
-    rawRight[j] = { cr[0], cr[1], cr[2], orr[0] };
-  }
-  if (b.KnownLinear())
-  {
-    // VTK's functions are linear between the nodes, but clamping colours at
-    // 0 and opacities into [0, 1] puts a kink where a linear stretch crosses
-    // a limit: cut there exactly, so the model stays exact.
-    std::vector<double> nx;
-    std::vector<Value> nl, nr;
-    for (size_t j = 0; j < nodes.size(); ++j)
-    {
-      nx.push_back(nodes[j]);
-      nl.push_back(left[j]);
-      nr.push_back(right[j]);
-      if (j + 1 == nodes.size())
-      {
-        break;
-      }
-      std::vector<double> ts;
-      for (int ch = 0; ch < 4; ++ch)
-      {
-        for (double level : { 0.0, 1.0 })
-        {
-          if (ch < 3 && level == 1.0)
-          {
-            continue; // colours are only clamped at 0
-          }
-          const double p = rawRight[j][ch] - level, q = rawLeft[j + 1][ch] - level;
-          if ((p < 0.0 && q > 0.0) || (p > 0.0 && q < 0.0))
-          {
-            ts.push_back(p / (p - q));
-          }
-        }
-      }
-      std::sort(ts.begin(), ts.end());
-      for (double t : ts)
-      {
-        double rgb[3], o[3];
-        for (int ch = 0; ch < 3; ++ch)
-        {
-          rgb[ch] = rawRight[j][ch] + t * (rawLeft[j + 1][ch] - rawRight[j][ch]);
-        }
-        o[0] = o[1] = o[2] = rawRight[j][3] + t * (rawLeft[j + 1][3] - rawRight[j][3]);
-        const double x = nodes[j] + t * (nodes[j + 1] - nodes[j]);
-        if (x > nx.back() && x < nodes[j + 1])
-        {
-          const Value v = b.Make(rgb, o);
-          nx.push_back(x);
-          nl.push_back(v);
-          nr.push_back(v);
-        }
-      }
-    }
-    nodes.swap(nx);
-    left.swap(nl);
-    right.swap(nr);
-  }
-
-  // Refine each interval by bisection until the chord meets the tolerance.
-  const bool linear = b.KnownLinear();
-  static const double probes[] = { 0.125, 0.375, 0.5, 0.625, 0.875 };
-  struct Interval
+  // Each interval between them: constant (one value, from its middle, so
+  // that a step's edges cannot round into the neighbour), linear (its two
+  // ends), or smooth (bisected below).
+  struct Sample
   {
     double X0, X1;
-    Value V0, V1;
+    Value V0, V1, Mid;
+    double Where; // the middle of the structural interval, for Exact()
     int Depth;
   };
-  // A budget per node interval, so that a function no chord can follow
-  // (discontinuous, or noisy at the tolerance's scale) cannot take 2^24
-  // points per interval: the intervals share MaximumRefinedBreakpoints.
-  const size_t budget = std::max<size_t>(
-    64, MaximumRefinedBreakpoints / std::max<size_t>(1, nodes.size()));
-  this->WithinTolerance = true;
-  for (size_t j = 0; j < nodes.size(); ++j)
+  std::vector<Sample> level;
   {
-    this->X.push_back(nodes[j]);
-    this->Left.push_back(left[j]);
-    this->Right.push_back(right[j]);
-    if (j + 1 == nodes.size() || linear)
+    const double x0 = nodes.front(), below = Source::Nudge(x0, -HUGE_VAL);
+    this->X.push_back(x0);
+    this->Left.push_back(b.Exact(below, below));
+  }
+  for (size_t j = 0; j + 1 < nodes.size(); ++j)
+  {
+    const double x0 = nodes[j], x1 = nodes[j + 1];
+    const double mid = x0 + 0.5 * (x1 - x0);
+    const int shape = std::max(b.ColorSource.ShapeAt(mid), b.OpacitySource.ShapeAt(mid));
+    const Value v0 = b.Exact(x0, mid);
+    const Value v1 = shape == Constant ? v0 : b.Exact(x1, mid);
+    this->Right.push_back(v0);
+    this->X.push_back(x1);
+    this->Left.push_back(v1);
+    if (shape == Smooth)
     {
-      continue;
-    }
-    // Level by level, so that a budget cut leaves the interval evenly
-    // refined; the leaves are emitted in ascending order at the end.
-    std::vector<Interval> level = { { nodes[j], nodes[j + 1], right[j], left[j + 1], 0 } };
-    std::vector<Interval> next, leaves;
-    while (!level.empty())
-    {
-      next.clear();
-      for (const Interval& iv : level)
-      {
-        double worst = 0.0;
-        for (double t : probes)
-        {
-          const double s = iv.X0 + t * (iv.X1 - iv.X0);
-          worst = std::max(worst, b.Deviation(b.Exact(s), Blend(iv.V0, iv.V1, t)));
-        }
-        const double mid = 0.5 * (iv.X0 + iv.X1);
-        if (worst <= b.Tolerance || iv.Depth >= MaximumDepth || !(mid > iv.X0 && mid < iv.X1))
-        {
-          leaves.push_back(iv);
-          continue;
-        }
-        const Value vm = b.Exact(mid);
-        next.push_back({ iv.X0, mid, iv.V0, vm, iv.Depth + 1 });
-        next.push_back({ mid, iv.X1, vm, iv.V1, iv.Depth + 1 });
-      }
-      if (leaves.size() + next.size() > budget)
-      {
-        // Over budget: the intervals that would split stay as they are.
-        this->WithinTolerance = false;
-        for (size_t q = 0; q + 1 < next.size(); q += 2)
-        {
-          leaves.push_back({ next[q].X0, next[q + 1].X1, next[q].V0, next[q + 1].V1, 0 });
-        }
-        break;
-      }
-      level.swap(next);
-    }
-    std::sort(leaves.begin(), leaves.end(),
-      [](const Interval& a, const Interval& c) { return a.X0 < c.X0; });
-    for (const Interval& iv : leaves)
-    {
-      if (iv.X0 != nodes[j])
-      {
-        this->X.push_back(iv.X0);
-        this->Left.push_back(iv.V0);
-        this->Right.push_back(iv.V0);
-      }
+      level.push_back({ x0, x1, v0, v1, b.Exact(mid, mid), mid, 0 });
     }
   }
+  {
+    const double above = Source::Nudge(nodes.back(), HUGE_VAL);
+    this->Right.push_back(b.Exact(above, above));
+  }
+
+  // The smooth intervals, bisected level by level over all of them until
+  // every chord is within the sampling share of the tolerance: a chord is
+  // trusted when VTK agrees at its middle and then at its quarters (which
+  // become the middles of its halves). The levels share one budget, so
+  // that the samples go where the functions bend (a function no chord can
+  // follow, noisy at the tolerance's scale, stops there, evenly refined).
+  const double sampleTolerance = SampleShare * b.Tolerance;
+  std::vector<Sample> next, leaves;
+  while (!level.empty())
+  {
+    next.clear();
+    for (const Sample& iv : level)
+    {
+      const double xm = iv.X0 + 0.5 * (iv.X1 - iv.X0);
+      const double xq[2] = { iv.X0 + 0.25 * (iv.X1 - iv.X0), iv.X0 + 0.75 * (iv.X1 - iv.X0) };
+      Value quarter[2];
+      bool known[2] = { false, false };
+      double worst = b.Deviation(iv.Mid, Blend(iv.V0, iv.V1, 0.5));
+      for (int q = 0; q < 2 && worst <= sampleTolerance; ++q)
+      {
+        quarter[q] = b.Exact(xq[q], iv.Where);
+        known[q] = true;
+        worst = std::max(worst, b.Deviation(quarter[q], Blend(iv.V0, iv.V1, 0.25 + 0.5 * q)));
+      }
+      if (worst <= sampleTolerance || iv.Depth >= MaximumDepth || !(xm > iv.X0 && xm < iv.X1))
+      {
+        leaves.push_back(iv);
+        continue;
+      }
+      for (int q = 0; q < 2; ++q)
+      {
+        if (!known[q])
+        {
+          quarter[q] = b.Exact(xq[q], iv.Where);
+        }
+      }
+      next.push_back({ iv.X0, xm, iv.V0, iv.Mid, quarter[0], iv.Where, iv.Depth + 1 });
+      next.push_back({ xm, iv.X1, iv.Mid, iv.V1, quarter[1], iv.Where, iv.Depth + 1 });
+    }
+    if (leaves.size() + next.size() > static_cast<size_t>(MaximumRefinedBreakpoints))
+    {
+      // Over budget: the intervals that would split stay as they are.
+      this->WithinTolerance = false;
+      for (size_t q = 0; q + 1 < next.size(); q += 2)
+      {
+        leaves.push_back({ next[q].X0, next[q + 1].X1, next[q].V0, next[q + 1].V1, next[q].V1,
+          next[q].Where, 0 });
+      }
+      break;
+    }
+    level.swap(next);
+  }
+  if (!leaves.empty())
+  {
+    // The leaves' starts inside the structural intervals join the
+    // breakpoints, in order.
+    std::sort(leaves.begin(), leaves.end(),
+      [](const Sample& p, const Sample& q) { return p.X0 < q.X0; });
+    std::vector<double> x;
+    std::vector<Value> left, right;
+    x.reserve(this->X.size() + leaves.size());
+    size_t k = 0;
+    for (size_t j = 0; j < this->X.size(); ++j)
+    {
+      for (; k < leaves.size() && leaves[k].X0 < this->X[j]; ++k)
+      {
+        x.push_back(leaves[k].X0);
+        left.push_back(leaves[k].V0);
+        right.push_back(leaves[k].V0);
+      }
+      while (k < leaves.size() && leaves[k].X0 == this->X[j])
+      {
+        ++k; // an interval's first leaf starts at its structural breakpoint
+      }
+      x.push_back(this->X[j]);
+      left.push_back(this->Left[j]);
+      right.push_back(this->Right[j]);
+    }
+    this->X.swap(x);
+    this->Left.swap(left);
+    this->Right.swap(right);
+  }
+  // Where both sides agree to rounding (every node of a continuous
+  // function), one value, so that the merge below may drop the breakpoint.
+  for (size_t j = 0; j < this->X.size(); ++j)
+  {
+    if (SameValue(this->Left[j], this->Right[j]))
+    {
+      this->Right[j] = this->Left[j];
+    }
+  }
+
+  // Merge runs that one chord follows within the rest of the tolerance (the
+  // nodes of a smooth 256-node preset, the bisection's samples), in VTK's
+  // units: colour absolute, opacity per unit distance absolute below 1.
+  {
+    const double mergeTolerance = (1.0 - SampleShare) * b.Tolerance;
+    const double slack = b.ColorSlack(), unit = b.UnitDistance;
+    this->MergeWithin([&](const Value& v, double lo[4], double hi[4]) {
+      for (int c = 0; c < 3; ++c)
+      {
+        lo[c] = v.L[c] - mergeTolerance - slack;
+        hi[c] = v.L[c] + mergeTolerance + slack;
+      }
+      const double t = v.Tau * unit, allowed = mergeTolerance * std::max(1.0, t);
+      lo[3] = (t - allowed) / unit;
+      hi[3] = (t + allowed) / unit;
+    });
+  }
   this->Finish();
+
+  // What the model really is against VTK: its deviation in the middle of
+  // every interval (where a chord is farthest from a curve it interpolates).
+  for (size_t j = 0; j + 1 < this->X.size(); ++j)
+  {
+    const double s = this->X[j] + 0.5 * (this->X[j + 1] - this->X[j]);
+    this->MeasuredDeviation =
+      std::max(this->MeasuredDeviation, b.Deviation(b.Exact(s, s), this->At(static_cast<int>(j), s)));
+  }
+  this->Evaluations = b.Evaluations;
+  this->BuildSeconds =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return true;
+}
+
+//------------------------------------------------------------------------------
+template <typename Bounds>
+void vtkPiecewiseTransferFunction::MergeWithin(Bounds&& bounds)
+{
+  const size_t n = this->X.size();
+  if (n <= 2)
+  {
+    return;
+  }
+  // Greedy from each kept breakpoint i: the chord from Right[i] to Left[k]
+  // must pass within the bounds of every breakpoint m between them, i.e.
+  // its slope lies in the intersection over m of
+  // [(lo_m - v_i) / (x_m - x_i), (hi_m - v_i) / (x_m - x_i)] per channel.
+  // That cone only narrows as m grows, so one pass finds the farthest k
+  // (O(n) in all); jumps end a run.
+  std::vector<double> x;
+  std::vector<Value> left, right;
+  x.push_back(this->X[0]);
+  left.push_back(this->Left[0]);
+  right.push_back(this->Right[0]);
+  auto channel = [](const Value& v, int c) { return c < 3 ? v.L[c] : v.Tau; };
+  size_t i = 0;
+  while (i + 1 < n)
+  {
+    double coneLo[4], coneHi[4];
+    for (int c = 0; c < 4; ++c)
+    {
+      coneLo[c] = -HUGE_VAL;
+      coneHi[c] = HUGE_VAL;
+    }
+    size_t reach = i + 1;
+    for (size_t k = i + 1; k < n; ++k)
+    {
+      const double dx = this->X[k] - this->X[i];
+      bool fits = true;
+      for (int c = 0; c < 4 && fits; ++c)
+      {
+        const double slope = (channel(this->Left[k], c) - channel(this->Right[i], c)) / dx;
+        fits = slope >= coneLo[c] && slope <= coneHi[c];
+      }
+      if (fits)
+      {
+        reach = k;
+      }
+      const Value& l = this->Left[k];
+      const Value& r = this->Right[k];
+      if (!(l.Tau == r.Tau && l.L[0] == r.L[0] && l.L[1] == r.L[1] && l.L[2] == r.L[2]))
+      {
+        break; // a jump ends the run
+      }
+      double lo[4], hi[4];
+      bounds(l, lo, hi);
+      bool open = true;
+      for (int c = 0; c < 4; ++c)
+      {
+        const double v0 = channel(this->Right[i], c);
+        coneLo[c] = std::max(coneLo[c], (lo[c] - v0) / dx);
+        coneHi[c] = std::min(coneHi[c], (hi[c] - v0) / dx);
+        open = open && coneLo[c] <= coneHi[c];
+      }
+      if (!open)
+      {
+        break;
+      }
+    }
+    x.push_back(this->X[reach]);
+    left.push_back(this->Left[reach]);
+    right.push_back(this->Right[reach]);
+    i = reach;
+  }
+  this->X.swap(x);
+  this->Left.swap(left);
+  this->Right.swap(right);
 }
 
 //------------------------------------------------------------------------------
@@ -408,6 +675,10 @@ bool vtkPiecewiseTransferFunction::BuildLinear(
   this->X.clear();
   this->Left.clear();
   this->Right.clear();
+  this->WithinTolerance = true;
+  this->MeasuredDeviation = 0.0;
+  this->Evaluations = 0;
+  this->BuildSeconds = 0.0;
   if (x.empty() || x.size() != values.size() || !std::is_sorted(x.begin(), x.end()))
   {
     this->Finish();
@@ -501,60 +772,36 @@ double vtkPiecewiseTransferFunction::GetMaximumLuminance() const
 }
 
 //------------------------------------------------------------------------------
+int vtkPiecewiseTransferFunction::GetNumberOfJumps() const
+{
+  int jumps = 0;
+  for (size_t j = 0; j < this->X.size(); ++j)
+  {
+    const Value& l = this->Left[j];
+    const Value& r = this->Right[j];
+    jumps += !(l.Tau == r.Tau && l.L[0] == r.L[0] && l.L[1] == r.L[1] && l.L[2] == r.L[2]);
+  }
+  return jumps;
+}
+
+//------------------------------------------------------------------------------
 vtkPiecewiseTransferFunction vtkPiecewiseTransferFunction::Simplified(
   double colorTolerance, double relativeTauTolerance) const
 {
-  const int n = static_cast<int>(this->X.size());
-  vtkPiecewiseTransferFunction out;
-  if (n <= 2)
-  {
-    out = *this;
-    return out;
-  }
-  // Does the chord from breakpoint i (leaving it) to k (arriving) stay
-  // within the tolerances at every breakpoint strictly between?
-  auto chordFits = [&](int i, int k) {
-    for (int m = i + 1; m < k; ++m)
+  vtkPiecewiseTransferFunction out = *this;
+  // |chord - v| <= tolerance * min(chord, v) for tau: the chord within
+  // [v / (1 + e), v (1 + e)], so tau = 0 stays exactly 0 (transparent
+  // regions keep their edges).
+  const double e = relativeTauTolerance > 0.0 ? relativeTauTolerance : 0.0;
+  out.MergeWithin([colorTolerance, e](const Value& v, double lo[4], double hi[4]) {
+    for (int c = 0; c < 3; ++c)
     {
-      if (!(this->Left[m].Tau == this->Right[m].Tau && this->Left[m].L[0] == this->Right[m].L[0] &&
-            this->Left[m].L[1] == this->Right[m].L[1] && this->Left[m].L[2] == this->Right[m].L[2]))
-      {
-        return false; // a jump stays
-      }
-      const Value c =
-        Blend(this->Right[i], this->Left[k], (this->X[m] - this->X[i]) / (this->X[k] - this->X[i]));
-      const Value& v = this->Right[m];
-      for (int ch = 0; ch < 3; ++ch)
-      {
-        if (std::abs(c.L[ch] - v.L[ch]) > colorTolerance)
-        {
-          return false;
-        }
-      }
-      if (std::abs(c.Tau - v.Tau) > relativeTauTolerance * std::min(c.Tau, v.Tau))
-      {
-        return false;
-      }
+      lo[c] = v.L[c] - colorTolerance;
+      hi[c] = v.L[c] + colorTolerance;
     }
-    return true;
-  };
-  // Greedy: from each kept breakpoint, reach as far as a chord fits.
-  int i = 0;
-  out.X.push_back(this->X[0]);
-  out.Left.push_back(this->Left[0]);
-  out.Right.push_back(this->Right[0]);
-  while (i < n - 1)
-  {
-    int k = i + 1;
-    while (k + 1 < n && chordFits(i, k + 1))
-    {
-      ++k;
-    }
-    out.X.push_back(this->X[k]);
-    out.Left.push_back(this->Left[k]);
-    out.Right.push_back(this->Right[k]);
-    i = k;
-  }
+    lo[3] = v.Tau / (1.0 + e);
+    hi[3] = v.Tau * (1.0 + e);
+  });
   out.Finish();
   return out;
 }

@@ -4,14 +4,29 @@
  *
  * The shared transfer-function core of Piecewise: every integrator and every
  * mapper reads VTK's colour and opacity functions through this class and
- * nowhere else. Build() (main thread, once per Initialize) turns a
- * vtkColorTransferFunction (or gray vtkPiecewiseFunction) and a scalar
- * opacity vtkPiecewiseFunction into breakpoints x_j at which luminance
- * L = (r, g, b) and attenuation tau jump or bend; between two breakpoints all
- * four are linear in the scalar. The breakpoints are the union of the colour
- * and the opacity nodes, plus bisection points wherever VTK's own evaluation
- * (colour spaces HSV/Lab/Diverging, node midpoint and sharpness, log scale,
- * the per-unit-distance opacity model) is not linear within Tolerance.
+ * nowhere else. Build() (main thread, once per change of the functions)
+ * turns a vtkColorTransferFunction (or vtkDiscretizableColorTransferFunction,
+ * or gray vtkPiecewiseFunction) and a scalar opacity vtkPiecewiseFunction
+ * into breakpoints x_j at which luminance L = (r, g, b) and attenuation tau
+ * jump or bend; between two breakpoints all four are linear in the scalar.
+ *
+ * The breakpoints follow the functions' shape and a tolerance, not their
+ * node count (Documentation/transfer-functions.md):
+ * - structure, exact: the nodes of both functions, VTK's midpoints (kinks,
+ *   sharpness-1 steps, Diverging's white point), the step colour space,
+ *   and a discretized map's NumberOfValues bins (constant pieces with the
+ *   lookup table's colours, uniform in log10 for a log scale);
+ * - intervals where VTK's evaluation is not linear (colour spaces HSV, Lab,
+ *   Diverging, CIEDE2000, Hermite midpoint/sharpness curves, log scale,
+ *   clamping, the per-unit-distance opacity model) are sampled by bisection
+ *   until every chord is within a quarter of the tolerance;
+ * - then runs that one chord follows within the rest of the tolerance are
+ *   merged into one piece (a smooth 256-node preset becomes tens of
+ *   pieces): a greedy pass over the slope cone, O(n), that keeps jumps.
+ * The refinement has a budget (MaximumRefinedBreakpoints), and the model's
+ * deviation from VTK is measured after the build (GetMeasuredDeviation()).
+ * IndexedLookup maps are refused: they have no colours between their
+ * annotated values.
  *
  * After Build() the object is immutable, so ForEachPiece() and Evaluate() are
  * re-entrant: one instance may be read by all mapper threads.
@@ -78,9 +93,12 @@ public:
   /**
    * A copy without the breakpoints whose removal keeps the model within
    * `colorTolerance` (absolute) in L and `relativeTauTolerance` (relative)
-   * in tau everywhere. The model is linear between breakpoints, so checking
-   * the removed ones is exact. Jumps, the ends and the edges of transparent
-   * regions (tau = 0 cannot become tau > 0 under a relative bound) are kept.
+   * in tau everywhere (the units of a pixel-error budget: an image then
+   * differs by at most colorTolerance + 2 relativeTauTolerance L_max, to
+   * first order; Documentation/transfer-functions.md derives it). The model is linear between
+   * breakpoints, so checking the removed ones is exact. Jumps, the ends and
+   * the edges of transparent regions (tau = 0 cannot become tau > 0 under a
+   * relative bound) are kept.
    */
   vtkPiecewiseTransferFunction Simplified(
     double colorTolerance, double relativeTauTolerance) const;
@@ -88,20 +106,33 @@ public:
   /// Largest luminance channel anywhere.
   double GetMaximumLuminance() const;
 
+  /// Largest deviation from VTK's evaluation found after Build(), in the
+  /// tolerance's units, probed in the middle of every interval.
+  double GetMeasuredDeviation() const { return this->MeasuredDeviation; }
+  /// Evaluations of VTK's functions the last Build() made.
+  long long GetNumberOfEvaluations() const { return this->Evaluations; }
+  /// Wall-clock seconds of the last Build().
+  double GetBuildTime() const { return this->BuildSeconds; }
+  /// Breakpoints where the model jumps (steps, range edges without clamping).
+  int GetNumberOfJumps() const;
+
   /// Number of distinct breakpoints (0 when empty).
   int GetNumberOfBreakpoints() const { return static_cast<int>(this->X.size()); }
   double GetBreakpoint(int j) const { return this->X[j]; }
   /// True when nothing is emitted or absorbed anywhere.
   bool IsTransparent() const { return this->Transparent; }
   /**
-   * False when Build()'s bisection stopped at its breakpoint budget
+   * False when Build()'s bisection stopped at its budget
    * (MaximumRefinedBreakpoints in all) before every chord met the tolerance:
-   * a function that is not continuous or not smooth at the scale of the
-   * tolerance everywhere. The model is still valid, only coarser.
+   * a function that is not smooth at the scale of the tolerance. The model
+   * is still valid, only coarser. (Bisection also stops 2^-24 of an
+   * interval from a singularity, such as opacity 1 in the per-unit-distance
+   * model; GetMeasuredDeviation() shows it, this does not.)
    */
   bool IsWithinTolerance() const { return this->WithinTolerance; }
-  /// The refinement budget of Build(): breakpoints added by bisection, in all.
-  static constexpr int MaximumRefinedBreakpoints = 1 << 18;
+  /// The refinement budget of Build(): samples added by bisection, in all,
+  /// and the largest NumberOfValues of a discretized map.
+  static constexpr int MaximumRefinedBreakpoints = 1 << 19;
   /// Largest tau anywhere (for table ranges and adaptive choices).
   double GetMaximumTau() const { return this->MaxTau; }
   /// Range of the breakpoints.
@@ -186,6 +217,10 @@ public:
 
 private:
   void Finish();
+  /// Drop breakpoints while the chords stay within `bounds(value, lo, hi)`
+  /// (per-channel limits of L rgb and tau) at every dropped breakpoint.
+  template <typename Bounds>
+  void MergeWithin(Bounds&& bounds);
   static Value Blend(const Value& a, const Value& b, double t);
 
   std::vector<double> X;    // distinct breakpoints, ascending
@@ -215,6 +250,9 @@ private:
   double MaxTau = 0.0;
   bool Transparent = true;
   bool WithinTolerance = true;
+  double MeasuredDeviation = 0.0;
+  long long Evaluations = 0;
+  double BuildSeconds = 0.0;
 };
 
 //------------------------------------------------------------------------------

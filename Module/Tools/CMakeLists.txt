@@ -1,11 +1,23 @@
 # Executables built on the Piecewise modules; installed with the package.
 
-# Scene files and default views, shared by the tools and the tests.
-add_library(PiecewiseToolsScene STATIC PiecewiseScene.cxx)
+# The colour-map presets (ParaView 5.11's, see README.md), embedded in the
+# tools so that an installed piecewise-bench needs no data file.
+set(piecewise_presets "${CMAKE_CURRENT_SOURCE_DIR}/ColorMapPresets.json")
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${piecewise_presets}")
+file(READ "${piecewise_presets}" piecewise_presets_text)
+file(CONFIGURE OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/PiecewiseColorMapPresets.cxx"
+  CONTENT "// Generated from ColorMapPresets.json by Module/Tools/CMakeLists.txt.\n\
+extern const char* const PiecewiseColorMapPresetsJSON;\n\
+const char* const PiecewiseColorMapPresetsJSON = R\"json(@piecewise_presets_text@)json\";\n"
+  @ONLY)
+
+# Scene files, default views and colour maps, shared by the tools and the tests.
+add_library(PiecewiseToolsScene STATIC PiecewiseScene.cxx PiecewiseColorMaps.cxx
+  "${CMAKE_CURRENT_BINARY_DIR}/PiecewiseColorMapPresets.cxx")
 target_include_directories(PiecewiseToolsScene PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(PiecewiseToolsScene PUBLIC
   Piecewise::Integration VTK::CommonCore VTK::CommonDataModel VTK::IOExodus VTK::IOLegacy
-  VTK::IOXML VTK::RenderingCore)
+  VTK::IOXML VTK::RenderingCore PRIVATE VTK::jsoncpp)
 set_target_properties(PiecewiseToolsScene PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # Micro-benchmark (Google Benchmark, Debian's libbenchmark-dev).

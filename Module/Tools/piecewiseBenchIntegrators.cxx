@@ -8,7 +8,11 @@
 //    the colour carried from batch to batch within a pixel
 //    (Module/Tools/PiecewiseRecorder.h).
 // 2. ms per frame of the mapper with each integrator on the same scene.
+// --colormap NAME gives the scene one of the colour maps of
+// Module/Tools/PiecewiseColorMaps.h (ParaView's default, 256-node presets,
+// ...) instead of its default transfer functions.
 // Counters: "ns/segment" (per segment, all batches) and "ms/frame".
+#include "PiecewiseColorMaps.h"
 #include "PiecewiseRecorder.h"
 #include "PiecewiseScene.h"
 
@@ -67,10 +71,12 @@ Factory Make()
   return [] { return vtkSmartPointer<T>::New(); };
 }
 
-void SetupScene(Scene& s, const std::string& file, const std::string& array, int size)
+void SetupScene(
+  Scene& s, const std::string& file, const std::string& array, const std::string& map, int size)
 {
   s.Property = vtkSmartPointer<vtkVolumeProperty>::New();
   vtkNew<vtkCamera> camera;
+  double range[2] = { 0.0, 1.0 }; // the generated scene's
   if (file.empty())
   {
     vtkNew<vtkPiecewiseSceneSource> generated;
@@ -93,6 +99,8 @@ void SetupScene(Scene& s, const std::string& file, const std::string& array, int
     }
     s.Data = scene.Data;
     s.Name = scene.Description;
+    range[0] = scene.Range[0];
+    range[1] = scene.Range[1];
     // VTK's ray-cast mapper (Bunyk) takes tetrahedra only.
     bool tets = true;
     for (vtkIdType c = 0; tets && c < s.Data->GetNumberOfCells(); ++c)
@@ -105,6 +113,18 @@ void SetupScene(Scene& s, const std::string& file, const std::string& array, int
       tetra->SetInputData(s.Data);
       tetra->Update();
       s.Data = tetra->GetOutput();
+    }
+  }
+  {
+    std::string error;
+    if (!PiecewiseColorMaps::Apply(map, range[0], range[1], s.Property, error))
+    {
+      std::cerr << "piecewise-bench-integrators: " << error << "\n";
+      std::exit(2);
+    }
+    if (!map.empty())
+    {
+      s.Name += ", colour map " + map;
     }
   }
   s.Mapper = vtkSmartPointer<vtkUnstructuredGridVolumeRayCastMapper>::New();
@@ -176,7 +196,7 @@ void BM_Frame(benchmark::State& state, Factory make)
 
 int main(int argc, char** argv)
 {
-  std::string file, array;
+  std::string file, array, map;
   int size = 256;
   std::vector<char*> rest = { argv[0] };
   for (int i = 1; i < argc; ++i)
@@ -189,6 +209,10 @@ int main(int argc, char** argv)
     {
       array = argv[++i];
     }
+    else if (!std::strcmp(argv[i], "--colormap") && i + 1 < argc)
+    {
+      map = argv[++i];
+    }
     else if (!std::strcmp(argv[i], "--size") && i + 1 < argc)
     {
       size = std::atoi(argv[++i]);
@@ -199,7 +223,7 @@ int main(int argc, char** argv)
     }
   }
   Scene scene;
-  SetupScene(scene, file, array, size);
+  SetupScene(scene, file, array, map, size);
   TheScene = &scene;
   std::cout << "scene " << scene.Name << ": " << scene.Data->GetNumberOfCells() << " cells, "
             << size << "x" << size << ", " << scene.Record->NumberOfSegments() << " segments in "

@@ -2,6 +2,7 @@ vtk_add_test_cxx(PiecewiseIntegrationCxxTests tests
   NO_DATA NO_VALID NO_OUTPUT
   TestPiecewiseLinearKernel.cxx
   TestPiecewiseTransferFunction.cxx
+  TestPiecewiseColorMaps.cxx
   TestPiecewiseCompositing.cxx
   TestPiecewiseIntegratorAccuracy.cxx
   TestPiecewiseIntegratorConcurrency.cxx

@@ -139,8 +139,21 @@ int TestPiecewiseTransferFunction(int, char*[])
     "build per-unit-distance");
   const double d5 = MaxDeviation(model, color, opacity, 1.0, -0.2, 1.2, true);
   Check(d5 < 2e-7, "per-unit-distance tau within tolerance, deviation " + std::to_string(d5));
-  Check(std::isfinite(model.GetMaximumTau()) && model.GetMaximumTau() > 1e20,
-    "opacity 1 in the per-unit-distance model is a finite, huge tau");
+  // Opacity 1 at a node is an integrable singularity of tau = -ln(1 - o):
+  // the model takes its limit one double inside each interval (opacity
+  // within an ulp of 1, tau = -ln(ulp) ~ 37), not the infinite value, whose
+  // chord would make the whole last sample opaque.
+  Check(std::isfinite(model.GetMaximumTau()) && model.GetMaximumTau() > 30.0,
+    "opacity 1 at a node in the per-unit-distance model: tau from one double inside, " +
+      std::to_string(model.GetMaximumTau()));
+  vtkNew<vtkPiecewiseFunction> plateau;
+  plateau->AddPoint(0.0, 0.5);
+  plateau->AddPoint(0.4, 1.0);
+  plateau->AddPoint(0.6, 1.0);
+  Check(model.Build(color, nullptr, plateau, 1.0,
+          vtkPiecewiseTransferFunction::OpacityPerUnitDistance, 1e-7, &error) &&
+      model.Evaluate(0.5).Tau > 1e20 && std::isfinite(model.Evaluate(0.5).Tau),
+    "an opacity-1 plateau in the per-unit-distance model is a finite, huge tau");
 
   // 6. Bad input: no nodes, bad unit distance -> false with a message.
   vtkNew<vtkPiecewiseFunction> empty;

@@ -1,0 +1,227 @@
+// The colour maps people use (Module/Tools/PiecewiseColorMaps.h: ParaView's
+// default, discretized; 256-node presets in RGB, Lab and Diverging; HSV;
+// the step colour space; vedo's 64 nodes; log scales) through the
+// transfer-function model:
+// 1. the model against VTK's own evaluation, dense and off the nodes:
+//    within the tolerance asked (1e-3, 1e-4, 1e-6), with bounded
+//    breakpoints, evaluations and build time (printed);
+// 2. discretized maps are their steps: at most NumberOfValues pieces, the
+//    lookup table's colours exactly, also in log scale;
+// 3. IndexedLookup is refused with a message; the model is built once per
+//    change of the property.
+#include "PiecewiseColorMaps.h"
+#include "PiecewiseTestUtilities.h"
+
+#include "vtkColorTransferFunction.h"
+#include "vtkDiscretizableColorTransferFunction.h"
+#include "vtkNew.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkPiecewiseTransferFunction.h"
+#include "vtkVolumeProperty.h"
+
+#include <cmath>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+#include <string>
+
+namespace
+{
+using PiecewiseTest::Check;
+using Value = vtkPiecewiseTransferFunction::Value;
+
+std::string Str(double v)
+{
+  std::ostringstream s;
+  s << std::setprecision(3) << v;
+  return s.str();
+}
+
+// Largest deviation of the model from VTK's evaluation at n points of
+// [lo, hi] that fall on no node, in the model's tolerance units (colour
+// absolute, opacity per unit distance 1, extinction model).
+double Deviation(const vtkPiecewiseTransferFunction& m, vtkVolumeProperty* p, double lo,
+  double hi, int n, double slack = 0.0)
+{
+  vtkColorTransferFunction* c = p->GetRGBTransferFunction();
+  vtkPiecewiseFunction* o = p->GetScalarOpacity();
+  double worst = 0.0;
+  for (int i = 0; i < n; ++i)
+  {
+    const double s = lo + (hi - lo) * (i + 0.37) / n;
+    const Value v = m.Evaluate(s);
+    double rgb[3];
+    c->GetColor(s, rgb);
+    double d = 0.0;
+    for (int k = 0; k < 3; ++k)
+    {
+      d = std::max(d, std::abs(v.L[k] - std::max(0.0, rgb[k])));
+    }
+    worst = std::max(worst, std::max(0.0, d - slack));
+    const double op = std::min(1.0, std::max(0.0, o->GetValue(s)));
+    worst = std::max(worst, std::abs(v.Tau - op));
+  }
+  return worst;
+}
+
+bool Build(vtkPiecewiseTransferFunction& m, vtkVolumeProperty* p, double tol, std::string& error)
+{
+  return m.Build(p->GetRGBTransferFunction(), nullptr, p->GetScalarOpacity(), 1.0,
+    vtkPiecewiseTransferFunction::Extinction, tol, &error);
+}
+
+// 1. Every named map at three tolerances.
+void TestNamedMaps()
+{
+  std::cout << "| map | nodes | tolerance | breakpoints | jumps | evaluations | build ms | "
+               "measured | dense |\n|---|---|---|---|---|---|---|---|---|\n";
+  for (const std::string& name : PiecewiseColorMaps::Names())
+  {
+    if (name == "default")
+    {
+      continue;
+    }
+    vtkNew<vtkVolumeProperty> p;
+    vtkNew<vtkPiecewiseFunction> opacity;
+    opacity->AddPoint(0.0, 0.0);
+    opacity->AddPoint(0.3, 0.8);
+    opacity->AddPoint(1.0, 0.2);
+    p->SetScalarOpacity(opacity);
+    std::string error;
+    if (!Check(PiecewiseColorMaps::Apply(name, 0.0, 1.0, p, error), name + ": " + error))
+    {
+      continue;
+    }
+    vtkColorTransferFunction* color = p->GetRGBTransferFunction();
+    const bool discretized = name == "paraview";
+    for (double tol : { 1e-3, 1e-4, 1e-6 })
+    {
+      vtkPiecewiseTransferFunction m;
+      Check(Build(m, p, tol, error), name + " builds: " + error);
+      const double dense = Deviation(m, p, -0.1, 1.1, 200000);
+      std::cout << "| " << name << " | " << color->GetSize() << " | " << tol << " | "
+                << m.GetNumberOfBreakpoints() << " | " << m.GetNumberOfJumps() << " | "
+                << m.GetNumberOfEvaluations() << " | " << std::fixed << std::setprecision(2)
+                << 1e3 * m.GetBuildTime() << std::defaultfloat << " | "
+                << Str(m.GetMeasuredDeviation()) << " | " << Str(dense) << " |\n";
+      // The bound is the tolerance; sampled chords are trusted from three
+      // probes, so a dense check may find a little more: 1.5x.
+      Check(dense <= 1.5 * tol, name + " at " + Str(tol) + ": deviation " + Str(dense));
+      Check(m.IsWithinTolerance(), name + " at " + Str(tol) + " reports within tolerance");
+      Check(m.GetNumberOfEvaluations() < 200000,
+        name + ": evaluations bounded, " + std::to_string(m.GetNumberOfEvaluations()));
+      if (discretized)
+      {
+        // 256 bins and the opacity's three nodes (two of them on bin edges).
+        Check(m.GetNumberOfBreakpoints() <= 256 + 3 && m.GetNumberOfJumps() >= 200,
+          "ParaView's default is its 256 steps, got " +
+            std::to_string(m.GetNumberOfBreakpoints()) + " breakpoints");
+      }
+      if (tol == 1e-3 && color->GetSize() >= 256)
+      {
+        // Dense presets are smooth: a tolerance of 1e-3 needs tens of pieces.
+        Check(m.GetNumberOfBreakpoints() < color->GetSize() / 2,
+          name + ": " + std::to_string(color->GetSize()) + " nodes merged into " +
+            std::to_string(m.GetNumberOfBreakpoints()) + " breakpoints at 1e-3");
+      }
+    }
+  }
+}
+
+// 2. Discretized maps: the lookup table's colours in every bin, exactly.
+void TestDiscretized()
+{
+  for (int logScale = 0; logScale < 2; ++logScale)
+  {
+    vtkNew<vtkDiscretizableColorTransferFunction> f;
+    const double lo = logScale ? 1.0 : -2.0, hi = logScale ? 1000.0 : 3.0;
+    f->AddRGBPoint(lo, 0.1, 0.2, 0.9);
+    f->AddRGBPoint(0.5 * (lo + hi), 0.9, 0.9, 0.9);
+    f->AddRGBPoint(hi, 0.8, 0.1, 0.1);
+    f->SetColorSpaceToDiverging();
+    f->DiscretizeOn();
+    f->SetNumberOfValues(37);
+    f->SetUseLogScale(logScale);
+    vtkNew<vtkPiecewiseFunction> o;
+    o->AddPoint(lo, 0.2);
+    o->AddPoint(hi, 0.6);
+    vtkNew<vtkVolumeProperty> p;
+    p->SetColor(f);
+    p->SetScalarOpacity(o);
+    vtkPiecewiseTransferFunction m;
+    std::string error;
+    Check(Build(m, p, 1e-6, error), "discretized builds: " + error);
+    const std::string what = logScale ? "log-scale discretized" : "discretized";
+    Check(m.GetNumberOfBreakpoints() == 38,
+      what + ": 37 bins have 38 edges, got " + std::to_string(m.GetNumberOfBreakpoints()));
+    Check(m.GetNumberOfJumps() >= 30, what + " map jumps at its bin edges");
+    double worst = 0.0;
+    for (int i = 0; i < 37 * 50; ++i)
+    {
+      // Bin centres and points near the edges, inside.
+      const double t = (i + 0.5) / (37 * 50.0);
+      const double s = logScale ? lo * std::pow(hi / lo, t) : lo + t * (hi - lo);
+      double rgb[3];
+      f->GetColor(s, rgb);
+      const Value v = m.Evaluate(s);
+      for (int k = 0; k < 3; ++k)
+      {
+        worst = std::max(worst, std::abs(v.L[k] - rgb[k]));
+      }
+      if (logScale)
+      {
+        continue; // the opacity is linear in the scalar, not in its log
+      }
+      worst = std::max(worst, std::abs(v.Tau - o->GetValue(s)));
+    }
+    Check(worst < 1e-12, what + " model is the lookup table exactly, off by " + Str(worst));
+    // A map with more values than the budget is refused, not bisected.
+    f->SetNumberOfValues(vtkPiecewiseTransferFunction::MaximumRefinedBreakpoints + 1);
+    error.clear();
+    Check(!Build(m, p, 1e-6, error) && !error.empty(), what + ": too many values refused");
+  }
+}
+
+// 3. IndexedLookup refused; a log-scale continuous map within tolerance.
+void TestRefusalsAndLogScale()
+{
+  vtkNew<vtkColorTransferFunction> f;
+  f->AddRGBPoint(1.0, 0.0, 0.0, 1.0);
+  f->AddRGBPoint(100.0, 1.0, 0.0, 0.0);
+  vtkNew<vtkPiecewiseFunction> o;
+  o->AddPoint(1.0, 0.1);
+  o->AddPoint(100.0, 0.9);
+  vtkNew<vtkVolumeProperty> p;
+  p->SetColor(f);
+  p->SetScalarOpacity(o);
+  vtkPiecewiseTransferFunction m;
+  std::string error;
+  f->IndexedLookupOn();
+  Check(!Build(m, p, 1e-6, error) && error.find("IndexedLookup") != std::string::npos,
+    "IndexedLookup is refused with a message, got '" + error + "'");
+  f->IndexedLookupOff();
+  f->SetScaleToLog10();
+  Check(Build(m, p, 1e-5, error), "log scale builds: " + error);
+  const double d = Deviation(m, p, 0.5, 120.0, 100000);
+  Check(d <= 1.5e-5, "log-scale colour within tolerance, deviation " + Str(d));
+  Check(m.GetNumberOfBreakpoints() > 4, "log scale is not linear: refined");
+  // The step colour space: constant intervals of the next node's colour.
+  f->SetScaleToLinear();
+  f->SetColorSpaceToStep();
+  Check(Build(m, p, 1e-6, error) && m.GetNumberOfBreakpoints() == 2,
+    "a two-node step map is one constant interval");
+  double rgb[3];
+  f->GetColor(50.0, rgb);
+  Check(std::abs(m.Evaluate(50.0).L[0] - rgb[0]) < 1e-15 &&
+      std::abs(m.Evaluate(50.0).L[2] - rgb[2]) < 1e-15,
+    "the step colour space takes VTK's colour");
+}
+} // namespace
+
+int TestPiecewiseColorMaps(int, char*[])
+{
+  TestNamedMaps();
+  TestDiscretized();
+  TestRefusalsAndLogScale();
+  return PiecewiseTest::Result();
+}
