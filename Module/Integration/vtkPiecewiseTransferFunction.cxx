@@ -607,7 +607,8 @@ void vtkPiecewiseTransferFunction::MergeWithin(Bounds&& bounds)
   // its slope lies in the intersection over m of
   // [(lo_m - v_i) / (x_m - x_i), (hi_m - v_i) / (x_m - x_i)] per channel.
   // That cone only narrows as m grows, so one pass finds the farthest k
-  // (O(n) in all); jumps end a run.
+  // (O(n) in all). A jump is a breakpoint with two values, both bounded:
+  // only jumps smaller than the tolerance can be merged away.
   std::vector<double> x;
   std::vector<Value> left, right;
   x.push_back(this->X[0]);
@@ -637,21 +638,21 @@ void vtkPiecewiseTransferFunction::MergeWithin(Bounds&& bounds)
       {
         reach = k;
       }
-      const Value& l = this->Left[k];
-      const Value& r = this->Right[k];
-      if (!(l.Tau == r.Tau && l.L[0] == r.L[0] && l.L[1] == r.L[1] && l.L[2] == r.L[2]))
-      {
-        break; // a jump ends the run
-      }
-      double lo[4], hi[4];
-      bounds(l, lo, hi);
+      // Breakpoint k in the middle of a chord: the chord must pass within
+      // the bounds of both its sides (a jump larger than the bounds' width
+      // empties the cone and so ends the run).
       bool open = true;
-      for (int c = 0; c < 4; ++c)
+      for (const Value* side : { &this->Left[k], &this->Right[k] })
       {
-        const double v0 = channel(this->Right[i], c);
-        coneLo[c] = std::max(coneLo[c], (lo[c] - v0) / dx);
-        coneHi[c] = std::min(coneHi[c], (hi[c] - v0) / dx);
-        open = open && coneLo[c] <= coneHi[c];
+        double lo[4], hi[4];
+        bounds(*side, lo, hi);
+        for (int c = 0; c < 4; ++c)
+        {
+          const double v0 = channel(this->Right[i], c);
+          coneLo[c] = std::max(coneLo[c], (lo[c] - v0) / dx);
+          coneHi[c] = std::min(coneHi[c], (hi[c] - v0) / dx);
+          open = open && coneLo[c] <= coneHi[c];
+        }
       }
       if (!open)
       {

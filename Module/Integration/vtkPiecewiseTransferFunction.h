@@ -22,7 +22,8 @@
  *   until every chord is within a quarter of the tolerance;
  * - then runs that one chord follows within the rest of the tolerance are
  *   merged into one piece (a smooth 256-node preset becomes tens of
- *   pieces): a greedy pass over the slope cone, O(n), that keeps jumps.
+ *   pieces): a greedy pass over the slope cone, O(n), that keeps every
+ *   jump larger than the tolerance allows (a discretized map's steps).
  * The refinement has a budget (MaximumRefinedBreakpoints), and the model's
  * deviation from VTK is measured after the build (GetMeasuredDeviation()).
  * IndexedLookup maps are refused: they have no colours between their
@@ -96,9 +97,10 @@ public:
    * in tau everywhere (the units of a pixel-error budget: an image then
    * differs by at most colorTolerance + 2 relativeTauTolerance L_max, to
    * first order; Documentation/transfer-functions.md derives it). The model is linear between
-   * breakpoints, so checking the removed ones is exact. Jumps, the ends and
-   * the edges of transparent regions (tau = 0 cannot become tau > 0 under a
-   * relative bound) are kept.
+   * breakpoints, so checking the removed ones is exact (at a jump, both
+   * sides). The ends, jumps wider than twice the tolerance and the edges of
+   * transparent regions (tau = 0 cannot become tau > 0 under a relative
+   * bound) are kept.
    */
   vtkPiecewiseTransferFunction Simplified(
     double colorTolerance, double relativeTauTolerance) const;

@@ -56,6 +56,11 @@ vtk_add_test_cxx(PiecewiseRenderingOpenGLCxxTests pt_tests
 vtk_add_test_cxx(PiecewiseRenderingOpenGLCxxTests pt_tests
   NO_DATA NO_VALID NO_OUTPUT DISABLE_FLOATING_POINT_EXCEPTIONS
   TestPiecewiseProjectedTetrahedraFilterMatch.cxx)
+# The colour maps people use, on the real meshes, against the float filter.
+set(TestPiecewiseProjectedTetrahedraColorMaps_ARGS --data-dir "${PIECEWISE_DATA_DIR}")
+vtk_add_test_cxx(PiecewiseRenderingOpenGLCxxTests pt_tests
+  NO_DATA NO_VALID NO_OUTPUT DISABLE_FLOATING_POINT_EXCEPTIONS
+  TestPiecewiseProjectedTetrahedraColorMaps.cxx)
 vtk_test_cxx_executable(PiecewiseRenderingOpenGLCxxTests pt_tests
   RENDERING_FACTORY DISABLE_FLOATING_POINT_EXCEPTIONS)
 target_link_libraries(PiecewiseRenderingOpenGLCxxTests PRIVATE PiecewiseToolsScene)

@@ -7,13 +7,15 @@
 // MPVO order needed no fallback on the convex generated mesh.
 //
 // With --benchmark [--data-dir DIR] [--size N] [--frames F] [--only SCENE]
-// [--kernel NAME]: ms per frame (median of F renders, default 11, the camera
+// [--kernel NAME] [--colormap LIST] [--slab-tolerance T]: ms per frame (median of F renders, default 11, the camera
 // turning 1 degree per frame so every frame sorts) of VTK's
 // vtkProjectedTetrahedraMapper and of this mapper with each kernel (or only
 // NAME), on the generated scene (resolution 16) and the real scenes (or only
 // the one named SCENE: scene(16), post.vtk, disk_out_ref.ex2), in one N x N
-// window (default 512); prints a Markdown table. Nothing is asserted on
-// timings. The filters are for profiling one mapper.
+// window (default 512), and the first frame of each; with --colormap, each
+// scene with each colour map of LIST (Module/Tools/PiecewiseColorMaps.h);
+// prints a Markdown table. Nothing is asserted on timings. The filters are
+// for profiling one mapper.
 #include "vtkCamera.h"
 #include "vtkDataSet.h"
 #include "vtkFloatArray.h"
@@ -34,6 +36,7 @@
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
 
+#include "PiecewiseColorMaps.h"
 #include "PiecewiseScene.h"
 #include "PiecewiseTestUtilities.h"
 
@@ -111,10 +114,17 @@ double CheckFloatImage(vtkPiecewiseProjectedTetrahedraMapper* mapper, int width,
 /// Median ms per frame of each mapper on one scene in `window`, the mappers
 /// interleaved frame by frame so that load on the machine affects them alike.
 /// With `readBack` set for a mapper, its float image is fetched every frame.
+/// `first` (if given) gets each mapper's first frame: its preparation of the
+/// mesh, the transfer-function model, the slabs and its shaders.
 std::vector<double> MillisecondsPerFrame(vtkRenderWindow* window, vtkRenderer* renderer,
   const std::vector<vtkSmartPointer<vtkAbstractVolumeMapper>>& mappers,
-  const std::vector<bool>& readBack, vtkVolumeProperty* property, vtkCamera* view, int frames)
+  const std::vector<bool>& readBack, vtkVolumeProperty* property, vtkCamera* view, int frames,
+  std::vector<double>* first = nullptr)
 {
+  if (first)
+  {
+    first->assign(mappers.size(), 0.0);
+  }
   std::vector<vtkSmartPointer<vtkVolume>> volumes;
   renderer->RemoveAllViewProps();
   for (const auto& mapper : mappers)
@@ -149,6 +159,10 @@ std::vector<double> MillisecondsPerFrame(vtkRenderWindow* window, vtkRenderer* r
       {
         ms[m].push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
       }
+      else if (f == -2 && first)
+      {
+        (*first)[m] = std::chrono::duration<double, std::milli>(t1 - t0).count();
+      }
     }
   }
   renderer->RemoveAllViewProps();
@@ -164,7 +178,8 @@ std::vector<double> MillisecondsPerFrame(vtkRenderWindow* window, vtkRenderer* r
 int Benchmark(int argc, char* argv[])
 {
   int size = 512, frames = 11;
-  std::string only, onlyKernel;
+  std::string only, onlyKernel, maps = "default";
+  double slabTolerance = -1.0; // the mapper's default
   for (int i = 1; i + 1 < argc; ++i)
   {
     if (!std::strcmp(argv[i], "--only"))
@@ -183,6 +198,14 @@ int Benchmark(int argc, char* argv[])
     {
       frames = std::max(1, std::atoi(argv[i + 1]));
     }
+    else if (!std::strcmp(argv[i], "--colormap"))
+    {
+      maps = argv[i + 1];
+    }
+    else if (!std::strcmp(argv[i], "--slab-tolerance"))
+    {
+      slabTolerance = std::atof(argv[i + 1]);
+    }
   }
   vtkNew<vtkRenderWindow> window;
   window->SetSize(size, size);
@@ -197,6 +220,7 @@ int Benchmark(int argc, char* argv[])
     vtkSmartPointer<vtkDataSet> Data;
     vtkSmartPointer<vtkVolumeProperty> Property;
     vtkSmartPointer<vtkCamera> Camera;
+    double Range[2];
   };
   std::vector<Input> inputs;
   {
@@ -204,7 +228,7 @@ int Benchmark(int argc, char* argv[])
     source->SetResolution(16);
     source->Update();
     Input in{ "scene(16)", source->GetOutput(), vtkSmartPointer<vtkVolumeProperty>::New(),
-      vtkSmartPointer<vtkCamera>::New() };
+      vtkSmartPointer<vtkCamera>::New(), { 0.0, 1.0 } };
     vtkPiecewiseSceneSource::ConfigureProperty(in.Property);
     renderer->ResetCamera(source->GetOutput()->GetBounds());
     renderer->GetActiveCamera()->Azimuth(30);
@@ -221,7 +245,7 @@ int Benchmark(int argc, char* argv[])
     PiecewiseScene::Scene scene;
     std::string error;
     Input in{ file.first, nullptr, vtkSmartPointer<vtkVolumeProperty>::New(),
-      vtkSmartPointer<vtkCamera>::New() };
+      vtkSmartPointer<vtkCamera>::New(), { 0.0, 1.0 } };
     if (dir.empty() ||
       !PiecewiseScene::Load(dir + "/" + file.first, file.second, nullptr, scene, error) ||
       !PiecewiseScene::DefaultView(scene, in.Property, in.Camera))
@@ -234,15 +258,44 @@ int Benchmark(int argc, char* argv[])
     tetra->SetInputData(scene.Data);
     tetra->Update();
     in.Data = tetra->GetOutput();
+    in.Range[0] = scene.Range[0];
+    in.Range[1] = scene.Range[1];
     inputs.push_back(in);
   }
+  // Each scene with each colour map of --colormap (comma-separated names of
+  // Module/Tools/PiecewiseColorMaps.h).
+  {
+    std::vector<Input> mapped;
+    std::istringstream list(maps);
+    std::string map;
+    while (std::getline(list, map, ','))
+    {
+      for (const Input& in : inputs)
+      {
+        Input m = in;
+        m.Property = vtkSmartPointer<vtkVolumeProperty>::New();
+        m.Property->DeepCopy(in.Property);
+        std::string error;
+        if (!PiecewiseColorMaps::Apply(map, in.Range[0], in.Range[1], m.Property, error))
+        {
+          std::cout << "benchmark: " << error << "\n";
+          return EXIT_FAILURE;
+        }
+        m.Name = in.Name + (map == "default" ? "" : " / " + map);
+        mapped.push_back(m);
+      }
+    }
+    inputs.swap(mapped);
+  }
 
+  std::cout << "Each cell: median ms per frame (ratio to VTK PT); first frame in ms below it "
+               "(mesh, model, slabs and shaders)\n";
   std::cout << "| scene | tetrahedra | slabs | VTK PT | Homogeneous | Linear | PartialPre | Pre | "
                "Linear + GetFloatImage() |\n|---|---|---|---|---|---|---|---|---|\n";
   std::cout << std::fixed;
   for (const Input& in : inputs)
   {
-    if (!only.empty() && in.Name != only)
+    if (!only.empty() && in.Name.compare(0, only.size(), only) != 0)
     {
       continue;
     }
@@ -265,12 +318,17 @@ int Benchmark(int argc, char* argv[])
       auto mapper = vtkSmartPointer<vtkPiecewiseProjectedTetrahedraMapper>::New();
       mapper->SetInputData(in.Data);
       mapper->SetRayIntegrator(MakeIntegrator(name));
+      if (slabTolerance >= 0.0)
+      {
+        mapper->SetSlabTolerance(slabTolerance);
+      }
       mappers.push_back(mapper);
       readBack.push_back(k == 4);
       columns.push_back(1 + k);
     }
-    const std::vector<double> ms =
-      MillisecondsPerFrame(window, renderer, mappers, readBack, in.Property, in.Camera, frames);
+    std::vector<double> first;
+    const std::vector<double> ms = MillisecondsPerFrame(
+      window, renderer, mappers, readBack, in.Property, in.Camera, frames, &first);
     for (size_t m = 1; m < mappers.size(); ++m)
     {
       // Slabs: the cells cut at the model's breakpoints, transparent ones
@@ -279,14 +337,14 @@ int Benchmark(int argc, char* argv[])
         vtkPiecewiseProjectedTetrahedraMapper::SafeDownCast(mappers[m])->GetNumberOfSlabs());
     }
     std::cout << "| " << in.Name << " | " << in.Data->GetNumberOfCells() << " | " << slabs
-              << " | " << std::setprecision(1) << ms[0];
+              << " | " << std::setprecision(1) << ms[0] << "<br>" << first[0];
     size_t m = 1;
     for (int column = 1; column < 6; ++column)
     {
       if (m < columns.size() && columns[m] == column)
       {
         std::cout << " | " << std::setprecision(1) << ms[m] << " (" << std::setprecision(2)
-                  << ms[m] / ms[0] << "x)";
+                  << ms[m] / ms[0] << "x)<br>" << std::setprecision(0) << first[m];
         ++m;
       }
       else

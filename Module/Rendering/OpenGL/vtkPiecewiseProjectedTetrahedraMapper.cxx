@@ -277,6 +277,8 @@ public:
   };
   std::vector<Tet> Tets;
   double LongestChord = 0.0; // the largest cell bounding-box diagonal
+  // The integrator's models simplified within SlabTolerance (Render).
+  vtkPiecewiseTransferFunction SlabModel, SlabColorModel;
 
   // Slabs: each cell cut at the breakpoints inside its scalar range into
   // convex pieces lying in one interval of the model (one piece when none
@@ -1143,6 +1145,8 @@ vtkCxxSetObjectMacro(
 //------------------------------------------------------------------------------
 vtkPiecewiseProjectedTetrahedraMapper::vtkPiecewiseProjectedTetrahedraMapper()
   : RayIntegrator(nullptr)
+  , SlabTolerance(5e-4)
+  , NumberOfSlabBreakpoints(0)
   , Kernel(KERNEL_NONE)
   , VisibilitySort(SORT_MPVO)
   , NumberOfTetrahedra(0)
@@ -1316,16 +1320,39 @@ void vtkPiecewiseProjectedTetrahedraMapper::Render(vtkRenderer* renderer, vtkVol
   integrator->Initialize(volume, scalars);
   // The opacity's model (the second of two dependent components' models)
   // and for two dependent components the colour's.
-  const vtkPiecewiseTransferFunction* model = integrator->IsValid()
+  const vtkPiecewiseTransferFunction* fullModel = integrator->IsValid()
     ? integrator->GetTransferFunctionModel(layout == LAYOUT_LA ? 1 : 0)
     : nullptr;
-  const vtkPiecewiseTransferFunction* colorModel =
-    layout == LAYOUT_LA && model ? integrator->GetTransferFunctionModel(0) : nullptr;
-  if (!model || model->GetNumberOfBreakpoints() == 0 ||
-    (layout == LAYOUT_LA && (!colorModel || colorModel->GetNumberOfBreakpoints() == 0)))
+  const vtkPiecewiseTransferFunction* fullColorModel =
+    layout == LAYOUT_LA && fullModel ? integrator->GetTransferFunctionModel(0) : nullptr;
+  if (!fullModel || fullModel->GetNumberOfBreakpoints() == 0 ||
+    (layout == LAYOUT_LA && (!fullColorModel || fullColorModel->GetNumberOfBreakpoints() == 0)))
   {
     return; // the integrator reported why; it would add nothing to any ray
   }
+  // The models the slabs and the kernel use: the integrator's, simplified
+  // within the slab tolerance (half to L, half to tau: a relative tau
+  // error e moves a pixel by at most 2 e L_max).
+  {
+    // Direct colours (four components) are the data's, not the model's.
+    double lmax = std::max(fullModel->GetMaximumLuminance(),
+      fullColorModel ? fullColorModel->GetMaximumLuminance() : 0.0);
+    for (int c = 0; layout == LAYOUT_RGBA && c < 3; ++c)
+    {
+      lmax = std::max(lmax, scalars->GetRange(c)[1] * colorScale);
+    }
+    const double tol = this->SlabTolerance;
+    internals->SlabModel = fullModel->Simplified(0.5 * tol, 0.25 * tol / std::max(lmax, 1e-300));
+    if (fullColorModel)
+    {
+      internals->SlabColorModel =
+        fullColorModel->Simplified(0.5 * tol, 0.25 * tol / std::max(lmax, 1e-300));
+    }
+  }
+  const vtkPiecewiseTransferFunction* model = &internals->SlabModel;
+  const vtkPiecewiseTransferFunction* colorModel =
+    fullColorModel ? &internals->SlabColorModel : nullptr;
+  this->NumberOfSlabBreakpoints = model->GetNumberOfBreakpoints();
   if (!internals->UpdateMesh(this, input, scalars, cellFlag, layout, colorScale))
   {
     return;

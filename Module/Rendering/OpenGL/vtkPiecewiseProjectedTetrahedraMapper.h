@@ -16,8 +16,8 @@
  *
  * Transfer-function nodes: each tetrahedron is cut at the iso-values of the
  * breakpoints of the integrator's model
- * (vtkPiecewiseRayIntegrator::GetTransferFunctionModel) that fall inside its
- * scalar range into convex slabs, each inside one interval of the model where
+ * (vtkPiecewiseRayIntegrator::GetTransferFunctionModel), simplified within
+ * SlabTolerance, that fall inside its scalar range into convex slabs, each inside one interval of the model where
  * L and tau are linear; a fragment of a slab is then exactly one piece of the
  * C++ core's split, integrated in GLSL by the kernel of the integrator set
  * with SetRayIntegrator():
@@ -115,6 +115,30 @@ public:
     KERNEL_PRE_INTEGRATION
   };
 
+  ///@{
+  /**
+   * The pixel error the slabs may add to the integrator's own image
+   * (vtkPiecewiseRayCastImageFilter with the same integrator), in final
+   * premultiplied colour units: the integrator's transfer-function model is
+   * simplified before the cells are cut, dropping breakpoints while L stays
+   * within SlabTolerance / 2 and tau within a relative SlabTolerance /
+   * (4 L_max) of it, which bounds the difference by SlabTolerance to first
+   * order (Documentation/transfer-functions.md). A smooth 256-node preset
+   * then needs tens of slabs per cell range instead of one per node; the
+   * steps of a discretized map stay unless they are smaller than
+   * SlabTolerance (ParaView's default map: steps of 1/255 to 2/255, so from
+   * 4e-3 on its staircase is drawn as the line through it). 0 keeps every
+   * breakpoint.
+   * Default 5e-4 (1/8 of an 8-bit step, half the 1e-3 at which an image
+   * is said to match).
+   */
+  vtkSetClampMacro(SlabTolerance, double, 0.0, 1.0);
+  vtkGetMacro(SlabTolerance, double);
+  ///@}
+
+  /// Breakpoints of the (simplified) model the last render cut the cells at.
+  vtkGetMacro(NumberOfSlabBreakpoints, int);
+
   /// The kernel used for `integrator` (KERNEL_NONE: not supported).
   static int GetKernelFor(vtkUnstructuredGridVolumeRayIntegrator* integrator);
 
@@ -180,6 +204,8 @@ protected:
   ~vtkPiecewiseProjectedTetrahedraMapper() override;
 
   vtkUnstructuredGridVolumeRayIntegrator* RayIntegrator;
+  double SlabTolerance;
+  int NumberOfSlabBreakpoints;
   int Kernel;
   int VisibilitySort;
   vtkIdType NumberOfTetrahedra;
