@@ -15,6 +15,7 @@ vtk_add_test_cxx(PiecewiseIntegrationCxxTests tests
   TestPiecewiseZSweepMapper.cxx)
 # Real datasets: skipped with a message when PIECEWISE_DATA_DIR has none.
 set(TestPiecewiseRealScenes_ARGS --data-dir "${PIECEWISE_DATA_DIR}")
+set(TestPiecewiseColorMaps_ARGS --data-dir "${PIECEWISE_DATA_DIR}")
 set(TestPiecewiseAdaptiveIntegrator_ARGS --data-dir "${PIECEWISE_DATA_DIR}")
 vtk_add_test_cxx(PiecewiseIntegrationCxxTests tests
   NO_DATA NO_VALID NO_OUTPUT

@@ -8,9 +8,25 @@
 // 2. discretized maps are their steps: at most NumberOfValues pieces, the
 //    lookup table's colours exactly, also in log scale;
 // 3. IndexedLookup is refused with a message; the model is built once per
-//    change of the property.
+//    change of the property;
+// 4. whole images of post.vtk and disk_out_ref.ex2 with each map (and log
+//    scales) through vtkPiecewiseRayCastImageFilter against the reference
+//    integrator: the adaptive integrator within its Tolerance at every
+//    pixel, the linear one within the image error its model tolerance
+//    allows (Documentation/transfer-functions.md).
 #include "PiecewiseColorMaps.h"
+#include "PiecewiseScene.h"
 #include "PiecewiseTestUtilities.h"
+
+#include "vtkCamera.h"
+#include "vtkDataSet.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkPiecewiseAdaptiveIntegrator.h"
+#include "vtkPiecewiseLinearIntegrator.h"
+#include "vtkPiecewiseRayCastImageFilter.h"
+#include "vtkPiecewiseReferenceIntegrator.h"
+#include "vtkPointData.h"
 
 #include "vtkColorTransferFunction.h"
 #include "vtkDiscretizableColorTransferFunction.h"
@@ -19,11 +35,13 @@
 #include "vtkPiecewiseTransferFunction.h"
 #include "vtkVolumeProperty.h"
 
+#include <chrono>
 #include <cmath>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace
 {
@@ -216,12 +234,129 @@ void TestRefusalsAndLogScale()
       std::abs(m.Evaluate(50.0).L[2] - rgb[2]) < 1e-15,
     "the step colour space takes VTK's colour");
 }
+
+std::vector<float> Render(vtkDataSet* data, vtkVolumeProperty* property, vtkCamera* camera,
+  vtkUnstructuredGridVolumeRayIntegrator* integrator, int size)
+{
+  vtkNew<vtkPiecewiseRayCastImageFilter> filter;
+  filter->SetInputData(data);
+  filter->SetVolumeProperty(property);
+  filter->SetCamera(camera);
+  filter->SetImageSize(size, size);
+  filter->SetRayIntegrator(integrator);
+  filter->Update();
+  auto* rgba = vtkFloatArray::SafeDownCast(filter->GetOutput()->GetPointData()->GetArray("RGBA"));
+  return rgba ? std::vector<float>(rgba->GetPointer(0), rgba->GetPointer(0) + rgba->GetNumberOfValues())
+              : std::vector<float>();
+}
+
+double MaxDifference(const std::vector<float>& a, const std::vector<float>& b)
+{
+  if (a.size() != b.size() || a.empty())
+  {
+    return HUGE_VAL;
+  }
+  double worst = 0.0;
+  for (size_t i = 0; i < a.size(); ++i)
+  {
+    worst = std::max(worst, std::abs(double(a[i]) - b[i]));
+  }
+  return worst;
+}
+
+// 4. The integrators against the reference with real maps on real meshes.
+void TestImages(const std::string& dir)
+{
+  const int size = 40;
+  struct Case
+  {
+    const char* File;
+    const char* Array;
+    const char* Map;
+    bool Log; // the colour map in log scale (the scalars are positive)
+  };
+  const Case cases[] = { { "post.vtk", "Pressure", "paraview", false },
+    { "post.vtk", "Pressure", "viridis", false }, { "post.vtk", "Pressure", "cividis", false },
+    { "post.vtk", "Pressure", "turbo", false }, { "post.vtk", "Pressure", "vedo", false },
+    { "post.vtk", "Pressure", "rainbow-hsv", false },
+    { "post.vtk", "Pressure", "spectrum-step", false },
+    { "disk_out_ref.ex2", "Temp", "paraview", true },
+    { "disk_out_ref.ex2", "Temp", "blue-orange", true } };
+  std::cout << "| scene | map | Adaptive max | Linear max | Linear bound | max alpha | reference s "
+               "|\n|---|---|---|---|---|---|---|\n";
+  for (const Case& c : cases)
+  {
+    PiecewiseScene::Scene scene;
+    std::string error;
+    vtkNew<vtkVolumeProperty> property;
+    vtkNew<vtkCamera> camera;
+    const std::string what = std::string(c.File) + " / " + c.Map + (c.Log ? " (log)" : "");
+    if (!Check(PiecewiseScene::Load(dir + "/" + c.File, c.Array, nullptr, scene, error) &&
+          PiecewiseScene::DefaultView(scene, property, camera) &&
+          PiecewiseColorMaps::Apply(c.Map, scene.Range[0], scene.Range[1], property, error),
+          what + ": " + error))
+    {
+      continue;
+    }
+    if (c.Log)
+    {
+      Check(scene.Range[0] > 0.0, what + ": positive scalars for a log scale");
+      auto* f = property->GetRGBTransferFunction();
+      auto* d = vtkDiscretizableColorTransferFunction::SafeDownCast(f);
+      if (d)
+      {
+        d->SetUseLogScale(1);
+      }
+      else
+      {
+        f->SetScaleToLog10();
+      }
+    }
+    vtkNew<vtkPiecewiseReferenceIntegrator> reference;
+    // Its quadrature to 1e-10 instead of 1e-12 and its model to 1e-7
+    // instead of 1e-9, ten times finer than the linear integrator's: a
+    // curved 256-node map at 1e-9 has 10^5 breakpoints, and the quadrature
+    // of each piece a segment crosses makes a 40 x 40 image take minutes.
+    // The bounds below add the reference's own.
+    reference->SetTolerance(1e-10);
+    reference->SetModelTolerance(1e-7);
+    vtkNew<vtkPiecewiseAdaptiveIntegrator> adaptive;
+    vtkNew<vtkPiecewiseLinearIntegrator> linear;
+    const auto t0 = std::chrono::steady_clock::now();
+    const std::vector<float> ref = Render(scene.Data, property, camera, reference, size);
+    const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    float alpha = 0.0f;
+    for (size_t i = 3; i < ref.size(); i += 4)
+    {
+      alpha = std::max(alpha, ref[i]);
+    }
+    Check(alpha > 0.05f, what + ": the reference image shows the volume");
+    const double da = MaxDifference(Render(scene.Data, property, camera, adaptive, size), ref);
+    const double dl = MaxDifference(Render(scene.Data, property, camera, linear, size), ref);
+    // The linear integrator's model follows VTK within its tolerance t in
+    // colour and in opacity per unit distance; along a ray of at most the
+    // mesh's diagonal (10 unit distances in the default view) the image
+    // moves by at most t (1 + 10 L_max), plus float rounding of the output.
+    auto imageBound = [](double t) { return t * (1.0 + 10.0 * 1.0); };
+    const double referenceBound = imageBound(reference->GetModelTolerance());
+    const double bound =
+      imageBound(linear->GetTransferFunctionTolerance()) + referenceBound + 1e-6;
+    std::cout << "| " << c.File << " | " << c.Map << (c.Log ? " (log)" : "") << " | "
+              << Str(da) << " | " << Str(dl) << " | " << Str(bound) << " | " << Str(alpha)
+              << " | " << Str(seconds) << " |\n";
+    Check(da <= adaptive->GetTolerance() + referenceBound,
+      what + ": adaptive off by " + Str(da) + ", above its tolerance");
+    Check(dl <= bound, what + ": linear off by " + Str(dl) + ", above " + Str(bound));
+  }
+}
 } // namespace
 
-int TestPiecewiseColorMaps(int, char*[])
+int TestPiecewiseColorMaps(int argc, char* argv[])
 {
   TestNamedMaps();
   TestDiscretized();
   TestRefusalsAndLogScale();
+  TestImages(PiecewiseTest::DataDirectory(argc, argv));
   return PiecewiseTest::Result();
 }
