@@ -10,6 +10,11 @@ endif ()
 
 # Must precede vtk_module_build, else CMAKE_DESTINATION is absolute and rejected.
 include(GNUInstallDirs)
+# Installed executables (bin/) and libraries (lib/) find the Piecewise
+# libraries relative to themselves: an install anywhere runs without
+# LD_LIBRARY_PATH (VTK itself is on the system's path).
+file(RELATIVE_PATH piecewise_bin_to_lib "/${CMAKE_INSTALL_BINDIR}" "/${CMAKE_INSTALL_LIBDIR}")
+set(CMAKE_INSTALL_RPATH "$ORIGIN/${piecewise_bin_to_lib};$ORIGIN")
 include(CTest)
 
 option(BUILD_SHARED_LIBS "Build shared libraries" ON)

@@ -23,10 +23,22 @@ step("${CMAKE_COMMAND}" -S "${SOURCE_DIR}/examples/consumer" -B "${WORK_DIR}/con
   "-DCMAKE_PREFIX_PATH=${prefix}" -DCMAKE_BUILD_TYPE=Release)
 step("${CMAKE_COMMAND}" --build "${WORK_DIR}/consumer")
 step("${WORK_DIR}/consumer/piecewise-consumer")
+# The installed tools run from the prefix alone (their run path), without
+# LD_LIBRARY_PATH: the README's install example.
+foreach (tool IN ITEMS piecewise-bench piecewise-atlas)
+  if (NOT EXISTS "${prefix}/bin/${tool}")
+    message(FATAL_ERROR "not installed: bin/${tool}")
+  endif ()
+  execute_process(COMMAND "${CMAKE_COMMAND}" -E env --unset=LD_LIBRARY_PATH
+    "${prefix}/bin/${tool}" --help RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if (NOT rc EQUAL 0 OR NOT out MATCHES "usage")
+    message(FATAL_ERROR "installed ${tool} --help failed (${rc}):\n${out}\n${err}")
+  endif ()
+endforeach ()
 # The installed Python package imports from the install prefix alone.
 if (PYTHON)
   file(GLOB site "${prefix}/lib*/python3/site-packages")
-  step("${CMAKE_COMMAND}" -E env "PYTHONPATH=${site}" "${PYTHON}" -c
+  step("${CMAKE_COMMAND}" -E env --unset=LD_LIBRARY_PATH "PYTHONPATH=${site}" "${PYTHON}" -c
     "import piecewise; piecewise.vtkPiecewiseLinearIntegrator(); print('installed python package ok')")
 endif ()
 message(STATUS "consumer built and ran against ${prefix}")
