@@ -149,9 +149,45 @@ check(PT.GetKernelFor(piecewise.vtkPiecewiseLinearIntegrator()) == PT.KERNEL_LIN
 check(PT.GetKernelFor(piecewise.vtkPiecewisePartialPreIntegrator()) == PT.KERNEL_PSI_TABLE,
       "PT mapper: the partial pre-integrator's GPU kernel")
 pt = PT()
+check(pt.GetRayIntegrator() is not None
+      and pt.GetRayIntegrator().GetClassName() == "vtkPiecewiseLinearIntegrator",
+      "PT mapper: the documented default integrator before any render")
 pt.SetRayIntegrator(piecewise.vtkPiecewiseHomogeneousIntegrator())
 check(pt.GetRayIntegrator().GetClassName() == "vtkPiecewiseHomogeneousIntegrator",
       "PT mapper keeps its integrator")
+
+# The float image as numpy, top row first, from the filter and the mapper;
+# the mapper's image outlives its window.
+import numpy
+from vtkmodules.vtkRenderingCore import vtkRenderer, vtkRenderWindow
+
+array = piecewise.float_image_to_numpy(render)
+check(array.shape == (16, 24, 4) and array.dtype == numpy.float32, "numpy H x W x 4 float32")
+check(array[0, 5, 3] == rgba.GetComponent(15 * 24 + 5, 3)
+      and array[15, 5, 3] == rgba.GetComponent(5, 3), "numpy rows top first")
+pt_volume = vtkVolume()
+pt_volume.SetMapper(pt)
+pt_volume.SetProperty(prop)
+pt.SetInputConnection(scene.GetOutputPort())
+renderer = vtkRenderer()
+renderer.AddVolume(pt_volume)
+window = vtkRenderWindow()
+window.SetOffScreenRendering(1)
+window.SetSize(40, 30)
+window.AddRenderer(renderer)
+renderer.ResetCamera()
+window.Render()
+window.Finalize()  # closes the window: its framebuffers are released
+del window
+shown = piecewise.float_image_to_numpy(pt)
+check(shown.shape == (30, 40, 4) and shown[..., 3].max() > 0.05,
+      "the mapper's float image after its window closed: %s, max alpha %g"
+      % (shown.shape, shown[..., 3].max()))
+try:
+    piecewise.float_image_to_numpy(PT())
+    check(False, "an unrendered mapper has no image: ValueError")
+except ValueError:
+    pass
 
 if failures:
     print(len(failures), "failure(s)", file=sys.stderr)

@@ -334,6 +334,8 @@ public:
   vtkNew<vtkImageData> Image;
   vtkWeakPointer<vtkOpenGLRenderWindow> ImageWindow;
   bool ImageStale = false;
+  /// Read the float framebuffer into Image when a render left it unread.
+  void ReadImage();
 
   bool WarnedSkipped = false;
 
@@ -1115,6 +1117,12 @@ vtkShaderProgram* vtkPiecewiseProjectedTetrahedraMapper::vtkInternals::ReadyProg
 void vtkPiecewiseProjectedTetrahedraMapper::vtkInternals::ReleaseGraphicsResources(
   vtkWindow* window)
 {
+  // The float image outlives its framebuffer: read it now if nobody has
+  // (a window being closed still has its context).
+  if (this->ImageStale && window && this->ImageWindow.GetPointer() == window)
+  {
+    this->ReadImage();
+  }
   this->VBO->ReleaseGraphicsResources();
   this->SlabsUploaded = false;
   this->IBO->ReleaseGraphicsResources();
@@ -1155,6 +1163,9 @@ vtkPiecewiseProjectedTetrahedraMapper::vtkPiecewiseProjectedTetrahedraMapper()
   , LastSortTime(0.0)
   , Internals(new vtkInternals)
 {
+  // The documented default, visible (and adjustable) before the first render.
+  vtkNew<vtkPiecewiseLinearIntegrator> linear;
+  this->SetRayIntegrator(linear);
 }
 
 //------------------------------------------------------------------------------
@@ -1212,14 +1223,27 @@ double vtkPiecewiseProjectedTetrahedraMapper::GetSpecialFunctionFitError()
 vtkImageData* vtkPiecewiseProjectedTetrahedraMapper::GetFloatImage()
 {
   vtkInternals* internals = this->Internals;
-  vtkOpenGLRenderWindow* renWin = internals->ImageWindow;
-  if (internals->ImageStale && renWin)
+  if (internals->ImageStale && !internals->ImageWindow)
+  {
+    vtkErrorMacro("GetFloatImage(): the render window of the last render is gone and its "
+                  "framebuffer with it; the image is empty.");
+    internals->ImageStale = false;
+  }
+  internals->ReadImage();
+  return internals->Image;
+}
+
+//------------------------------------------------------------------------------
+void vtkPiecewiseProjectedTetrahedraMapper::vtkInternals::ReadImage()
+{
+  vtkOpenGLRenderWindow* renWin = this->ImageWindow;
+  if (this->ImageStale && renWin)
   {
     // Read the float framebuffer of the last render.
     renWin->MakeCurrent();
     vtkOpenGLState* ostate = renWin->GetState();
-    const int width = internals->FBOSize[0], height = internals->FBOSize[1];
-    vtkImageData* image = internals->Image;
+    const int width = this->FBOSize[0], height = this->FBOSize[1];
+    vtkImageData* image = this->Image;
     image->SetDimensions(width, height, 1);
     image->SetSpacing(1.0, 1.0, 1.0);
     image->SetOrigin(0.0, 0.0, 0.0);
@@ -1228,16 +1252,15 @@ vtkImageData* vtkPiecewiseProjectedTetrahedraMapper::GetFloatImage()
     rgba->SetNumberOfComponents(4);
     rgba->SetNumberOfTuples(static_cast<vtkIdType>(width) * height);
     ostate->PushFramebufferBindings();
-    internals->FBO->Bind();
-    internals->FBO->ActivateReadBuffer(0);
+    this->FBO->Bind();
+    this->FBO->ActivateReadBuffer(0);
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
     glReadPixels(0, 0, width, height, GL_RGBA, GL_FLOAT, rgba->GetPointer(0));
     ostate->PopFramebufferBindings();
     image->GetPointData()->SetScalars(rgba);
     image->Modified();
   }
-  internals->ImageStale = false;
-  return internals->Image;
+  this->ImageStale = false;
 }
 
 //------------------------------------------------------------------------------

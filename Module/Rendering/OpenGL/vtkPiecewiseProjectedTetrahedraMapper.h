@@ -98,8 +98,9 @@ public:
   ///@{
   /**
    * The integrator whose kernel and transfer-function model the fragments
-   * use (see the class documentation for the mapping). Default nullptr: a
-   * vtkPiecewiseLinearIntegrator is created at the first render.
+   * use (see the class documentation for the mapping). Default: a
+   * vtkPiecewiseLinearIntegrator, made by the constructor (and again at
+   * the next render after SetRayIntegrator(nullptr)).
    */
   virtual void SetRayIntegrator(vtkUnstructuredGridVolumeRayIntegrator*);
   vtkGetObjectMacro(RayIntegrator, vtkUnstructuredGridVolumeRayIntegrator);
@@ -167,9 +168,11 @@ public:
    * point scalars "RGBA", 4 floats, premultiplied linear RGBA of the volume
    * alone, row 0 at the bottom (the layout of vtkPiecewiseRayCastImageFilter's
    * output). Read back from the float framebuffer on the first call after a
-   * render (frames nobody asks for cost no read-back), so the render window
-   * must still exist; empty when the last render drew nothing (an empty
-   * input, a refused input, a transparent model).
+   * render (frames nobody asks for cost no read-back), or when the window
+   * releases its graphics resources (closing it), so the image outlives the
+   * window; empty when the last render drew nothing (an empty input, a
+   * refused input, a transparent model), and an error is reported if the
+   * window was destroyed without releasing them.
    */
   vtkImageData* GetFloatImage();
 
