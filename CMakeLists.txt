@@ -31,6 +31,7 @@ set(piecewise_vtk_components
   RenderingVolume
   # Tools and tests.
   FiltersCore
+  FiltersExtraction
   FiltersGeneral
   FiltersSources
   ChartsCore

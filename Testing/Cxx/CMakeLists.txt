@@ -2,7 +2,6 @@ vtk_add_test_cxx(PiecewiseIntegrationCxxTests tests
   NO_DATA NO_VALID NO_OUTPUT
   TestPiecewiseLinearKernel.cxx
   TestPiecewiseTransferFunction.cxx
-  TestPiecewiseColorMaps.cxx
   TestPiecewiseCompositing.cxx
   TestPiecewiseIntegratorAccuracy.cxx
   TestPiecewiseIntegratorConcurrency.cxx
@@ -20,6 +19,7 @@ set(TestPiecewiseAdaptiveIntegrator_ARGS --data-dir "${PIECEWISE_DATA_DIR}")
 vtk_add_test_cxx(PiecewiseIntegrationCxxTests tests
   NO_DATA NO_VALID NO_OUTPUT
   TestPiecewiseRealScenes.cxx
+  TestPiecewiseColorMaps.cxx
   TestPiecewiseAdaptiveIntegrator.cxx)
 # One baseline per integrator, same source file.
 set(piecewise_image_integrators Homogeneous Linear PartialPre Pre Quadrature Reference)

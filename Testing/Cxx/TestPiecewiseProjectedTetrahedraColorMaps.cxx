@@ -8,7 +8,9 @@
 // (the default SlabTolerance is half of that) and 99 % of them within
 // SlabTolerance. The slab count stays bounded for ParaView's default
 // (its 256 steps): at most one slab per cell and model interval the cell's
-// range meets, and at most 257 breakpoints.
+// range meets, and at most 257 breakpoints. Hexahedral and mixed meshes
+// (disk_out_ref.ex2 as read, and half of it tetrahedralised) match the
+// filter as well: the mapper splits every 3-D cell as the filter does.
 #include "PiecewiseColorMaps.h"
 #include "PiecewiseScene.h"
 #include "PiecewiseTestUtilities.h"
@@ -20,6 +22,7 @@
 #include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkPiecewiseLinearIntegrator.h"
+#include "vtkPiecewisePartialPreIntegrator.h"
 #include "vtkPiecewiseProjectedTetrahedraMapper.h"
 #include "vtkPiecewiseRayCastImageFilter.h"
 #include "vtkPointData.h"
@@ -28,6 +31,10 @@
 #include "vtkUnstructuredGrid.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
+#include "vtkAppendFilter.h"
+#include "vtkExtractCells.h"
+#include "vtkIdList.h"
+#include "vtkSmartPointer.h"
 
 #include <algorithm>
 #include <cmath>
@@ -67,6 +74,72 @@ vtkIdType SlabBound(vtkUnstructuredGrid* grid, const vtkPiecewiseTransferFunctio
   }
   return bound;
 }
+
+/// Draw `grid` with `mapper` (and `integrator`) and with the float filter
+/// (a fresh integrator of the same class) and check the images match; one
+/// row of the table.
+void Match(vtkRenderWindow* window, vtkRenderer* renderer, vtkUnstructuredGrid* grid,
+  vtkVolumeProperty* property, vtkCamera* camera, vtkPiecewiseProjectedTetrahedraMapper* mapper,
+  vtkPiecewiseRayIntegrator* integrator, const std::string& what, const std::string& map)
+{
+  mapper->SetInputData(grid);
+  mapper->SetRayIntegrator(integrator);
+  vtkNew<vtkVolume> volume;
+  volume->SetMapper(mapper);
+  volume->SetProperty(property);
+  renderer->RemoveAllViewProps();
+  renderer->AddVolume(volume);
+  renderer->SetActiveCamera(camera);
+  renderer->ResetCameraClippingRange();
+  window->Render();
+  vtkImageData* image = mapper->GetFloatImage();
+  vtkNew<vtkPiecewiseRayCastImageFilter> filter;
+  filter->SetInputData(grid);
+  filter->SetVolumeProperty(property);
+  filter->SetCamera(camera);
+  filter->SetImageSize(Size, Size);
+  vtkSmartPointer<vtkPiecewiseRayIntegrator> exact;
+  exact.TakeReference(vtkPiecewiseRayIntegrator::SafeDownCast(integrator->NewInstance()));
+  filter->SetRayIntegrator(exact);
+  filter->Update();
+  auto* a = vtkFloatArray::SafeDownCast(image->GetPointData()->GetScalars());
+  auto* b = vtkFloatArray::SafeDownCast(filter->GetOutput()->GetPointData()->GetArray("RGBA"));
+  if (!Check(a && b && a->GetNumberOfValues() == b->GetNumberOfValues() &&
+        a->GetNumberOfValues() == 4 * Size * Size,
+        what + ": both images drawn"))
+  {
+    return;
+  }
+  double sum = 0.0, alpha = 0.0;
+  int off = 0;
+  std::vector<double> pixel(Size * Size);
+  for (vtkIdType p = 0; p < Size * Size; ++p)
+  {
+    double d = 0.0;
+    for (int c = 0; c < 4; ++c)
+    {
+      const double e = std::abs(double(a->GetValue(4 * p + c)) - b->GetValue(4 * p + c));
+      d = std::max(d, e);
+      sum += e * e;
+    }
+    alpha = std::max(alpha, double(b->GetValue(4 * p + 3)));
+    pixel[p] = d;
+    off += d > 1e-3;
+  }
+  const double rms = std::sqrt(sum / (4.0 * Size * Size));
+  std::sort(pixel.begin(), pixel.end());
+  const double worst = pixel.back(), p99 = pixel[pixel.size() * 99 / 100];
+  std::cout << "| " << what << " | " << mapper->GetNumberOfTetrahedra() << " | "
+            << mapper->GetNumberOfSlabBreakpoints() << " | " << mapper->GetNumberOfSlabs() << " | "
+            << std::setprecision(2) << worst << " | " << p99 << " | " << rms << " | " << off
+            << " |\n";
+  Check(alpha > 0.05, what + ": the volume is visible");
+  Check(off <= Size * Size / 1000,
+    what + ": " + std::to_string(off) + " pixels off by more than 1e-3");
+  Check(p99 <= mapper->GetSlabTolerance(),
+    what + ": 99 % of the pixels within " + std::to_string(p99) + ", above SlabTolerance");
+  (void)map;
+}
 } // namespace
 
 int TestPiecewiseProjectedTetrahedraColorMaps(int argc, char* argv[])
@@ -82,8 +155,8 @@ int TestPiecewiseProjectedTetrahedraColorMaps(int argc, char* argv[])
   vtkNew<vtkRenderer> renderer;
   renderer->SetBackground(0, 0, 0);
   window->AddRenderer(renderer);
-  std::cout << "| scene | map | slab breakpoints | slabs | max | 99 % | RMS | pixels > 1e-3 |\n"
-               "|---|---|---|---|---|---|---|---|\n";
+  std::cout << "| scene / map | tetrahedra | slab breakpoints | slabs | max | 99 % | RMS | "
+               "pixels > 1e-3 |\n|---|---|---|---|---|---|---|---|\n";
   for (const auto& file : files)
   {
     PiecewiseScene::Scene scene;
@@ -116,60 +189,9 @@ int TestPiecewiseProjectedTetrahedraColorMaps(int argc, char* argv[])
       Check(PiecewiseColorMaps::Apply(map, scene.Range[0], scene.Range[1], property, error),
         std::string(map) + ": " + error);
       vtkNew<vtkPiecewiseProjectedTetrahedraMapper> mapper;
-      mapper->SetInputData(grid);
       vtkNew<vtkPiecewiseLinearIntegrator> integrator;
-      mapper->SetRayIntegrator(integrator);
-      vtkNew<vtkVolume> volume;
-      volume->SetMapper(mapper);
-      volume->SetProperty(property);
-      renderer->RemoveAllViewProps();
-      renderer->AddVolume(volume);
-      renderer->ResetCameraClippingRange();
-      window->Render();
-      vtkImageData* image = mapper->GetFloatImage();
-      vtkNew<vtkPiecewiseRayCastImageFilter> filter;
-      filter->SetInputData(grid);
-      filter->SetVolumeProperty(property);
-      filter->SetCamera(camera);
-      filter->SetImageSize(Size, Size);
-      vtkNew<vtkPiecewiseLinearIntegrator> exact;
-      filter->SetRayIntegrator(exact);
-      filter->Update();
-      auto* a = vtkFloatArray::SafeDownCast(image->GetPointData()->GetScalars());
-      auto* b = vtkFloatArray::SafeDownCast(filter->GetOutput()->GetPointData()->GetArray("RGBA"));
       const std::string what = std::string(file.first) + " / " + map;
-      if (!Check(a && b && a->GetNumberOfValues() == b->GetNumberOfValues() &&
-            a->GetNumberOfValues() == 4 * Size * Size,
-            what + ": both images drawn"))
-      {
-        continue;
-      }
-      double sum = 0.0;
-      int off = 0;
-      std::vector<double> pixel(Size * Size);
-      for (vtkIdType p = 0; p < Size * Size; ++p)
-      {
-        double d = 0.0;
-        for (int c = 0; c < 4; ++c)
-        {
-          const double e = std::abs(double(a->GetValue(4 * p + c)) - b->GetValue(4 * p + c));
-          d = std::max(d, e);
-          sum += e * e;
-        }
-        pixel[p] = d;
-        off += d > 1e-3;
-      }
-      const double rms = std::sqrt(sum / (4.0 * Size * Size));
-      std::sort(pixel.begin(), pixel.end());
-      const double worst = pixel.back(), p99 = pixel[pixel.size() * 99 / 100];
-      std::cout << "| " << file.first << " | " << map << " | "
-                << mapper->GetNumberOfSlabBreakpoints() << " | " << mapper->GetNumberOfSlabs()
-                << " | " << std::setprecision(2) << worst << " | " << p99 << " | " << rms << " | "
-                << off << " |\n";
-      Check(off <= Size * Size / 1000,
-        what + ": " + std::to_string(off) + " pixels off by more than 1e-3");
-      Check(p99 <= mapper->GetSlabTolerance(),
-        what + ": 99 % of the pixels within " + std::to_string(p99) + ", above SlabTolerance");
+      Match(window, renderer, grid, property, camera, mapper, integrator, what, map);
       if (std::string(map) == "paraview")
       {
         const vtkPiecewiseTransferFunction* model = integrator->GetTransferFunctionModel(0);
@@ -182,6 +204,49 @@ int TestPiecewiseProjectedTetrahedraColorMaps(int argc, char* argv[])
             " slabs, more than the model's intervals in the cells' ranges (" +
             std::to_string(bound) + ")");
       }
+    }
+    if (std::string(file.first) != "disk_out_ref.ex2")
+    {
+      continue;
+    }
+    // Hexahedra as they are, and a mixed mesh (the first half of the cells
+    // hexahedra, the rest tetrahedralised beforehand): the mapper splits
+    // them as the filter does, so the images match as for tetrahedra.
+    vtkUnstructuredGrid* hexahedra = vtkUnstructuredGrid::SafeDownCast(scene.Data);
+    if (!Check(hexahedra && hexahedra->GetCellType(0) == VTK_HEXAHEDRON,
+          "disk_out_ref.ex2 is read as hexahedra"))
+    {
+      continue;
+    }
+    vtkNew<vtkIdList> first, second;
+    const vtkIdType n = hexahedra->GetNumberOfCells();
+    for (vtkIdType c = 0; c < n; ++c)
+    {
+      (c < n / 2 ? first : second)->InsertNextId(c);
+    }
+    vtkNew<vtkExtractCells> keep, split;
+    keep->SetInputData(hexahedra);
+    keep->SetCellList(first);
+    split->SetInputData(hexahedra);
+    split->SetCellList(second);
+    vtkNew<vtkDataSetTriangleFilter> splitTetra;
+    splitTetra->SetInputConnection(split->GetOutputPort());
+    vtkNew<vtkAppendFilter> mixed;
+    mixed->AddInputConnection(keep->GetOutputPort());
+    mixed->AddInputConnection(splitTetra->GetOutputPort());
+    mixed->MergePointsOn();
+    mixed->Update();
+    for (vtkUnstructuredGrid* mesh : { hexahedra, mixed->GetOutput() })
+    {
+      const std::string what = std::string(file.first) +
+        (mesh == hexahedra ? " hexahedra" : " mixed hexahedra + tetrahedra") + " / default";
+      vtkNew<vtkPiecewiseProjectedTetrahedraMapper> mapper;
+      vtkNew<vtkPiecewisePartialPreIntegrator> integrator;
+      Match(window, renderer, mesh, defaults, camera, mapper, integrator, what, "default");
+      Check(mapper->GetNumberOfTetrahedra() > mesh->GetNumberOfCells(),
+        what + ": every cell drawn as tetrahedra (" +
+          std::to_string(mapper->GetNumberOfTetrahedra()) + " of " +
+          std::to_string(mesh->GetNumberOfCells()) + " cells)");
     }
   }
   return PiecewiseTest::Result();

@@ -38,6 +38,7 @@
 #include "vtkPiecewisePreIntegrator.h"
 #include "vtkPiecewiseQuadratureIntegrator.h"
 #include "vtkPiecewiseReferenceIntegrator.h"
+#include "vtkPiecewiseTetraTraversal.h"
 #include "vtkPiecewiseTransferFunction.h"
 
 #include "vtkPiecewiseProjectedTetrahedraShaders.h"
@@ -297,7 +298,8 @@ public:
   std::vector<std::array<double, 4>> SlabRange;
   std::vector<std::uint32_t> TetSlabs;      // per cell: first slab (size cells + 1)
   bool SlabsUploaded = false;
-  vtkIdType SkippedCells = 0;              // not tetrahedra, degenerate or NaN
+  vtkIdType SkippedCells = 0;              // not 3-D, degenerate or NaN
+  vtkPiecewiseTetraTraversal Tetrahedra;   // the input's 3-D cells as tetrahedra
   vtkPiecewiseVisibilitySort Sort;
   std::vector<std::uint32_t> Order;
   std::vector<std::uint32_t> Indices;
@@ -415,23 +417,29 @@ bool vtkPiecewiseProjectedTetrahedraMapper::vtkInternals::UpdateMesh(
   }
 
   std::vector<std::array<std::int64_t, 4>> cells;
-  vtkNew<vtkIdList> ids;
-  const vtkIdType numCells = input->GetNumberOfCells();
-  for (vtkIdType c = 0; c < numCells; ++c)
+  // Every 3-D cell as the float filter splits it (vtkCell::Triangulate, the
+  // same tetrahedra), degenerate ones dropped there.
+  this->Tetrahedra.Update(input);
+  const vtkIdType numTetrahedra = this->Tetrahedra.GetNumberOfTetrahedra();
   {
-    if (input->GetCellType(c) != VTK_TETRA)
+    std::vector<bool> used(input->GetNumberOfCells(), false);
+    for (vtkIdType t = 0; t < numTetrahedra; ++t)
     {
-      ++this->SkippedCells;
-      continue;
+      used[this->Tetrahedra.GetTetraCell()[t]] = true;
     }
-    input->GetCellPoints(c, ids);
+    this->SkippedCells = std::count(used.begin(), used.end(), false);
+  }
+  for (vtkIdType t = 0; t < numTetrahedra; ++t)
+  {
+    const vtkIdType* ids = this->Tetrahedra.GetTetra() + 4 * t;
+    const vtkIdType c = this->Tetrahedra.GetTetraCell()[t];
     std::array<std::int64_t, 4> pid;
     const double* p[4];
     double s[4], s0[4];
     bool finite = true;
     for (int v = 0; v < 4; ++v)
     {
-      pid[v] = ids->GetId(v);
+      pid[v] = ids[v];
       p[v] = points.data() + 3 * pid[v];
       s[v] = scalars->GetComponent(cellFlag ? c : pid[v], scalarComponent);
       s0[v] = layout == LAYOUT_LA ? scalars->GetComponent(cellFlag ? c : pid[v], 0) : s[v];
@@ -558,8 +566,8 @@ bool vtkPiecewiseProjectedTetrahedraMapper::vtkInternals::UpdateMesh(
   if (this->SkippedCells > 0 && !this->WarnedSkipped)
   {
     vtkWarningWithObjectMacro(self, << this->SkippedCells
-                                    << " cells are not drawn (not tetrahedra, degenerate, or "
-                                       "NaN scalars).");
+                                    << " cells or tetrahedra are not drawn (not 3-D, "
+                                       "degenerate, or NaN scalars).");
     this->WarnedSkipped = true;
   }
   this->Sort.Build(cells, points.data());
@@ -1117,12 +1125,6 @@ vtkShaderProgram* vtkPiecewiseProjectedTetrahedraMapper::vtkInternals::ReadyProg
 void vtkPiecewiseProjectedTetrahedraMapper::vtkInternals::ReleaseGraphicsResources(
   vtkWindow* window)
 {
-  // The float image outlives its framebuffer: read it now if nobody has
-  // (a window being closed still has its context).
-  if (this->ImageStale && window && this->ImageWindow.GetPointer() == window)
-  {
-    this->ReadImage();
-  }
   this->VBO->ReleaseGraphicsResources();
   this->SlabsUploaded = false;
   this->IBO->ReleaseGraphicsResources();
@@ -1222,15 +1224,7 @@ double vtkPiecewiseProjectedTetrahedraMapper::GetSpecialFunctionFitError()
 //------------------------------------------------------------------------------
 vtkImageData* vtkPiecewiseProjectedTetrahedraMapper::GetFloatImage()
 {
-  vtkInternals* internals = this->Internals;
-  if (internals->ImageStale && !internals->ImageWindow)
-  {
-    vtkErrorMacro("GetFloatImage(): the render window of the last render is gone and its "
-                  "framebuffer with it; the image is empty.");
-    internals->ImageStale = false;
-  }
-  internals->ReadImage();
-  return internals->Image;
+  return this->Internals->Image;
 }
 
 //------------------------------------------------------------------------------
@@ -1906,6 +1900,11 @@ void vtkPiecewiseProjectedTetrahedraMapper::Render(vtkRenderer* renderer, vtkVol
     internals->ImageWindow = renWin;
     internals->ImageStale = true;
     ostate->PopFramebufferBindings();
+    // Kept at the end of every render (under 1 % of a frame, measured by
+    // the benchmark's read-back column): the window's resources, this
+    // framebuffer among them, go before its props are told, so a later
+    // read could find nothing.
+    internals->ReadImage();
   }
 
   // Composite the float image onto the window: premultiplied *over*.

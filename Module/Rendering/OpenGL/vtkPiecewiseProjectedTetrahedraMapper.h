@@ -52,8 +52,7 @@
  *
  * Blending: premultiplied *over* into an RGBA32F framebuffer of the
  * renderer's size, then composited onto the render window with *over*. The
- * float image of the last render is kept in that framebuffer and read back
- * on demand (GetFloatImage()).
+ * float image of the last render is read back at its end (GetFloatImage()).
  *
  * Opaque geometry: when the renderer has visible props other than volumes,
  * its depth buffer is copied before the volume is drawn (a multisampled one
@@ -62,8 +61,11 @@
  * the scalar there), as VTK's ray-cast mappers do with the z-buffer. The
  * float image is then the volume in front of the geometry.
  *
- * Input: tetrahedra (other cells are skipped with one warning, as are
- * degenerate cells and cells with NaN scalars), one-component point or cell
+ * Input: any 3-D cells, split into tetrahedra exactly as
+ * vtkPiecewiseRayCastImageFilter splits them (vtkCell::Triangulate, cached
+ * until the input changes), so hexahedral and mixed meshes draw the filter's
+ * image; 0- to 2-D cells, degenerate cells and cells with NaN scalars are
+ * skipped with one warning; one-component point or cell
  * scalars (cell scalars: a constant field per cell), or dependent
  * components (IndependentComponents off), as vtkPiecewiseRayIntegrator reads
  * them: four (RGB direct, times 1/max of the type for integer arrays,
@@ -167,12 +169,11 @@ public:
    * The float image of the last render: the renderer's size in pixels,
    * point scalars "RGBA", 4 floats, premultiplied linear RGBA of the volume
    * alone, row 0 at the bottom (the layout of vtkPiecewiseRayCastImageFilter's
-   * output). Read back from the float framebuffer on the first call after a
-   * render (frames nobody asks for cost no read-back), or when the window
-   * releases its graphics resources (closing it), so the image outlives the
-   * window; empty when the last render drew nothing (an empty input, a
-   * refused input, a transparent model), and an error is reported if the
-   * window was destroyed without releasing them.
+   * output). Read back from the float framebuffer at the end of every render
+   * (under 1 % of a frame), so it outlives the render window; empty when
+   * the last render drew nothing (an empty input, a refused input, a
+   * transparent model). From Python, piecewise.float_image_to_numpy(mapper)
+   * gives it as an H x W x 4 array, top row first.
    */
   vtkImageData* GetFloatImage();
 
