@@ -7,7 +7,9 @@
  * model built to a tighter tolerance (ModelTolerance, default 1e-9, instead of
  * TransferFunctionTolerance), and integrates each piece's two weights
  * w_f = ∫(1-u)(a+du)e^{-T(u)}du and w_b = ∫u(a+du)e^{-T(u)}du by adaptive
- * Gauss-Legendre quadrature (16 against 8 points per interval) in long double.
+ * Gauss-Legendre quadrature (16 against 8 points per interval) in long double,
+ * or, for thin pieces (optical depth up to 0.5), by their power series
+ * summed term by term in long double until a term is below the tolerance.
  * The interval is first cut where the optical depth T(u) reaches 2^k, so the
  * sharply peaked integrands of thick pieces are resolved; beyond T = 90 the
  * remaining contribution (< e^-90) is dropped. Nothing is shared with the
