@@ -670,6 +670,45 @@ void vtkPiecewiseTransferFunction::MergeWithin(Bounds&& bounds)
 }
 
 //------------------------------------------------------------------------------
+bool vtkPiecewiseTransferFunction::GetColorSteps(
+  vtkColorTransferFunction* color, double range[2], std::vector<float>& rgb)
+{
+  auto* f = vtkDiscretizableColorTransferFunction::SafeDownCast(color);
+  rgb.clear();
+  if (!f || !f->GetDiscretize() || f->GetIndexedLookup() || f->GetUseLogScale() ||
+    f->GetUseBelowRangeColor() || f->GetUseAboveRangeColor() || f->GetSize() == 0)
+  {
+    return false;
+  }
+  const long long n = f->GetNumberOfValues();
+  f->GetRange(range);
+  if (n < 1 || n > MaximumSteps || !(range[1] > range[0]))
+  {
+    return false;
+  }
+  Source src;
+  std::string error;
+  if (!ReadBins(f, src, error) || src.Points.size() != static_cast<size_t>(n) + 1)
+  {
+    return false; // bins narrower than the doubles can tell apart
+  }
+  // Each bin's colour from its middle, clamped as Make() clamps them.
+  rgb.resize(3 * static_cast<size_t>(n));
+  for (long long k = 0; k < n; ++k)
+  {
+    const double x0 = src.Points[k], x1 = src.Points[k + 1];
+    double c[3];
+    f->GetColor(x0 + 0.5 * (x1 - x0), c);
+    for (int i = 0; i < 3; ++i)
+    {
+      rgb[3 * k + i] = static_cast<float>(
+        c[i] > 0.0 ? (c[i] < MaximumLuminance ? c[i] : MaximumLuminance) : 0.0);
+    }
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
 bool vtkPiecewiseTransferFunction::BuildLinear(
   const std::vector<double>& x, const std::vector<Value>& values)
 {

@@ -87,6 +87,18 @@ public:
     vtkPiecewiseFunction* opacity, double unitDistance, int opacityModel, double tolerance,
     std::string* error);
 
+  /**
+   * The steps of a discretized colour map as VTK draws them, for consumers
+   * that walk the steps themselves instead of cutting at each of them (the
+   * projected-tetrahedra mapper): true for a vtkDiscretizableColorTransferFunction
+   * with Discretize on, a linear scale and no IndexedLookup or below/above-range
+   * colours, with `range` its range and `rgb` its NumberOfValues colours
+   * (three per bin, bin k covering [range[0] + k w, range[0] + (k+1) w),
+   * w = (range[1] - range[0]) / NumberOfValues, the end bins beyond), the
+   * colours the model itself gives its constant pieces. False otherwise.
+   */
+  static bool GetColorSteps(vtkColorTransferFunction* color, double range[2], std::vector<float>& rgb);
+
   /// Build from explicit nodes, for tests and tools: a piecewise-linear,
   /// clamped function with x sorted ascending (rgb and tau per node).
   bool BuildLinear(const std::vector<double>& x, const std::vector<Value>& values);

@@ -38,6 +38,7 @@
 #include "vtkPiecewisePreIntegrator.h"
 #include "vtkPiecewiseQuadratureIntegrator.h"
 #include "vtkPiecewiseReferenceIntegrator.h"
+#include "vtkPiecewiseFunction.h"
 #include "vtkPiecewiseTetraTraversal.h"
 #include "vtkPiecewiseTransferFunction.h"
 
@@ -92,6 +93,9 @@ constexpr double MaximumPreSplit = 64.0;
 // Attenuation stored as float must stay finite (the per-unit-distance model
 // maps opacity 1 to infinity); beyond this a piece is opaque anyway.
 constexpr double MaximumStoredTau = 1e30;
+// Discretized maps up to this many values are walked in the shader (one
+// texel each); larger ones are cut into slabs like any other model.
+constexpr int MaximumStepColors = 4096;
 
 /// The Chebyshev fits of the Linear kernel's special functions, made once
 /// from the double-precision kernel (vtkPiecewiseLinearKernel), in
@@ -280,6 +284,12 @@ public:
   double LongestChord = 0.0; // the largest cell bounding-box diagonal
   // The integrator's models simplified within SlabTolerance (Render).
   vtkPiecewiseTransferFunction SlabModel, SlabColorModel;
+  // A discretized colour map walked per fragment: its bins' colours (the
+  // texture), and the opacity's own model that the slabs then follow.
+  std::vector<float> StepColors, UploadedStepColors;
+  vtkNew<vtkTextureObject> StepTexture;
+  vtkPiecewiseTransferFunction OpacityModel;
+  vtkMTimeType OpacityModelKey = 0;
 
   // Slabs: each cell cut at the breakpoints inside its scalar range into
   // convex pieces lying in one interval of the model (one piece when none
@@ -366,7 +376,7 @@ public:
   /// geometry): llvmpipe runs both sides of every branch.
   vtkShaderProgram* ReadyProgram(vtkOpenGLRenderWindow* renWin, int kernel,
     bool parallel, bool nearClip, bool lengthScale, bool sceneDepth, bool directColor,
-    bool twoFields);
+    bool twoFields, bool stepColors);
   void ReleaseGraphicsResources(vtkWindow* window);
 };
 
@@ -1098,7 +1108,7 @@ int vtkPiecewiseProjectedTetrahedraMapper::vtkInternals::CaptureSceneDepth(
 //------------------------------------------------------------------------------
 vtkShaderProgram* vtkPiecewiseProjectedTetrahedraMapper::vtkInternals::ReadyProgram(
   vtkOpenGLRenderWindow* renWin, int kernel, bool parallel, bool nearClip,
-  bool lengthScale, bool sceneDepth, bool directColor, bool twoFields)
+  bool lengthScale, bool sceneDepth, bool directColor, bool twoFields, bool stepColors)
 {
   static const char* defines[] = { "", "#define KERNEL_HOMOGENEOUS\n", "#define KERNEL_LINEAR\n",
     "#define KERNEL_PSI_TABLE\n", "#define KERNEL_PRE_INTEGRATION\n" };
@@ -1111,7 +1121,8 @@ vtkShaderProgram* vtkPiecewiseProjectedTetrahedraMapper::vtkInternals::ReadyProg
     "#define SERIES_TERMS " + std::to_string(Shaders::SeriesTerms) + "\n" +
     (nearClip ? "#define NEAR_CLIP\n" : "") + (lengthScale ? "#define LENGTH_SCALE\n" : "") +
     (parallel ? "#define PARALLEL\n" : "") + (sceneDepth ? "#define SCENE_DEPTH\n" : "") +
-    (directColor ? "#define DIRECT_COLOR\n" : "") + (twoFields ? "#define TWO_FIELDS\n" : "");
+    (directColor ? "#define DIRECT_COLOR\n" : "") + (twoFields ? "#define TWO_FIELDS\n" : "") +
+    (stepColors ? "#define STEP_COLORS\n" : "");
   vtkShaderProgram::Substitute(fs, "//VTK::System::Dec\n", header, false);
   std::string vs = Shaders::VertexShader;
   vtkShaderProgram::Substitute(vs, "//VTK::System::Dec\n",
@@ -1132,11 +1143,12 @@ void vtkPiecewiseProjectedTetrahedraMapper::vtkInternals::ReleaseGraphicsResourc
   this->VAOProgram = nullptr;
   for (vtkTextureObject* t :
     { this->PsiTexture.Get(), this->PreTauTexture.Get(), this->PreColorTexture.Get(),
-      this->SceneDepth.Get(), this->SceneDepthColor.Get() })
+      this->SceneDepth.Get(), this->SceneDepthColor.Get(), this->StepTexture.Get() })
   {
     t->ReleaseGraphicsResources(window);
   }
   this->PsiTable.reset();
+  this->UploadedStepColors.clear();
   this->PreIntegrator = nullptr;
   this->PreKey = 0;
   this->FBO->ReleaseGraphicsResources(window);
@@ -1347,29 +1359,6 @@ void vtkPiecewiseProjectedTetrahedraMapper::Render(vtkRenderer* renderer, vtkVol
   {
     return; // the integrator reported why; it would add nothing to any ray
   }
-  // The models the slabs and the kernel use: the integrator's, simplified
-  // within the slab tolerance (half to L, half to tau: a relative tau
-  // error e moves a pixel by at most 2 e L_max).
-  {
-    // Direct colours (four components) are the data's, not the model's.
-    double lmax = std::max(fullModel->GetMaximumLuminance(),
-      fullColorModel ? fullColorModel->GetMaximumLuminance() : 0.0);
-    for (int c = 0; layout == LAYOUT_RGBA && c < 3; ++c)
-    {
-      lmax = std::max(lmax, scalars->GetRange(c)[1] * colorScale);
-    }
-    const double tol = this->SlabTolerance;
-    internals->SlabModel = fullModel->Simplified(0.5 * tol, 0.25 * tol / std::max(lmax, 1e-300));
-    if (fullColorModel)
-    {
-      internals->SlabColorModel =
-        fullColorModel->Simplified(0.5 * tol, 0.25 * tol / std::max(lmax, 1e-300));
-    }
-  }
-  const vtkPiecewiseTransferFunction* model = &internals->SlabModel;
-  const vtkPiecewiseTransferFunction* colorModel =
-    fullColorModel ? &internals->SlabColorModel : nullptr;
-  this->NumberOfSlabBreakpoints = model->GetNumberOfBreakpoints();
   if (!internals->UpdateMesh(this, input, scalars, cellFlag, layout, colorScale))
   {
     return;
@@ -1395,6 +1384,66 @@ void vtkPiecewiseProjectedTetrahedraMapper::Render(vtkRenderer* renderer, vtkVol
     // exactly, which the shader cannot: the exact kernel for this mesh.
     kernel = KERNEL_LINEAR;
   }
+
+  // A discretized colour map's steps are walked per fragment (exact: the
+  // colour is constant between two bin edges) rather than cut into slabs,
+  // so the slabs follow the opacity alone: ParaView's default map draws as
+  // many slabs as a two-node one. The pre-integration kernel keeps its
+  // tables, which carry the steps.
+  vtkVolumeProperty* property = volume->GetProperty();
+  double stepRange[2] = { 0.0, 1.0 };
+  const bool stepColors = layout == LAYOUT_SINGLE && kernel != KERNEL_PRE_INTEGRATION &&
+    property->GetColorChannels(0) == 3 &&
+    vtkPiecewiseTransferFunction::GetColorSteps(
+      property->GetRGBTransferFunction(0), stepRange, internals->StepColors) &&
+    internals->StepColors.size() <= 3 * static_cast<size_t>(MaximumStepColors);
+  if (stepColors)
+  {
+    // The opacity's own model, built as the integrator builds its own.
+    vtkPiecewiseFunction* opacity = property->GetScalarOpacity(0);
+    const vtkMTimeType key = std::max(
+      { property->GetMTime(), opacity->GetMTime(), integrator->GetMTime() });
+    if (key != internals->OpacityModelKey)
+    {
+      std::string error;
+      if (!internals->OpacityModel.Build(nullptr, nullptr, opacity,
+            property->GetScalarOpacityUnitDistance(0), integrator->GetOpacityModel(),
+            integrator->GetTransferFunctionTolerance(), &error))
+      {
+        vtkErrorMacro("The opacity function: " << error << ". Nothing drawn.");
+        return;
+      }
+      internals->OpacityModelKey = key;
+    }
+    fullModel = &internals->OpacityModel;
+  }
+  // The models the slabs and the kernel use: the integrator's, simplified
+  // within the slab tolerance (half to L, half to tau: a relative tau
+  // error e moves a pixel by at most 2 e L_max).
+  {
+    // Direct colours (four components) and steps are not the model's.
+    double lmax = std::max(fullModel->GetMaximumLuminance(),
+      fullColorModel ? fullColorModel->GetMaximumLuminance() : 0.0);
+    for (float v : internals->StepColors)
+    {
+      lmax = stepColors ? std::max(lmax, double(v)) : lmax;
+    }
+    for (int c = 0; layout == LAYOUT_RGBA && c < 3; ++c)
+    {
+      lmax = std::max(lmax, scalars->GetRange(c)[1] * colorScale);
+    }
+    const double tol = this->SlabTolerance;
+    internals->SlabModel = fullModel->Simplified(0.5 * tol, 0.25 * tol / std::max(lmax, 1e-300));
+    if (fullColorModel)
+    {
+      internals->SlabColorModel =
+        fullColorModel->Simplified(0.5 * tol, 0.25 * tol / std::max(lmax, 1e-300));
+    }
+  }
+  const vtkPiecewiseTransferFunction* model = &internals->SlabModel;
+  const vtkPiecewiseTransferFunction* colorModel =
+    fullColorModel ? &internals->SlabColorModel : nullptr;
+  this->NumberOfSlabBreakpoints = model->GetNumberOfBreakpoints();
 
   int width, height, originX, originY;
   renderer->GetTiledSizeAndOrigin(&width, &height, &originX, &originY);
@@ -1745,7 +1794,7 @@ void vtkPiecewiseProjectedTetrahedraMapper::Render(vtkRenderer* renderer, vtkVol
   sceneDepth = captured > 0;
   vtkShaderProgram* program = internals->ReadyProgram(
     renWin, useKernel, parallel, nearClip, lengthScale > 0.0f, sceneDepth, directColor,
-    layout == LAYOUT_LA);
+    layout == LAYOUT_LA, stepColors && useKernel != KERNEL_PRE_INTEGRATION);
   if (!program)
   {
     vtkErrorMacro("The shader program did not compile. Nothing drawn.");
@@ -1866,6 +1915,21 @@ void vtkPiecewiseProjectedTetrahedraMapper::Render(vtkRenderer* renderer, vtkVol
     program->SetUniform4f("preLengths", preLengths);
 
     std::vector<std::pair<const char*, vtkTextureObject*>> textures;
+    if (stepColors && useKernel != KERNEL_PRE_INTEGRATION)
+    {
+      const int n = static_cast<int>(internals->StepColors.size() / 3);
+      if (internals->StepColors != internals->UploadedStepColors)
+      {
+        vtkTextureObject* t = internals->StepTexture;
+        ResetTexture(t, renWin, vtkTextureObject::Nearest);
+        t->Create2DFromRaw(n, 1, 3, VTK_FLOAT, internals->StepColors.data());
+        internals->UploadedStepColors = internals->StepColors;
+      }
+      const float axis[3] = { static_cast<float>(stepRange[0]),
+        static_cast<float>(n / (stepRange[1] - stepRange[0])), static_cast<float>(n) };
+      program->SetUniform3f("stepAxis", axis);
+      textures.emplace_back("stepColors", internals->StepTexture.Get());
+    }
     if (psiTexture)
     {
       textures.emplace_back("psiTable", psiTexture);

@@ -164,6 +164,10 @@ uniform sampler3D preColor;   // T C / alpha over (k length, j back, i front), G
 uniform vec4 preAxes;         // smin, smax, (N-1)/(smax-smin), N
 uniform vec4 preLengths;      // log of the first length, (K-1)/ln range, K, lmax
 uniform vec4 preBelow, preAbove; // the model's constant (L rgb, tau) outside [smin, smax]
+#if defined(STEP_COLORS)
+uniform sampler2D stepColors; // a discretized map's bins: N x 1 RGB, nearest
+uniform vec3 stepAxis;        // range start, N / range width, N
+#endif
 //VTK::Output::Dec
 
 const float OpaqueAlpha = 0.99999994;
@@ -320,6 +324,48 @@ vec4 Kernel(float l, vec4 f, vec4 b)
   return Linear(l, f, b);
 #endif
 }
+
+#if defined(STEP_COLORS)
+// A discretized colour map's steps, walked: along the piece tau is linear
+// (the slabs follow the opacity alone) and the colour constant between two
+// bin edges, so each run between edges is exact whatever the kernel (all of
+// them give L alpha for constant L): C = sum_k L_k (T(u_k) - T(u_k+1)),
+// T(u) = e^-D(u), D(u) = u (a + c u), c = (b - a)/2 the optical depth from
+// the front. alpha comes from the whole piece without cancellation, and a
+// piece inside one bin (most of them) is L alpha; one exponential per edge
+// crossed (llvmpipe runs both sides of a branch, so no series there): the
+// differences of T lose at most float rounding of 1 per edge.
+vec4 Steps(float l, float sf, float sb, float tf, float tb)
+{
+  float a = max(tf * l, 0.0), b = max(tb * l, 0.0);
+  float n = stepAxis.z;
+  float xf = (sf - stepAxis.x) * stepAxis.y, xb = (sb - stepAxis.x) * stepAxis.y;
+  int kf = int(clamp(floor(xf), 0.0, n - 1.0)), kb = int(clamp(floor(xb), 0.0, n - 1.0));
+  if (isinf(a) || isinf(b))
+  {
+    return vec4(texelFetch(stepColors, ivec2(kf, 0), 0).rgb, 1.0);
+  }
+  float alpha = Opacity(0.5 * (a + b));
+  float c = 0.5 * (b - a);
+  int dir = kb > kf ? 1 : -1;
+  int count = abs(kb - kf);
+  float inv = xb != xf ? 1.0 / (xb - xf) : 0.0;
+  vec3 rgb = vec3(0.0);
+  float T = 1.0;
+  int k = kf;
+  for (int i = 0; i < count; ++i)
+  {
+    // The run in bin k ends at its edge towards kb.
+    float u = clamp((float(dir > 0 ? k + 1 : k) - xf) * inv, 0.0, 1.0);
+    float next = exp(-u * (a + c * u));
+    rgb += (T - next) * texelFetch(stepColors, ivec2(k, 0), 0).rgb;
+    T = next;
+    k += dir;
+  }
+  rgb += (T - (1.0 - alpha)) * texelFetch(stepColors, ivec2(kb, 0), 0).rgb;
+  return vec4(rgb, alpha);
+}
+#endif
 
 #if defined(KERNEL_PRE_INTEGRATION)
 vec4 ConstantPiece(float l, vec4 v)
@@ -516,6 +562,9 @@ void main()
   vec4 color = Kernel(l,
     vec4(max(colorFront, 0.0), cellValue.a + (sFront - cellInterval.x) * cellSlope.a),
     vec4(max(colorExit, 0.0), cellValue.a + (sBack - cellInterval.x) * cellSlope.a));
+#elif defined(STEP_COLORS)
+  vec4 color = Steps(l, sFront, sBack, cellValue.a + (sFront - cellInterval.x) * cellSlope.a,
+    cellValue.a + (sBack - cellInterval.x) * cellSlope.a);
 #else
   vec4 color = Kernel(l, cellValue + (sFront - cellInterval.x) * cellSlope,
     cellValue + (sBack - cellInterval.x) * cellSlope);
