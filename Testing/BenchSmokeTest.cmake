@@ -2,7 +2,11 @@
 #   cmake -DBENCH=<path to piecewise-bench> -DOUT=<scratch dir> -P BenchSmokeTest.cmake
 # Renders the generated scene at 48x48 with two integrators (plus the
 # reference, always rendered) and checks results.csv, chart.png and the EXR
-# images; then checks that a missing --scene file is reported with exit code 2.
+# images; then checks that a missing --scene file is reported with exit code 2;
+# then a run with two colour maps (--colormap default,paraview): one CSV row
+# per (map, integrator), the size of the transfer-function models, the EXR
+# names <map>-<integrator>.exr; an unknown colour map (exit code 2, nothing
+# rendered); and a duplicated map, rendered once.
 # piecewise-bench draws its chart with OpenGL: without a DISPLAY the run goes
 # through `xvfb-run -a` when that is available.
 cmake_minimum_required(VERSION 3.12)
@@ -24,6 +28,46 @@ endif ()
 
 file(REMOVE_RECURSE "${OUT}")
 
+# results.csv of a run in `dir`: its header, its rows and its '#' comment lines.
+function (read_results dir header_var rows_var comments_var)
+  set(csv "${dir}/results.csv")
+  if (NOT EXISTS "${csv}")
+    message(FATAL_ERROR "${csv} was not written")
+  endif ()
+  file(STRINGS "${csv}" lines)
+  set(rows)
+  set(header)
+  set(comments)
+  foreach (line IN LISTS lines)
+    if (line MATCHES "^#")
+      list(APPEND comments "${line}")
+      continue()
+    endif ()
+    if (line STREQUAL "")
+      continue()
+    endif ()
+    if (NOT header)
+      set(header "${line}")
+    else ()
+      list(APPEND rows "${line}")
+    endif ()
+  endforeach ()
+  set(${header_var} "${header}" PARENT_SCOPE)
+  set(${rows_var} "${rows}" PARENT_SCOPE)
+  set(${comments_var} "${comments}" PARENT_SCOPE)
+endfunction ()
+
+# An OpenEXR file (by its magic number).
+function (check_exr file)
+  if (NOT EXISTS "${file}")
+    message(FATAL_ERROR "${file} was not written")
+  endif ()
+  file(READ "${file}" magic LIMIT 4 HEX)
+  if (NOT magic STREQUAL "762f3101")
+    message(FATAL_ERROR "${file} is not an OpenEXR file (starts ${magic})")
+  endif ()
+endfunction ()
+
 # 1. A small run.
 execute_process(
   COMMAND ${launcher} "${BENCH}" --output "${OUT}" --size 48 --repeats 1
@@ -39,27 +83,19 @@ endif ()
 if (NOT out MATCHES "PiecewiseLinear" OR NOT out MATCHES "results\\.csv")
   message(FATAL_ERROR "unexpected stdout:\n${out}")
 endif ()
+# The table is headed by its colour map and followed by the models' size.
+if (NOT out MATCHES "Colour map: default" OR
+    NOT out MATCHES "Transfer-function model: PiecewiseReference [0-9]+ breakpoints")
+  message(FATAL_ERROR "stdout has no colour-map heading or model size:\n${out}")
+endif ()
 
 # results.csv: '#' comment lines, the header, one row per integrator.
-set(csv "${OUT}/results.csv")
-if (NOT EXISTS "${csv}")
-  message(FATAL_ERROR "${csv} was not written")
+read_results("${OUT}" header rows comments)
+if (NOT comments MATCHES "colour maps: default")
+  message(FATAL_ERROR "results.csv's comments do not name the colour map:\n${comments}")
 endif ()
-file(STRINGS "${csv}" lines)
-set(rows)
-set(header)
-foreach (line IN LISTS lines)
-  if (line MATCHES "^#" OR line STREQUAL "")
-    continue()
-  endif ()
-  if (NOT header)
-    set(header "${line}")
-  else ()
-    list(APPEND rows "${line}")
-  endif ()
-endforeach ()
 set(expected_header
-  "integrator,family,frame_ms,ns_per_segment,segments,rms_error,max_error,relative_rms,valid,integrate_ms,integrate_ns_per_segment")
+  "colormap,integrator,family,frame_ms,ns_per_segment,segments,rms_error,max_error,relative_rms,valid,integrate_ms,integrate_ns_per_segment,model_breakpoints,model_build_ms")
 if (NOT header STREQUAL expected_header)
   message(FATAL_ERROR "results.csv header is '${header}', expected '${expected_header}'")
 endif ()
@@ -72,31 +108,45 @@ set(names)
 foreach (row IN LISTS rows)
   string(REPLACE "," ";" fields "${row}")
   list(LENGTH fields nfields)
-  if (NOT nfields EQUAL 11)
-    message(FATAL_ERROR "row '${row}' has ${nfields} fields, expected 11")
+  if (NOT nfields EQUAL 14)
+    message(FATAL_ERROR "row '${row}' has ${nfields} fields, expected 14")
   endif ()
-  list(GET fields 0 name)
-  list(GET fields 1 family)
+  list(GET fields 0 map)
+  list(GET fields 1 name)
+  list(GET fields 2 family)
   list(APPEND names "${name}")
+  if (NOT map STREQUAL "default")
+    message(FATAL_ERROR "row '${row}': colormap '${map}', expected 'default'")
+  endif ()
   if (NOT family MATCHES "^(Piecewise|VTK)$")
     message(FATAL_ERROR "row '${row}': family '${family}' is neither Piecewise nor VTK")
   endif ()
-  foreach (i RANGE 2 10)
+  foreach (i RANGE 3 13)
     list(GET fields ${i} value)
-    if (NOT value MATCHES "${number}")
+    if (NOT value MATCHES "${number}" AND NOT (i EQUAL 13 AND value STREQUAL "nan"))
       message(FATAL_ERROR "row '${row}': field ${i} '${value}' is not a number")
     endif ()
   endforeach ()
-  list(GET fields 4 segments)
-  list(GET fields 8 valid)
+  list(GET fields 5 segments)
+  list(GET fields 9 valid)
   if (segments LESS_EQUAL 0 OR NOT valid STREQUAL "1")
     message(FATAL_ERROR "row '${row}': no segments or not valid")
   endif ()
   if (name STREQUAL "PiecewiseReference")
-    list(GET fields 7 relative)
+    list(GET fields 8 relative)
     if (NOT relative EQUAL 0)
       message(FATAL_ERROR "the reference's own error is ${relative}, expected 0")
     endif ()
+  endif ()
+  # The model's size: a Piecewise integrator has one, VTK's have none (-1, nan).
+  list(GET fields 12 breakpoints)
+  list(GET fields 13 build_ms)
+  if (family STREQUAL "Piecewise" AND
+      (breakpoints LESS 2 OR NOT build_ms MATCHES "${number}" OR build_ms LESS 0))
+    message(FATAL_ERROR "row '${row}': model_breakpoints ${breakpoints}, model_build_ms ${build_ms}")
+  endif ()
+  if (family STREQUAL "VTK" AND NOT (breakpoints STREQUAL "-1" AND build_ms STREQUAL "nan"))
+    message(FATAL_ERROR "row '${row}': a VTK integrator with a model (${breakpoints}, ${build_ms})")
   endif ()
 endforeach ()
 foreach (name IN ITEMS PiecewiseReference PiecewiseLinear VTKHomogeneous)
@@ -116,18 +166,16 @@ if (chart_size LESS 1000 OR NOT magic STREQUAL "89504e470d0a1a0a")
   message(FATAL_ERROR "${chart} is not a PNG (${chart_size} bytes, starts ${magic})")
 endif ()
 
-# The EXR images: the image and the error image of every integrator.
+# The EXR images: the image and the error image of every integrator, named
+# without a colour map (there is one).
 foreach (name IN ITEMS PiecewiseReference PiecewiseLinear VTKHomogeneous)
-  foreach (file IN ITEMS "${OUT}/${name}.exr" "${OUT}/${name}-error.exr")
-    if (NOT EXISTS "${file}")
-      message(FATAL_ERROR "${file} was not written")
-    endif ()
-    file(READ "${file}" magic LIMIT 4 HEX)
-    if (NOT magic STREQUAL "762f3101")
-      message(FATAL_ERROR "${file} is not an OpenEXR file (starts ${magic})")
-    endif ()
-  endforeach ()
+  check_exr("${OUT}/${name}.exr")
+  check_exr("${OUT}/${name}-error.exr")
 endforeach ()
+file(GLOB prefixed "${OUT}/default-*.exr")
+if (prefixed)
+  message(FATAL_ERROR "a single-map run wrote map-prefixed images: ${prefixed}")
+endif ()
 
 # 2. A missing scene file: exit code 2 and a message on stderr.
 execute_process(
@@ -140,5 +188,111 @@ endif ()
 if (NOT err MATCHES "no-such-file\\.vtk")
   message(FATAL_ERROR "a missing --scene file gave no message naming it; stderr:\n${err}")
 endif ()
+
+# 3. Two colour maps: the whole run once per map, in order.
+set(maps_out "${OUT}/maps")
+execute_process(
+  COMMAND ${launcher} "${BENCH}" --output "${maps_out}" --colormap default,paraview --size 32
+          --repeats 1 --integrators PiecewiseLinear
+  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if (NOT rc EQUAL 0)
+  message(FATAL_ERROR "piecewise-bench --colormap default,paraview failed (${rc})\n"
+    "stdout:\n${out}\nstderr:\n${err}")
+endif ()
+# One progress bar over both maps: 2 maps x 2 integrators.
+if (NOT err MATCHES "4/4" OR err MATCHES "ERR|[Ww]arning")
+  message(FATAL_ERROR "unexpected stderr:\n${err}")
+endif ()
+# A table per map, in order, each followed by the models' size.
+if (NOT out MATCHES
+    "Colour map: default[^\n]*\n.*Transfer-function model.*Colour map: paraview\n.*Transfer-function model")
+  message(FATAL_ERROR "stdout has no table per colour map, in order:\n${out}")
+endif ()
+read_results("${maps_out}" header rows comments)
+if (NOT header STREQUAL expected_header)
+  message(FATAL_ERROR "results.csv header is '${header}', expected '${expected_header}'")
+endif ()
+if (NOT comments MATCHES "colour maps: default, paraview")
+  message(FATAL_ERROR "results.csv's comments do not name the colour maps:\n${comments}")
+endif ()
+list(LENGTH rows nrows)
+if (NOT nrows EQUAL 4)
+  message(FATAL_ERROR "results.csv has ${nrows} rows, expected 4 (2 maps x 2 integrators):\n${rows}")
+endif ()
+# Rows in order: each map's reference first, then PiecewiseLinear.
+set(expected_rows default:PiecewiseReference default:PiecewiseLinear paraview:PiecewiseReference
+  paraview:PiecewiseLinear)
+foreach (i RANGE 3)
+  list(GET rows ${i} row)
+  list(GET expected_rows ${i} expected)
+  string(REPLACE "," ";" fields "${row}")
+  list(LENGTH fields nfields)
+  if (NOT nfields EQUAL 14)
+    message(FATAL_ERROR "row '${row}' has ${nfields} fields, expected 14")
+  endif ()
+  list(GET fields 0 map)
+  list(GET fields 1 name)
+  list(GET fields 9 valid)
+  list(GET fields 12 breakpoints)
+  if (NOT "${map}:${name}" STREQUAL expected)
+    message(FATAL_ERROR "row ${i} is ${map}:${name}, expected ${expected}:\n${rows}")
+  endif ()
+  if (NOT valid STREQUAL "1")
+    message(FATAL_ERROR "row '${row}' is not valid")
+  endif ()
+  # ParaView's default map is discretized into 256 steps: every step is a
+  # breakpoint of the model. The scene's default has a handful of nodes.
+  if (map STREQUAL "paraview" AND NOT breakpoints GREATER 250)
+    message(FATAL_ERROR "row '${row}': ${breakpoints} model breakpoints, expected > 250")
+  endif ()
+  if (map STREQUAL "default" AND NOT (breakpoints GREATER 1 AND breakpoints LESS 50))
+    message(FATAL_ERROR "row '${row}': ${breakpoints} model breakpoints, expected 2 to 49")
+  endif ()
+endforeach ()
+# The EXR images, named <map>-<integrator>; none without the map.
+foreach (map IN ITEMS default paraview)
+  foreach (name IN ITEMS PiecewiseReference PiecewiseLinear)
+    check_exr("${maps_out}/${map}-${name}.exr")
+    check_exr("${maps_out}/${map}-${name}-error.exr")
+  endforeach ()
+endforeach ()
+file(GLOB exrs RELATIVE "${maps_out}" "${maps_out}/*.exr")
+list(LENGTH exrs nexrs)
+if (NOT nexrs EQUAL 8)
+  message(FATAL_ERROR "${maps_out} has ${nexrs} EXR files, expected 8: ${exrs}")
+endif ()
+if (NOT EXISTS "${maps_out}/chart.png")
+  message(FATAL_ERROR "${maps_out}/chart.png was not written")
+endif ()
+
+# 4. An unknown colour map: exit code 2, a message naming it, nothing rendered.
+execute_process(
+  COMMAND ${launcher} "${BENCH}" --output "${OUT}/nosuchmap" --size 8 --colormap nosuchmap
+  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if (NOT rc EQUAL 2)
+  message(FATAL_ERROR "--colormap nosuchmap gave exit code ${rc}, expected 2\n${err}")
+endif ()
+if (NOT err MATCHES "'nosuchmap'")
+  message(FATAL_ERROR "--colormap nosuchmap gave no message naming it; stderr:\n${err}")
+endif ()
+if (EXISTS "${OUT}/nosuchmap")
+  message(FATAL_ERROR "--colormap nosuchmap created its output directory: it was not checked first")
+endif ()
+
+# 5. A duplicated map is rendered once: one map, so today's file names.
+set(dup_out "${OUT}/duplicate")
+execute_process(
+  COMMAND ${launcher} "${BENCH}" --output "${dup_out}" --colormap paraview,paraview --size 8
+          --repeats 1 --integrators PiecewiseLinear
+  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if (NOT rc EQUAL 0)
+  message(FATAL_ERROR "--colormap paraview,paraview failed (${rc})\nstderr:\n${err}")
+endif ()
+read_results("${dup_out}" header rows comments)
+list(LENGTH rows nrows)
+if (NOT nrows EQUAL 2 OR NOT rows MATCHES "^paraview,PiecewiseReference,")
+  message(FATAL_ERROR "--colormap paraview,paraview: ${nrows} rows, expected 2 of paraview:\n${rows}")
+endif ()
+check_exr("${dup_out}/PiecewiseLinear.exr")
 
 message(STATUS "piecewise-bench smoke test passed")

@@ -4,17 +4,24 @@
 // a named point or cell array) into float images with
 // vtkPiecewiseRayCastImageFilter, once per integrator, with the same camera,
 // image size and transfer functions, and compares each image with the one of
-// vtkPiecewiseReferenceIntegrator (always rendered, as ground truth). Writes
-//   DIR/results.csv        one row per integrator: time, error, validity
-//   DIR/chart.png          relative RMS error against frame time, log-log
+// vtkPiecewiseReferenceIntegrator (always rendered, as ground truth). With
+// --colormap LIST the whole run is repeated for each colour map of
+// PiecewiseColorMaps.h (the scene's default transfer functions are "default").
+// Writes
+//   DIR/results.csv        one row per (colour map, integrator): time, error,
+//                          validity, size of the transfer-function model
+//   DIR/chart.png          relative RMS error against integration time, log-log
 //   DIR/<name>.exr         the float RGBA image (vtkOpenEXRWriter)
 //   DIR/<name>-error.exr   the per-pixel RMS (over RGBA) difference to the reference
-// and prints a summary table on stdout. Progress goes to stderr.
+// (with several maps <map>-<name>.exr and <map>-<name>-error.exr) and prints a
+// summary table per map on stdout. Progress goes to stderr.
 //
 // Exit codes: 0 success, 2 usage error or unusable scene (missing or
-// unreadable file, missing array), 1 when the output cannot be written.
+// unreadable file, missing array, unknown colour map or unreadable preset
+// file), 1 when the output cannot be written.
 #include "vtkAxis.h"
 #include "PiecewiseChartFile.h"
+#include "PiecewiseColorMaps.h"
 #include "PiecewiseRecorder.h"
 #include "PiecewiseScene.h"
 
@@ -44,8 +51,10 @@
 #include "vtkPiecewisePreIntegrator.h"
 #include "vtkPiecewiseQuadratureIntegrator.h"
 #include "vtkPiecewiseRayCastImageFilter.h"
+#include "vtkPiecewiseRayIntegrator.h"
 #include "vtkPiecewiseReferenceIntegrator.h"
 #include "vtkPiecewiseSceneSource.h"
+#include "vtkPiecewiseTransferFunction.h"
 #include "vtkPlotPoints.h"
 #include "vtkPointData.h"
 #include "vtkPoints2D.h"
@@ -137,7 +146,16 @@ std::vector<Entry> AllEntries()
     Quadrature("PiecewiseQuadrature4", 4, vtkPiecewiseQuadratureIntegrator::MIDPOINT),
     Quadrature("PiecewiseQuadrature16", 16, vtkPiecewiseQuadratureIntegrator::MIDPOINT),
     Quadrature("PiecewiseGaussLegendre8", 8, vtkPiecewiseQuadratureIntegrator::GAUSS_LEGENDRE),
-    Plain<vtkPiecewiseReferenceIntegrator>(ReferenceName),
+    { ReferenceName,
+      [] {
+        // Its model ten times finer than the others' (10^-6), not its own
+        // 10^-9: curved 256-node maps have 10^5 breakpoints at 10^-9 and
+        // each piece a segment crosses is a quadrature (hours for viridis at
+        // 96 x 96); at 10^-7 the others' model error still shows.
+        auto r = vtkSmartPointer<vtkPiecewiseReferenceIntegrator>::New();
+        r->SetModelTolerance(1e-7);
+        return vtkSmartPointer<vtkUnstructuredGridVolumeRayIntegrator>(r);
+      } },
     Plain<vtkUnstructuredGridHomogeneousRayIntegrator>("VTKHomogeneous"),
     Plain<vtkUnstructuredGridLinearRayIntegrator>("VTKLinear"),
     Plain<vtkUnstructuredGridPartialPreIntegration>("VTKPartialPreIntegration"),
@@ -155,7 +173,7 @@ void Usage(std::ostream& os)
 {
   os << "usage: " << Program
      << " --output DIR [--size N] [--scene FILE --array NAME] [--integrators LIST]"
-        " [--repeats K]\n"
+        " [--colormap LIST] [--repeats K]\n"
         "  --output DIR       directory for results.csv, chart.png and the EXR images\n"
         "  --size N           image of N x N pixels (default 256)\n"
         "  --scene FILE       a .vtk, .vtu or .ex2 dataset (default: the generated scene)\n"
@@ -163,13 +181,21 @@ void Usage(std::ostream& os)
         "  --integrators LIST comma-separated names (default: all); "
      << ReferenceName
      << " is always rendered\n"
+        "  --colormap LIST    comma-separated colour maps, one whole run each, in order\n"
+        "                     (default: default, the scene's own transfer functions)\n"
         "  --repeats K        timed renders per integrator, median reported (default 5)\n"
         "integrators:";
   for (const Entry& e : AllEntries())
   {
     os << " " << e.Name;
   }
-  os << "\n";
+  os << "\ncolour maps:";
+  for (const std::string& name : PiecewiseColorMaps::Names())
+  {
+    os << " " << name;
+  }
+  os << ",\n  or FILE.json[:NAME]: preset NAME of a ParaView preset file (without :NAME, its"
+        " first)\n";
 }
 
 int UsageError(const std::string& message)
@@ -239,6 +265,10 @@ struct Result
   double Relative = std::nan("");
   bool Valid = false;
   std::string Note; // why it is invalid
+  // The transfer-function model (component 0) of a Piecewise integrator: its
+  // breakpoints and build time; -1 and NaN for VTK's integrators.
+  int ModelBreakpoints = -1;
+  double ModelBuildMs = std::nan("");
   std::vector<float> Image;
   double NsPerSegment() const
   {
@@ -250,6 +280,23 @@ struct Result
                                       : std::nan("");
   }
 };
+
+// What a Piecewise integrator modelled after Initialize(): the breakpoints of
+// the model of component 0 and its build time (the model is built once, at
+// the warm-up render, and kept while the property is unchanged).
+void ModelSize(vtkUnstructuredGridVolumeRayIntegrator* integrator, int& breakpoints, double& ms)
+{
+  breakpoints = -1;
+  ms = std::nan("");
+  auto* piecewise = vtkPiecewiseRayIntegrator::SafeDownCast(integrator);
+  const vtkPiecewiseTransferFunction* model =
+    piecewise && piecewise->IsValid() ? piecewise->GetTransferFunctionModel(0) : nullptr;
+  if (model)
+  {
+    breakpoints = model->GetNumberOfBreakpoints();
+    ms = 1e3 * model->GetBuildTime();
+  }
+}
 
 double Median(std::vector<double> v)
 {
@@ -267,7 +314,9 @@ void Render(vtkPiecewiseRayCastImageFilter* filter, const Entry& entry, int repe
   const size_t before = messages->GetOutput().size();
   try
   {
-    filter->SetRayIntegrator(entry.Make());
+    // Kept to read its transfer-function model after the renders.
+    const vtkSmartPointer<vtkUnstructuredGridVolumeRayIntegrator> integrator = entry.Make();
+    filter->SetRayIntegrator(integrator);
     // Warm-up: builds the integrator's tables and the filter's tetrahedra.
     filter->Modified();
     filter->Update();
@@ -282,6 +331,7 @@ void Render(vtkPiecewiseRayCastImageFilter* filter, const Entry& entry, int repe
     }
     result.FrameMs = Median(times);
     result.Segments = filter->GetNumberOfSegments();
+    ModelSize(integrator, result.ModelBreakpoints, result.ModelBuildMs);
     auto* rgba =
       vtkFloatArray::SafeDownCast(filter->GetOutput()->GetPointData()->GetArray("RGBA"));
     const int* size = filter->GetImageSize();
@@ -368,6 +418,68 @@ void Compare(const std::vector<float>& reference, double referenceRms, Result& r
     note << " among the RGBA values";
     result.Note = note.str();
   }
+}
+
+//------------------------------------------------------------------------------
+// One colour map's run: the map, how its results are named, its results.
+struct MapRun
+{
+  std::string Map;             // as given to --colormap
+  std::string Label;           // short name, for the chart and the progress bar
+  std::string Prefix;          // of its EXR files: "" with one map, else "<sanitized name>-"
+  std::vector<Result> Results; // the reference first
+  // The model of the PiecewiseLinear instance that recorded the calls: the
+  // summary reports PiecewiseLinear's model even when it is not in the list.
+  int LinearBreakpoints = -1;
+  double LinearBuildMs = std::nan("");
+};
+
+// The map without a preset file's directory: NAME of FILE.json:NAME, the
+// file's base name without ".json" for FILE.json (split as
+// PiecewiseColorMaps::Apply splits it).
+std::string ShortName(const std::string& map)
+{
+  const size_t dot = map.rfind(".json");
+  if (dot == std::string::npos)
+  {
+    return map;
+  }
+  if (dot + 6 < map.size())
+  {
+    return map.substr(dot + 6);
+  }
+  const std::string path = map.substr(0, dot);
+  const size_t slash = path.rfind('/');
+  return slash == std::string::npos ? path : path.substr(slash + 1);
+}
+
+// A file-name part: characters other than [A-Za-z0-9_-] become '_'.
+std::string Sanitize(const std::string& name)
+{
+  std::string s = name.empty() ? std::string("map") : name;
+  for (char& c : s)
+  {
+    const bool keep = (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') ||
+      c == '_' || c == '-';
+    c = keep ? c : '_';
+  }
+  return s;
+}
+
+// A CSV field, quoted when needed: a preset's file name or NAME can hold
+// quotes or spaces (not commas: --colormap splits at them).
+std::string CsvField(const std::string& s)
+{
+  if (s.find_first_of(",\"\r\n") == std::string::npos)
+  {
+    return s;
+  }
+  std::string quoted = "\"";
+  for (char c : s)
+  {
+    quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
+  }
+  return quoted + "\"";
 }
 
 //------------------------------------------------------------------------------
@@ -554,70 +666,88 @@ double CeilPow10(double v)
   return std::pow(10.0, std::ceil(std::log10(v)));
 }
 
-bool WriteChart(const std::string& file, const std::vector<Result>& results,
-  const std::string& title, std::string& note)
+// One chart for every colour map: colour by family (Piecewise, VTK), marker
+// by map (with one map, by family as well), one legend entry per series.
+bool WriteChart(const std::string& file, const std::vector<MapRun>& runs, const std::string& title,
+  std::string& note)
 {
+  const size_t nmaps = runs.size();
+  const bool several = nmaps > 1;
   // Points: finite time and error. Exact zeros (the reference) are drawn at a
   // floor a decade below the smallest non-zero error, at most 1e-9.
   double smallest = HUGE_VAL;
-  for (const Result& r : results)
+  for (const MapRun& run : runs)
   {
-    if (std::isfinite(r.Relative) && r.Relative > 0.0)
+    for (const Result& r : run.Results)
     {
-      smallest = std::min(smallest, r.Relative);
+      if (std::isfinite(r.Relative) && r.Relative > 0.0)
+      {
+        smallest = std::min(smallest, r.Relative);
+      }
     }
   }
   const double floor = std::isfinite(smallest) ? std::min(1e-9, FloorPow10(smallest) / 10) : 1e-9;
-  vtkNew<vtkTable> tables[2];
-  vtkNew<vtkTable> all;
-  vtkNew<vtkBenchLabelPlot> labels;
-  for (vtkTable* t : { tables[0].Get(), tables[1].Get(), all.Get() })
-  {
+  auto newTable = [] {
+    auto t = vtkSmartPointer<vtkTable>::New();
     vtkNew<vtkFloatArray> x, y;
     x->SetName("integration time [ms]");
     y->SetName("relative RMS error");
     t->AddColumn(x);
     t->AddColumn(y);
+    return t;
+  };
+  // tables[family * nmaps + map]: one point series each; `all`: every point,
+  // for the labels.
+  std::vector<vtkSmartPointer<vtkTable>> tables;
+  for (size_t i = 0; i < 2 * nmaps; ++i)
+  {
+    tables.push_back(newTable());
   }
+  const vtkSmartPointer<vtkTable> all = newTable();
+  vtkNew<vtkBenchLabelPlot> labels;
   const vtkColor3ub colors[2] = { vtkColor3ub(31, 100, 180), vtkColor3ub(205, 60, 20) };
   double xr[2] = { HUGE_VAL, -HUGE_VAL }, yr[2] = { HUGE_VAL, -HUGE_VAL };
   int plotted = 0;
   std::string skipped;
-  for (const Result& r : results)
+  for (size_t m = 0; m < nmaps; ++m)
   {
-    if (!(std::isfinite(r.IntegrateMs) && r.IntegrateMs > 0.0 && std::isfinite(r.Relative)))
+    const std::string prefix = several ? runs[m].Label + ": " : std::string();
+    for (const Result& r : runs[m].Results)
     {
-      skipped += (skipped.empty() ? "" : ", ") + r.Name;
-      continue;
+      if (!(std::isfinite(r.IntegrateMs) && r.IntegrateMs > 0.0 && std::isfinite(r.Relative)))
+      {
+        skipped += (skipped.empty() ? "" : ", ") + prefix + r.Name;
+        continue;
+      }
+      const double x = r.IntegrateMs;
+      const double y = std::max(r.Relative, floor);
+      xr[0] = std::min(xr[0], x);
+      xr[1] = std::max(xr[1], x);
+      yr[0] = std::min(yr[0], y);
+      yr[1] = std::max(yr[1], y);
+      for (vtkTable* t : { tables[(r.Vtk ? nmaps : 0) + m].Get(), all.Get() })
+      {
+        const vtkIdType row = t->InsertNextBlankRow();
+        t->SetValue(row, 0, vtkVariant(float(x)));
+        t->SetValue(row, 1, vtkVariant(float(y)));
+      }
+      std::string label = prefix + r.Name;
+      if (r.Name == ReferenceName)
+      {
+        label += " (ground truth)";
+      }
+      else if (r.Relative < floor)
+      {
+        label += r.Relative == 0.0 ? " (error 0)" : " (below floor)";
+      }
+      if (!r.Valid)
+      {
+        label += " (invalid)";
+      }
+      labels->Labels.push_back(label);
+      labels->Colors.push_back(colors[r.Vtk ? 1 : 0]);
+      ++plotted;
     }
-    const double x = r.IntegrateMs;
-    const double y = std::max(r.Relative, floor);
-    xr[0] = std::min(xr[0], x);
-    xr[1] = std::max(xr[1], x);
-    yr[0] = std::min(yr[0], y);
-    yr[1] = std::max(yr[1], y);
-    for (vtkTable* t : { tables[r.Vtk ? 1 : 0].Get(), all.Get() })
-    {
-      const vtkIdType row = t->InsertNextBlankRow();
-      t->SetValue(row, 0, vtkVariant(float(x)));
-      t->SetValue(row, 1, vtkVariant(float(y)));
-    }
-    std::string label = r.Name;
-    if (r.Name == ReferenceName)
-    {
-      label += " (ground truth)";
-    }
-    else if (r.Relative < floor)
-    {
-      label += r.Relative == 0.0 ? " (error 0)" : " (below floor)";
-    }
-    if (!r.Valid)
-    {
-      label += " (invalid)";
-    }
-    labels->Labels.push_back(label);
-    labels->Colors.push_back(colors[r.Vtk ? 1 : 0]);
-    ++plotted;
   }
   if (!skipped.empty())
   {
@@ -636,19 +766,32 @@ bool WriteChart(const std::string& file, const std::vector<Result>& results,
   chart->GetTitleProperties()->SetBold(true);
 
   const char* names[2] = { "Piecewise", "VTK" };
-  const int markers[2] = { vtkPlotPoints::CIRCLE, vtkPlotPoints::DIAMOND };
+  // With one map the families differ in marker too (as before --colormap);
+  // with several the marker tells the map, the colour the family. Diamonds
+  // and pluses look smaller than circles of the same size.
+  const int familyMarkers[2] = { vtkPlotPoints::CIRCLE, vtkPlotPoints::DIAMOND };
+  const int mapMarkers[5] = { vtkPlotPoints::CIRCLE, vtkPlotPoints::DIAMOND, vtkPlotPoints::SQUARE,
+    vtkPlotPoints::CROSS, vtkPlotPoints::PLUS };
+  auto markerSize = [](int marker) {
+    return marker == vtkPlotPoints::DIAMOND || marker == vtkPlotPoints::PLUS ? 13.0f : 11.0f;
+  };
   for (int f = 0; f < 2; ++f)
   {
-    if (tables[f]->GetNumberOfRows() == 0)
+    for (size_t m = 0; m < nmaps; ++m)
     {
-      continue;
+      vtkTable* table = tables[f * nmaps + m];
+      if (table->GetNumberOfRows() == 0)
+      {
+        continue;
+      }
+      const int marker = several ? mapMarkers[m % 5] : familyMarkers[f];
+      auto* plot = vtkPlotPoints::SafeDownCast(chart->AddPlot(vtkChart::POINTS));
+      plot->SetInputData(table, 0, 1);
+      plot->SetColor(colors[f][0], colors[f][1], colors[f][2], 255);
+      plot->SetMarkerStyle(marker);
+      plot->SetMarkerSize(markerSize(marker));
+      plot->SetLabel(several ? std::string(names[f]) + ", " + runs[m].Label : names[f]);
     }
-    auto* plot = vtkPlotPoints::SafeDownCast(chart->AddPlot(vtkChart::POINTS));
-    plot->SetInputData(tables[f], 0, 1);
-    plot->SetColor(colors[f][0], colors[f][1], colors[f][2], 255);
-    plot->SetMarkerStyle(markers[f]);
-    plot->SetMarkerSize(f ? 13.0f : 11.0f);
-    plot->SetLabel(names[f]);
   }
   if (plotted)
   {
@@ -711,6 +854,136 @@ std::string Number(double v, int precision, bool scientific)
   os << std::setprecision(precision) << v;
   return os.str();
 }
+
+//------------------------------------------------------------------------------
+// What the colour maps' runs share.
+struct Bench
+{
+  const Scene* TheScene = nullptr;
+  std::string ArrayName;
+  std::string Output;
+  int Size = 256;
+  int Repeats = 5;
+  std::vector<Entry> Entries; // the reference first
+  bool SeveralMaps = false;
+  vtkCamera* Camera = nullptr;
+  vtkStringOutputWindow* Messages = nullptr;
+};
+
+// One colour map's whole run: its transfer functions, the recording of the
+// calls to replay, the reference and every integrator, their errors and EXR
+// images. The images are written and dropped here, so that memory does not
+// grow with the number of maps. Returns 0, or the exit code with `error`.
+int RunMap(const Bench& bench, MapRun& run, Progress& progress, int& done,
+  std::vector<std::string>& written, std::vector<std::string>& failedWrites, std::string& error)
+{
+  const Scene& scene = *bench.TheScene;
+  const int size = bench.Size;
+  // A fresh default property per map: a map replaces functions of it.
+  vtkNew<vtkVolumeProperty> property;
+  PiecewiseScene::DefaultView(scene, property, bench.Camera); // main checked its bounding box
+  if (!PiecewiseColorMaps::Apply(run.Map, scene.Range[0], scene.Range[1], property, error))
+  {
+    error = "--colormap: " + error;
+    return 2;
+  }
+
+  vtkNew<vtkPiecewiseRayCastImageFilter> filter;
+  filter->SetInputData(scene.Data);
+  filter->SetInputArrayToProcess(0, 0, 0, scene.Association, bench.ArrayName.c_str());
+  filter->SetCamera(bench.Camera);
+  filter->SetImageSize(size, size);
+  filter->SetVolumeProperty(property);
+
+  // The calls to replay, and a volume for the replayed integrators'
+  // Initialize (with a mapper on the scene: VTK's pre-integration reads it).
+  // Recorded through the exact integrator: rays stop where the real colour
+  // is opaque, and the replay carries colours within pixels. Per map, since
+  // where rays stop depends on the transfer functions.
+  vtkNew<PiecewiseTools::vtkCallRecorder> calls;
+  const auto recording = vtkSmartPointer<vtkPiecewiseLinearIntegrator>::New();
+  calls->Inner = recording;
+  filter->SetRayIntegrator(calls);
+  filter->Update();
+  filter->SetRayIntegrator(nullptr);
+  calls->Finish();
+  ModelSize(recording, run.LinearBreakpoints, run.LinearBuildMs);
+  vtkNew<vtkUnstructuredGridVolumeRayCastMapper> replayMapper;
+  replayMapper->SetInputData(scene.Data);
+  vtkNew<vtkVolume> replayVolume;
+  replayVolume->SetMapper(replayMapper);
+  replayVolume->SetProperty(property);
+  vtkDataArray* replayScalars = scene.Association == vtkDataObject::FIELD_ASSOCIATION_CELLS
+    ? scene.Data->GetCellData()->GetArray(bench.ArrayName.c_str())
+    : scene.Data->GetPointData()->GetArray(bench.ArrayName.c_str());
+
+  // Render everything.
+  const std::vector<Entry>& entries = bench.Entries;
+  const std::string label = bench.SeveralMaps ? run.Label + ": " : std::string();
+  run.Results.assign(entries.size(), Result());
+  for (size_t i = 0; i < entries.size(); ++i)
+  {
+    progress.Show(done, label + entries[i].Name);
+    // The reference is the ground truth, not a contender: timed once (with
+    // curved dense maps one of its renders takes longer than all the rest).
+    const int repeats = entries[i].Name == ReferenceName ? 1 : bench.Repeats;
+    Render(filter, entries[i], repeats, calls, replayVolume, replayScalars, bench.Messages,
+      run.Results[i]);
+    ++done;
+  }
+
+  std::vector<Result>& results = run.Results;
+  const std::vector<float>& reference = results[0].Image;
+  double referenceRms = 0.0;
+  for (float v : reference)
+  {
+    referenceRms += double(v) * v;
+  }
+  referenceRms = reference.empty() ? 0.0 : std::sqrt(referenceRms / double(reference.size()));
+  if (reference.empty())
+  {
+    error = "the reference integrator produced no image (" + results[0].Note + ")" +
+      (bench.SeveralMaps ? " with colour map " + run.Map : std::string());
+    return 1;
+  }
+  for (Result& r : results)
+  {
+    Compare(reference, referenceRms, r);
+  }
+
+  // EXR images.
+  for (const Result& r : results)
+  {
+    if (r.Image.size() != reference.size())
+    {
+      continue;
+    }
+    const std::string file = bench.Output + "/" + run.Prefix + r.Name + ".exr";
+    auto image = MakeImage(size, r.Image, 4, "RGBA");
+    (WriteExr(file, image, r.Name, bench.Camera) ? written : failedWrites).push_back(file);
+
+    std::vector<float> difference(size_t(size) * size);
+    for (size_t p = 0; p < difference.size(); ++p)
+    {
+      double s = 0.0;
+      for (int c = 0; c < 4; ++c)
+      {
+        const double d = double(r.Image[4 * p + c]) - double(reference[4 * p + c]);
+        s += d * d;
+      }
+      difference[p] = static_cast<float>(std::sqrt(s / 4.0));
+    }
+    const std::string errorFile = bench.Output + "/" + run.Prefix + r.Name + "-error.exr";
+    auto errorImage = MakeImage(size, difference, 1, "error");
+    (WriteExr(errorFile, errorImage, r.Name, bench.Camera) ? written : failedWrites)
+      .push_back(errorFile);
+  }
+  for (Result& r : results)
+  {
+    std::vector<float>().swap(r.Image);
+  }
+  return 0;
+}
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -722,7 +995,7 @@ int main(int argc, char* argv[])
   vtkOutputWindow::SetInstance(messages);
   vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
 
-  std::string output, sceneFile, arrayName, list;
+  std::string output, sceneFile, arrayName, list, mapList;
   bool haveScene = false, haveArray = false;
   int size = 256, repeats = 5;
   for (int i = 1; i < argc; ++i)
@@ -768,9 +1041,13 @@ int main(int argc, char* argv[])
     {
       list = argv[++i];
     }
+    else if (arg == "--colormap" && hasValue)
+    {
+      mapList = argv[++i];
+    }
     else if (arg.compare(0, 2, "--") == 0 && !hasValue &&
       (arg == "--output" || arg == "--size" || arg == "--repeats" || arg == "--scene" ||
-        arg == "--array" || arg == "--integrators"))
+        arg == "--array" || arg == "--integrators" || arg == "--colormap"))
     {
       return UsageError(arg + " needs a value");
     }
@@ -849,6 +1126,71 @@ int main(int argc, char* argv[])
     }
   }
 
+  // Colour maps, in order, each once; all checked now, so that a typo or an
+  // unreadable preset file costs no scene loading and no rendering.
+  std::vector<MapRun> runs;
+  {
+    std::istringstream in(mapList);
+    std::string name;
+    while (std::getline(in, name, ','))
+    {
+      name.erase(0, name.find_first_not_of(" \t"));
+      name.erase(name.find_last_not_of(" \t") + 1);
+      if (name.empty() ||
+        std::any_of(runs.begin(), runs.end(), [&](const MapRun& r) { return r.Map == name; }))
+      {
+        continue;
+      }
+      vtkNew<vtkVolumeProperty> scratch;
+      std::string error;
+      if (!PiecewiseColorMaps::Apply(name, 0.0, 1.0, scratch, error))
+      {
+        std::cerr << Program << ": --colormap: " << error << "\n";
+        return 2;
+      }
+      MapRun run;
+      run.Map = name;
+      runs.push_back(run);
+    }
+    if (runs.empty())
+    {
+      runs.emplace_back();
+      runs.back().Map = "default";
+    }
+  }
+  // Labels (the short name, or the whole spec where two short names clash)
+  // and, with several maps, unique file-name prefixes.
+  for (MapRun& run : runs)
+  {
+    run.Label = ShortName(run.Map);
+    const int same = static_cast<int>(std::count_if(
+      runs.begin(), runs.end(), [&](const MapRun& r) { return ShortName(r.Map) == run.Label; }));
+    if (same > 1)
+    {
+      run.Label = run.Map;
+    }
+  }
+  if (runs.size() > 1)
+  {
+    std::vector<std::string> stems;
+    for (MapRun& run : runs)
+    {
+      const std::string base = Sanitize(ShortName(run.Map));
+      std::string stem = base;
+      for (int k = 2; std::find(stems.begin(), stems.end(), stem) != stems.end(); ++k)
+      {
+        stem = base + "_" + std::to_string(k);
+      }
+      stems.push_back(stem);
+      run.Prefix = stem + "-";
+    }
+  }
+  std::string mapNames;
+  for (const MapRun& run : runs)
+  {
+    mapNames += (mapNames.empty() ? "" : ", ") + run.Map;
+  }
+
   // The scene.
   Scene scene;
   if (haveScene)
@@ -871,12 +1213,15 @@ int main(int argc, char* argv[])
     scene.Description = "generated scene (vtkPiecewiseSceneSource, resolution 16, point array Field)";
     arrayName = "Field";
   }
-  vtkNew<vtkVolumeProperty> property;
+  // The camera, shared by every map's run; each run takes its own property.
   vtkNew<vtkCamera> camera;
-  if (!PiecewiseScene::DefaultView(scene, property, camera))
   {
-    std::cerr << Program << ": the scene has an empty bounding box\n";
-    return 2;
+    vtkNew<vtkVolumeProperty> property;
+    if (!PiecewiseScene::DefaultView(scene, property, camera))
+    {
+      std::cerr << Program << ": the scene has an empty bounding box\n";
+      return 2;
+    }
   }
 
   // The output directory.
@@ -892,60 +1237,33 @@ int main(int argc, char* argv[])
     return 1;
   }
 
-  vtkNew<vtkPiecewiseRayCastImageFilter> filter;
-  filter->SetInputData(scene.Data);
-  filter->SetInputArrayToProcess(0, 0, 0, scene.Association, arrayName.c_str());
-  filter->SetCamera(camera);
-  filter->SetImageSize(size, size);
-  filter->SetVolumeProperty(property);
-
-  // The calls to replay, and a volume for the replayed integrators'
-  // Initialize (with a mapper on the scene: VTK's pre-integration reads it).
-  // Recorded through the exact integrator: rays stop where the real colour
-  // is opaque, and the replay carries colours within pixels.
-  vtkNew<PiecewiseTools::vtkCallRecorder> calls;
-  calls->Inner = vtkSmartPointer<vtkPiecewiseLinearIntegrator>::New();
-  filter->SetRayIntegrator(calls);
-  filter->Update();
-  filter->SetRayIntegrator(nullptr);
-  calls->Finish();
-  vtkNew<vtkUnstructuredGridVolumeRayCastMapper> replayMapper;
-  replayMapper->SetInputData(scene.Data);
-  vtkNew<vtkVolume> replayVolume;
-  replayVolume->SetMapper(replayMapper);
-  replayVolume->SetProperty(property);
-  vtkDataArray* replayScalars = scene.Association == vtkDataObject::FIELD_ASSOCIATION_CELLS
-    ? scene.Data->GetCellData()->GetArray(arrayName.c_str())
-    : scene.Data->GetPointData()->GetArray(arrayName.c_str());
-
-  // Render everything.
-  std::vector<Result> results(entries.size());
-  Progress progress(static_cast<int>(entries.size()));
-  for (size_t i = 0; i < entries.size(); ++i)
+  // Every map's whole run, in order.
+  Bench bench;
+  bench.TheScene = &scene;
+  bench.ArrayName = arrayName;
+  bench.Output = output;
+  bench.Size = size;
+  bench.Repeats = repeats;
+  bench.Entries = entries;
+  bench.SeveralMaps = runs.size() > 1;
+  bench.Camera = camera;
+  bench.Messages = messages;
+  std::vector<std::string> images, failedWrites;
+  Progress progress(static_cast<int>(runs.size() * entries.size()));
+  int done = 0;
+  for (MapRun& run : runs)
   {
-    progress.Show(static_cast<int>(i), entries[i].Name);
-    Render(filter, entries[i], repeats, calls, replayVolume, replayScalars, messages, results[i]);
+    std::string error;
+    const int code = RunMap(bench, run, progress, done, images, failedWrites, error);
+    if (code != 0)
+    {
+      progress.Finish();
+      std::cerr << Program << ": " << error << "\n";
+      return code;
+    }
   }
-  progress.Show(static_cast<int>(entries.size()), "done");
+  progress.Show(done, "done");
   progress.Finish();
-
-  const std::vector<float>& reference = results[0].Image;
-  double referenceRms = 0.0;
-  for (float v : reference)
-  {
-    referenceRms += double(v) * v;
-  }
-  referenceRms = reference.empty() ? 0.0 : std::sqrt(referenceRms / double(reference.size()));
-  if (reference.empty())
-  {
-    std::cerr << Program << ": the reference integrator produced no image ("
-              << results[0].Note << ")\n";
-    return 1;
-  }
-  for (Result& r : results)
-  {
-    Compare(reference, referenceRms, r);
-  }
 
   // results.csv
   const std::string csvFile = output + "/results.csv";
@@ -954,30 +1272,43 @@ int main(int argc, char* argv[])
     csv << "# piecewise-bench: " << scene.Description << ", " << scene.Data->GetNumberOfCells()
         << " cells, " << size << "x" << size << " pixels, " << repeats << " timed repeats, "
         << vtkSMPTools::GetEstimatedNumberOfThreads() << " threads (" << vtkSMPTools::GetBackend()
-        << ")\n"
+        << "), colour maps: " << mapNames << "\n"
+        << "# colormap: the transfer functions of the row's run, as given to --colormap: default = "
+           "the scene's own (vtkPiecewiseSceneSource::ConfigureProperty over the array's range); "
+           "any other map replaces the colour function over the same range and keeps that "
+           "opacity, except paraview, which also sets ParaView's opacity ramp; each map is a "
+           "whole run, its errors are against its own reference image\n"
         << "# frame_ms: median wall time of vtkPiecewiseRayCastImageFilter::Update() over the "
            "repeats, after one untimed warm-up render; it is the whole render (tile binning, "
            "ray-tetrahedron intersection, sorting and integration), not the integration alone\n"
         << "# ns_per_segment = frame_ms / segments: whole-render cost per segment; segments = "
            "segments handed to the integrator (fewer when rays stop early at opacity)\n"
         << "# integrate_ms: median time of replaying, on one thread, every Integrate() call of one "
-           "render (recorded once through PiecewiseLinear) through a fresh instance: the "
-           "integration alone, the x axis of chart.png; integrate_ns_per_segment = integrate_ms / "
-           "the replayed segments\n"
+           "render (recorded once per colour map through PiecewiseLinear) through a fresh "
+           "instance: the integration alone, the x axis of chart.png; integrate_ns_per_segment = "
+           "integrate_ms / the replayed segments\n"
         << "# rms_error, max_error: over all RGBA values (premultiplied, linear) against "
         << ReferenceName
         << "; relative_rms = rms_error / RMS of the reference image; valid = 0: NaN, infinite or "
-           "negative pixels, an empty image or a failed render\n";
-    csv << "integrator,family,frame_ms,ns_per_segment,segments,rms_error,max_error,relative_rms,"
-           "valid,integrate_ms,integrate_ns_per_segment\n";
-    for (const Result& r : results)
+           "negative pixels, an empty image or a failed render\n"
+        << "# model_breakpoints: breakpoints of the piecewise-linear model a Piecewise integrator "
+           "built of the transfer functions (component 0: colour and opacity nodes, the steps of "
+           "a discretized map, and the refinement of non-RGB colour spaces); model_build_ms: "
+           "wall time of that build; -1 and nan for VTK's integrators\n";
+    csv << "colormap,integrator,family,frame_ms,ns_per_segment,segments,rms_error,max_error,"
+           "relative_rms,valid,integrate_ms,integrate_ns_per_segment,model_breakpoints,"
+           "model_build_ms\n";
+    for (const MapRun& run : runs)
     {
-      csv << r.Name << "," << (r.Vtk ? "VTK" : "Piecewise") << "," << Number(r.FrameMs, 3, false)
-          << "," << Number(r.NsPerSegment(), 2, false) << "," << r.Segments << ","
-          << Number(r.Rms, 6, true) << "," << Number(r.Max, 6, true) << ","
-          << Number(r.Relative, 6, true) << "," << (r.Valid ? 1 : 0) << ","
-          << Number(r.IntegrateMs, 3, false) << "," << Number(r.IntegrateNsPerSegment(), 2, false)
-          << "\n";
+      for (const Result& r : run.Results)
+      {
+        csv << CsvField(run.Map) << "," << r.Name << "," << (r.Vtk ? "VTK" : "Piecewise") << ","
+            << Number(r.FrameMs, 3, false) << "," << Number(r.NsPerSegment(), 2, false) << ","
+            << r.Segments << "," << Number(r.Rms, 6, true) << "," << Number(r.Max, 6, true) << ","
+            << Number(r.Relative, 6, true) << "," << (r.Valid ? 1 : 0) << ","
+            << Number(r.IntegrateMs, 3, false) << "," << Number(r.IntegrateNsPerSegment(), 2, false)
+            << "," << r.ModelBreakpoints << "," << Number(r.ModelBuildMs, 4, false) << "\n";
+      }
     }
     if (!csv.good())
     {
@@ -985,36 +1316,8 @@ int main(int argc, char* argv[])
       return 1;
     }
   }
-
-  // EXR images.
   std::vector<std::string> written = { csvFile };
-  std::vector<std::string> failedWrites;
-  for (const Result& r : results)
-  {
-    if (r.Image.size() != reference.size())
-    {
-      continue;
-    }
-    const std::string file = output + "/" + r.Name + ".exr";
-    auto image = MakeImage(size, r.Image, 4, "RGBA");
-    (WriteExr(file, image, r.Name, camera) ? written : failedWrites).push_back(file);
-
-    std::vector<float> error(size_t(size) * size);
-    for (size_t p = 0; p < error.size(); ++p)
-    {
-      double s = 0.0;
-      for (int c = 0; c < 4; ++c)
-      {
-        const double d = double(r.Image[4 * p + c]) - double(reference[4 * p + c]);
-        s += d * d;
-      }
-      error[p] = static_cast<float>(std::sqrt(s / 4.0));
-    }
-    const std::string errorFile = output + "/" + r.Name + "-error.exr";
-    auto errorImage = MakeImage(size, error, 1, "error");
-    (WriteExr(errorFile, errorImage, r.Name, camera) ? written : failedWrites)
-      .push_back(errorFile);
-  }
+  written.insert(written.end(), images.begin(), images.end());
 
   // chart.png
   const std::string chartFile = output + "/chart.png";
@@ -1022,27 +1325,60 @@ int main(int argc, char* argv[])
   std::ostringstream title;
   title << "Speed vs accuracy: " << (haveScene ? scene.Description : std::string("generated scene"))
         << ", " << size << "x" << size;
-  const bool chartOk = WriteChart(chartFile, results, title.str(), chartNote);
+  if (runs.size() > 1 || runs[0].Map != "default")
+  {
+    std::string maps = runs.size() > 1 ? ", colour maps " : ", colour map ";
+    for (size_t m = 0; m < runs.size(); ++m)
+    {
+      maps += (m ? ", " : "") + runs[m].Label;
+    }
+    // The title is one line of 900 pixels: a long list is left to the legend.
+    const size_t fits = 95;
+    title << (runs.size() == 1 || title.str().size() + maps.size() <= fits
+        ? maps
+        : ", " + std::to_string(runs.size()) + " colour maps (see the legend)");
+  }
+  const bool chartOk = WriteChart(chartFile, runs, title.str(), chartNote);
   (chartOk ? written : failedWrites).push_back(chartFile);
 
-  // Summary on stdout.
+  // Summary on stdout: per map, a table and the size of the models.
   std::cout << "Scene: " << scene.Description << ", " << scene.Data->GetNumberOfCells()
             << " cells; " << size << "x" << size << " pixels; median of " << repeats
             << " renders; " << vtkSMPTools::GetEstimatedNumberOfThreads() << " threads ("
             << vtkSMPTools::GetBackend() << ")\n";
-  std::cout << std::left << std::setw(26) << "integrator" << std::right << std::setw(12)
-            << "frame [ms]" << std::setw(14) << "ns/segment" << std::setw(15) << "integrate [ms]"
-            << std::setw(14) << "ns/segment" << std::setw(15) << "relative RMS"
-            << "   (error vs " << ReferenceName
-            << "; frame: the whole render; integrate: its calls replayed, one thread)\n";
-  for (const Result& r : results)
+  auto model = [](int breakpoints, double ms) {
+    return breakpoints < 0
+      ? std::string("no model")
+      : std::to_string(breakpoints) + " breakpoints (built in " + Number(ms, 3, false) + " ms)";
+  };
+  for (const MapRun& run : runs)
   {
-    std::cout << std::left << std::setw(26) << r.Name << std::right << std::setw(12)
-              << Number(r.FrameMs, 1, false) << std::setw(14) << Number(r.NsPerSegment(), 1, false)
-              << std::setw(15) << Number(r.IntegrateMs, 2, false) << std::setw(14)
-              << Number(r.IntegrateNsPerSegment(), 1, false) << std::setw(15)
-              << Number(r.Relative, 3, true)
-              << (r.Valid ? "" : "   INVALID: " + r.Note) << "\n";
+    std::cout << "\nColour map: " << run.Map
+              << (run.Map == "default" ? " (the scene's own transfer functions)" : "") << "\n";
+    std::cout << std::left << std::setw(26) << "integrator" << std::right << std::setw(12)
+              << "frame [ms]" << std::setw(14) << "ns/segment" << std::setw(15) << "integrate [ms]"
+              << std::setw(14) << "ns/segment" << std::setw(15) << "relative RMS"
+              << "   (error vs " << ReferenceName
+              << "; frame: the whole render; integrate: its calls replayed, one thread)\n";
+    const Result* linear = nullptr;
+    for (const Result& r : run.Results)
+    {
+      std::cout << std::left << std::setw(26) << r.Name << std::right << std::setw(12)
+                << Number(r.FrameMs, 1, false) << std::setw(14)
+                << Number(r.NsPerSegment(), 1, false) << std::setw(15)
+                << Number(r.IntegrateMs, 2, false) << std::setw(14)
+                << Number(r.IntegrateNsPerSegment(), 1, false) << std::setw(15)
+                << Number(r.Relative, 3, true) << (r.Valid ? "" : "   INVALID: " + r.Note) << "\n";
+      linear = r.Name == "PiecewiseLinear" ? &r : linear;
+    }
+    // PiecewiseLinear's model from its row, else from the instance that
+    // recorded the calls (the same transfer functions, the same model).
+    const Result& reference = run.Results[0];
+    std::cout << "Transfer-function model: " << ReferenceName << " "
+              << model(reference.ModelBreakpoints, reference.ModelBuildMs) << ", PiecewiseLinear "
+              << (linear ? model(linear->ModelBreakpoints, linear->ModelBuildMs)
+                         : model(run.LinearBreakpoints, run.LinearBuildMs))
+              << "\n";
   }
   if (!chartNote.empty())
   {
