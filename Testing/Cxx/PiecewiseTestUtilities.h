@@ -75,7 +75,7 @@ inline int Result()
 }
 
 /// The directory of the optional real datasets: $PIECEWISE_DATA_DIR, else the
-/// value after --data-dir (ctest passes ../shared/data), else empty.
+/// value after --data-dir (ctest passes Testing/Data), else empty.
 inline std::string DataDirectory(int argc, char* argv[])
 {
   if (const char* env = std::getenv("PIECEWISE_DATA_DIR"))

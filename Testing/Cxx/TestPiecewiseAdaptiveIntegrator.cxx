@@ -281,7 +281,8 @@ int TestPiecewiseAdaptiveIntegrator(int argc, char* argv[])
   }
   else
   {
-    std::cout << "post.vtk not found in '" << dir << "': the real-scene part is skipped\n";
+    // Testing/Data has it: a clone without it is broken, not a reason to skip.
+    PiecewiseTest::Check(false, "post.vtk not found in '" + dir + "' (Testing/Data)");
   }
   return PiecewiseTest::Result();
 }

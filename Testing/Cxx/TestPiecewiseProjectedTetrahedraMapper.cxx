@@ -2,7 +2,7 @@
 // kernel, on the generated scene (--integrator Homogeneous|Linear|PartialPre|Pre,
 // baseline TestPiecewiseProjectedTetrahedraMapper<Name>.png), or on a real
 // scene (--scene FILE --array NAME --data-dir DIR: no baseline, own
-// assertions, skipped when the file is absent). Besides the image, each run
+// assertions, failing when the file is absent). Besides the image, each run
 // checks the kernel the mapper chose, the float image it kept and that the
 // MPVO order needed no fallback on the convex generated mesh.
 //
@@ -410,8 +410,8 @@ int TestPiecewiseProjectedTetrahedraMapper(int argc, char* argv[])
     vtkNew<vtkStringOutputWindow> messages;
     if (dir.empty() || !PiecewiseScene::Load(path, arrayName, messages, scene, error))
     {
-      std::cout << "SKIP: real scene not available (" << path << "): " << error << "\n";
-      return EXIT_SUCCESS;
+      std::cerr << "FAIL: the real scene " << path << " (Testing/Data): " << error << "\n";
+      return EXIT_FAILURE;
     }
     mapper->SetInputData(scene.Data);
     PiecewiseScene::DefaultView(scene, property, renderer->GetActiveCamera());

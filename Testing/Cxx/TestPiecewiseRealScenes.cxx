@@ -1,4 +1,4 @@
-// Whole images of real scenes (../shared/data or $PIECEWISE_DATA_DIR:
+// Whole images of real scenes (Testing/Data, or $PIECEWISE_DATA_DIR:
 // post.vtk "Pressure", disk_out_ref.ex2 "Temp", office.binary.vtk "scalars")
 // through vtkPiecewiseRayCastImageFilter, with transfer functions whose
 // opacity nodes do not line up with the colour nodes and that have a narrow
@@ -6,7 +6,7 @@
 // reference integrator (relative RMS = RMS error / RMS of the reference):
 //   linear <= 1e-5, partial pre-integration <= 1e-4, pre-integration <= 1e-3,
 // and no NaN or negative pixel. VTK's four built-ins on the same segments are
-// printed, not asserted. Skips (exit 125) when the data is absent.
+// printed, not asserted. Fails when the data (Testing/Data) is absent.
 #include "PiecewiseScene.h"
 #include "PiecewiseTestUtilities.h"
 
@@ -69,15 +69,15 @@ int TestPiecewiseRealScenes(int argc, char* argv[])
   };
   const Case cases[] = { { "post.vtk", "Pressure" }, { "disk_out_ref.ex2", "Temp" },
     { "office.binary.vtk", "scalars" } };
-  int failures = 0, ran = 0;
+  int failures = 0;
   const int size = 96;
   for (const Case& c : cases)
   {
     const std::string path = dir + "/" + c.File;
     if (dir.empty() || !std::ifstream(path).good())
     {
-      std::cout << "skipped " << c.File << ": not found in '" << dir
-                << "' (set PIECEWISE_DATA_DIR to the real datasets)\n";
+      std::cerr << "FAIL: " << c.File << " not found in '" << dir << "' (Testing/Data)\n";
+      ++failures;
       continue;
     }
     PiecewiseScene::Scene scene;
@@ -92,7 +92,6 @@ int TestPiecewiseRealScenes(int argc, char* argv[])
       continue;
     }
     vtkDataSet* data = scene.Data;
-    ++ran;
 
     vtkNew<vtkPiecewiseReferenceIntegrator> reference;
     const std::vector<float> ref = Render(data, property, camera, reference, size);
@@ -149,11 +148,6 @@ int TestPiecewiseRealScenes(int argc, char* argv[])
         ++failures;
       }
     }
-  }
-  if (!ran && !failures)
-  {
-    std::cout << "no dataset found: test skipped\n";
-    return 125; // VTK_SKIP_RETURN_CODE
   }
   return failures ? EXIT_FAILURE : EXIT_SUCCESS;
 }

@@ -4,8 +4,7 @@ foreach (test IN ITEMS TestPiecewisePython TestReadmeSnippets)
   add_test(NAME "PiecewisePython-${test}"
     COMMAND "${PIECEWISE_PYTHON_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/${test}.py")
   set_tests_properties("PiecewisePython-${test}" PROPERTIES
-    ENVIRONMENT "PYTHONPATH=${PIECEWISE_BUILD_PYTHONPATH};PIECEWISE_DATA_DIR=${PIECEWISE_DATA_DIR}"
-    SKIP_RETURN_CODE 125)
+    ENVIRONMENT "PYTHONPATH=${PIECEWISE_BUILD_PYTHONPATH};PIECEWISE_DATA_DIR=${PIECEWISE_DATA_DIR}")
 endforeach ()
 # The Python example of the projected-tetrahedra mapper (examples/), on the
 # generated scene: it must draw and agree with the exact float filter.
