@@ -12,9 +12,14 @@
 #include "vtkPiecewisePartialPreIntegrator.h"
 #include "vtkPiecewisePreIntegrator.h"
 #include "vtkPiecewiseQuadratureIntegrator.h"
+#include "vtkPiecewiseRayCastImageFilter.h"
 #include "vtkPiecewiseReferenceIntegrator.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkPointData.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
+#include "vtkNew.h"
 #include "vtkSmartPointer.h"
 
 #include <cstdlib>
@@ -103,6 +108,23 @@ inline std::vector<vtkSmartPointer<vtkUnstructuredGridVolumeRayIntegrator>> AllI
     vtkSmartPointer<vtkPiecewisePreIntegrator>::New(),
     vtkSmartPointer<vtkPiecewiseQuadratureIntegrator>::New(),
     vtkSmartPointer<vtkPiecewiseReferenceIntegrator>::New() };
+}
+
+/// The float RGBA values of `data` rendered by vtkPiecewiseRayCastImageFilter
+/// (size x size, `camera`, `property`, `integrator`); empty on failure.
+inline std::vector<float> FloatImage(vtkDataSet* data, vtkVolumeProperty* property,
+  vtkCamera* camera, vtkUnstructuredGridVolumeRayIntegrator* integrator, int size)
+{
+  vtkNew<vtkPiecewiseRayCastImageFilter> filter;
+  filter->SetInputData(data);
+  filter->SetVolumeProperty(property);
+  filter->SetCamera(camera);
+  filter->SetImageSize(size, size);
+  filter->SetRayIntegrator(integrator);
+  filter->Update();
+  auto* rgba = vtkFloatArray::SafeDownCast(filter->GetOutput()->GetPointData()->GetArray("RGBA"));
+  return rgba ? std::vector<float>(rgba->GetPointer(0), rgba->GetPointer(0) + rgba->GetNumberOfValues())
+              : std::vector<float>();
 }
 
 /// Counts the events it observes (vtkCommand::ErrorEvent, WarningEvent, ...).

@@ -20,13 +20,9 @@
 
 #include "vtkCamera.h"
 #include "vtkDataSet.h"
-#include "vtkFloatArray.h"
-#include "vtkImageData.h"
 #include "vtkPiecewiseAdaptiveIntegrator.h"
 #include "vtkPiecewiseLinearIntegrator.h"
-#include "vtkPiecewiseRayCastImageFilter.h"
 #include "vtkPiecewiseReferenceIntegrator.h"
-#include "vtkPointData.h"
 
 #include "vtkColorTransferFunction.h"
 #include "vtkDiscretizableColorTransferFunction.h"
@@ -235,20 +231,6 @@ void TestRefusalsAndLogScale()
     "the step colour space takes VTK's colour");
 }
 
-std::vector<float> Render(vtkDataSet* data, vtkVolumeProperty* property, vtkCamera* camera,
-  vtkUnstructuredGridVolumeRayIntegrator* integrator, int size)
-{
-  vtkNew<vtkPiecewiseRayCastImageFilter> filter;
-  filter->SetInputData(data);
-  filter->SetVolumeProperty(property);
-  filter->SetCamera(camera);
-  filter->SetImageSize(size, size);
-  filter->SetRayIntegrator(integrator);
-  filter->Update();
-  auto* rgba = vtkFloatArray::SafeDownCast(filter->GetOutput()->GetPointData()->GetArray("RGBA"));
-  return rgba ? std::vector<float>(rgba->GetPointer(0), rgba->GetPointer(0) + rgba->GetNumberOfValues())
-              : std::vector<float>();
-}
 
 double MaxDifference(const std::vector<float>& a, const std::vector<float>& b)
 {
@@ -323,7 +305,8 @@ void TestImages(const std::string& dir)
     vtkNew<vtkPiecewiseAdaptiveIntegrator> adaptive;
     vtkNew<vtkPiecewiseLinearIntegrator> linear;
     const auto t0 = std::chrono::steady_clock::now();
-    const std::vector<float> ref = Render(scene.Data, property, camera, reference, size);
+    const std::vector<float> ref =
+      PiecewiseTest::FloatImage(scene.Data, property, camera, reference, size);
     const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     float alpha = 0.0f;
@@ -332,8 +315,10 @@ void TestImages(const std::string& dir)
       alpha = std::max(alpha, ref[i]);
     }
     Check(alpha > 0.05f, what + ": the reference image shows the volume");
-    const double da = MaxDifference(Render(scene.Data, property, camera, adaptive, size), ref);
-    const double dl = MaxDifference(Render(scene.Data, property, camera, linear, size), ref);
+    const double da =
+      MaxDifference(PiecewiseTest::FloatImage(scene.Data, property, camera, adaptive, size), ref);
+    const double dl =
+      MaxDifference(PiecewiseTest::FloatImage(scene.Data, property, camera, linear, size), ref);
     // The linear integrator's model follows VTK within its tolerance t in
     // colour and in opacity per unit distance; along a ray of at most the
     // mesh's diagonal (10 unit distances in the default view) the image

@@ -11,15 +11,11 @@
 #include "PiecewiseTestUtilities.h"
 
 #include "vtkCamera.h"
-#include "vtkFloatArray.h"
-#include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkPiecewiseLinearIntegrator.h"
 #include "vtkPiecewisePartialPreIntegrator.h"
 #include "vtkPiecewisePreIntegrator.h"
-#include "vtkPiecewiseRayCastImageFilter.h"
 #include "vtkPiecewiseReferenceIntegrator.h"
-#include "vtkPointData.h"
 #include "vtkSmartPointer.h"
 #include "vtkUnstructuredGrid.h"
 #include "vtkUnstructuredGridHomogeneousRayIntegrator.h"
@@ -39,24 +35,6 @@
 
 namespace
 {
-std::vector<float> Render(vtkDataSet* data, vtkVolumeProperty* property, vtkCamera* camera,
-  vtkUnstructuredGridVolumeRayIntegrator* integrator, int size)
-{
-  vtkNew<vtkPiecewiseRayCastImageFilter> filter;
-  filter->SetInputData(data);
-  filter->SetVolumeProperty(property);
-  filter->SetCamera(camera);
-  filter->SetImageSize(size, size);
-  filter->SetRayIntegrator(integrator);
-  filter->Update();
-  vtkFloatArray* rgba =
-    vtkFloatArray::SafeDownCast(filter->GetOutput()->GetPointData()->GetArray("RGBA"));
-  if (!rgba)
-  {
-    return {};
-  }
-  return std::vector<float>(rgba->GetPointer(0), rgba->GetPointer(0) + rgba->GetNumberOfValues());
-}
 } // namespace
 
 int TestPiecewiseRealScenes(int argc, char* argv[])
@@ -94,7 +72,8 @@ int TestPiecewiseRealScenes(int argc, char* argv[])
     vtkDataSet* data = scene.Data;
 
     vtkNew<vtkPiecewiseReferenceIntegrator> reference;
-    const std::vector<float> ref = Render(data, property, camera, reference, size);
+    const std::vector<float> ref =
+      PiecewiseTest::FloatImage(data, property, camera, reference, size);
     double norm = 0.0;
     for (float v : ref)
     {
@@ -128,7 +107,8 @@ int TestPiecewiseRealScenes(int argc, char* argv[])
               << size << "x" << size << "): relative RMS error against the reference\n";
     for (const Row& row : rows)
     {
-      const std::vector<float> img = Render(data, property, camera, row.Integrator, size);
+      const std::vector<float> img =
+        PiecewiseTest::FloatImage(data, property, camera, row.Integrator, size);
       double sum = 0.0;
       bool sane = img.size() == ref.size();
       for (size_t i = 0; sane && i < img.size(); ++i)
