@@ -5,7 +5,14 @@
 #include "vtkDataArray.h"
 #include "vtkDataSet.h"
 #include "vtkImageData.h"
+#include "vtkPiecewiseAdaptiveIntegrator.h"
 #include "vtkPiecewiseFunction.h"
+#include "vtkPiecewiseHomogeneousIntegrator.h"
+#include "vtkPiecewiseLinearIntegrator.h"
+#include "vtkPiecewisePartialPreIntegrator.h"
+#include "vtkPiecewisePreIntegrator.h"
+#include "vtkPiecewiseQuadratureIntegrator.h"
+#include "vtkPiecewiseReferenceIntegrator.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
 
@@ -31,6 +38,51 @@ vtkPiecewiseRayIntegrator::vtkPiecewiseRayIntegrator()
 
 //------------------------------------------------------------------------------
 vtkPiecewiseRayIntegrator::~vtkPiecewiseRayIntegrator() = default;
+
+//------------------------------------------------------------------------------
+namespace
+{
+struct Named
+{
+  const char* Name;
+  vtkPiecewiseRayIntegrator* (*Make)();
+};
+template <typename T>
+vtkPiecewiseRayIntegrator* Make()
+{
+  return T::New();
+}
+const Named Integrators[] = { { "Adaptive", Make<vtkPiecewiseAdaptiveIntegrator> },
+  { "Homogeneous", Make<vtkPiecewiseHomogeneousIntegrator> },
+  { "Linear", Make<vtkPiecewiseLinearIntegrator> },
+  { "PartialPre", Make<vtkPiecewisePartialPreIntegrator> },
+  { "Pre", Make<vtkPiecewisePreIntegrator> },
+  { "Quadrature", Make<vtkPiecewiseQuadratureIntegrator> },
+  { "Reference", Make<vtkPiecewiseReferenceIntegrator> } };
+} // namespace
+
+vtkPiecewiseRayIntegrator* vtkPiecewiseRayIntegrator::NewByName(const char* name)
+{
+  const std::string n = name ? name : "";
+  for (const Named& i : Integrators)
+  {
+    if (n == i.Name || n == std::string("vtkPiecewise") + i.Name + "Integrator")
+    {
+      return i.Make();
+    }
+  }
+  return nullptr;
+}
+
+int vtkPiecewiseRayIntegrator::GetNumberOfIntegratorNames()
+{
+  return static_cast<int>(sizeof(Integrators) / sizeof(Integrators[0]));
+}
+
+const char* vtkPiecewiseRayIntegrator::GetIntegratorName(int i)
+{
+  return i >= 0 && i < GetNumberOfIntegratorNames() ? Integrators[i].Name : nullptr;
+}
 
 //------------------------------------------------------------------------------
 const vtkPiecewiseTransferFunction* vtkPiecewiseRayIntegrator::GetTransferFunctionModel(int c) const

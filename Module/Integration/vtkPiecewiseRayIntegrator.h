@@ -43,6 +43,7 @@
 #include "vtkUnstructuredGridVolumeRayIntegrator.h"
 
 #include "vtkPiecewiseTransferFunction.h" // For the transfer-function core
+#include "vtkWrappingHints.h"             // For VTK_NEWINSTANCE
 
 #include <atomic> // For the once-per-Initialize warning
 #include <vector> // For the per-component functions
@@ -100,6 +101,20 @@ public:
 
   /// False when the last Initialize() failed (the integrator is transparent).
   bool IsValid() const { return this->Valid; }
+
+  ///@{
+  /**
+   * The Piecewise integrators by name: "Adaptive", "Homogeneous", "Linear",
+   * "PartialPre", "Pre", "Quadrature", "Reference" (the class name without
+   * vtkPiecewise...Integrator; the full class names are accepted too).
+   * NewByName() returns a new instance (the caller owns it) or nullptr for
+   * an unknown name; GetNumberOfIntegratorNames() and GetIntegratorName(i)
+   * list them.
+   */
+  VTK_NEWINSTANCE static vtkPiecewiseRayIntegrator* NewByName(const char* name);
+  static int GetNumberOfIntegratorNames();
+  static const char* GetIntegratorName(int i);
+  ///@}
 
   /// The model of component `c` (valid after Initialize()).
   const vtkPiecewiseTransferFunction* GetTransferFunctionModel(int c) const;

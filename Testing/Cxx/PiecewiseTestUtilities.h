@@ -98,16 +98,18 @@ inline std::string DataDirectory(int argc, char* argv[])
 }
 
 /// One new instance of every Piecewise integrator, for tests that must cover
-/// them all (adding an integrator means adding it here).
+/// them all (vtkPiecewiseRayIntegrator's registry of names).
 inline std::vector<vtkSmartPointer<vtkUnstructuredGridVolumeRayIntegrator>> AllIntegrators()
 {
-  return { vtkSmartPointer<vtkPiecewiseAdaptiveIntegrator>::New(),
-    vtkSmartPointer<vtkPiecewiseHomogeneousIntegrator>::New(),
-    vtkSmartPointer<vtkPiecewiseLinearIntegrator>::New(),
-    vtkSmartPointer<vtkPiecewisePartialPreIntegrator>::New(),
-    vtkSmartPointer<vtkPiecewisePreIntegrator>::New(),
-    vtkSmartPointer<vtkPiecewiseQuadratureIntegrator>::New(),
-    vtkSmartPointer<vtkPiecewiseReferenceIntegrator>::New() };
+  std::vector<vtkSmartPointer<vtkUnstructuredGridVolumeRayIntegrator>> all;
+  for (int i = 0; i < vtkPiecewiseRayIntegrator::GetNumberOfIntegratorNames(); ++i)
+  {
+    vtkSmartPointer<vtkUnstructuredGridVolumeRayIntegrator> integrator;
+    integrator.TakeReference(
+      vtkPiecewiseRayIntegrator::NewByName(vtkPiecewiseRayIntegrator::GetIntegratorName(i)));
+    all.push_back(integrator);
+  }
+  return all;
 }
 
 /// The float RGBA values of `data` rendered by vtkPiecewiseRayCastImageFilter

@@ -63,23 +63,9 @@ const Choice Choices[] = { { "Homogeneous", vtkPiecewiseProjectedTetrahedraMappe
 
 vtkSmartPointer<vtkUnstructuredGridVolumeRayIntegrator> MakeIntegrator(const std::string& name)
 {
-  if (name == "Homogeneous")
-  {
-    return vtkSmartPointer<vtkPiecewiseHomogeneousIntegrator>::New();
-  }
-  if (name == "Linear")
-  {
-    return vtkSmartPointer<vtkPiecewiseLinearIntegrator>::New();
-  }
-  if (name == "PartialPre")
-  {
-    return vtkSmartPointer<vtkPiecewisePartialPreIntegrator>::New();
-  }
-  if (name == "Pre")
-  {
-    return vtkSmartPointer<vtkPiecewisePreIntegrator>::New();
-  }
-  return nullptr;
+  vtkSmartPointer<vtkUnstructuredGridVolumeRayIntegrator> integrator;
+  integrator.TakeReference(vtkPiecewiseRayIntegrator::NewByName(name.c_str()));
+  return integrator;
 }
 
 /// Largest alpha of the mapper's float image (and checks its layout).

@@ -40,6 +40,20 @@ for cls in integrators:
     obj.SetOpacityModelToOpacityPerUnitDistance()
     check(obj.GetOpacityModel() == cls.OPACITY_PER_UNIT_DISTANCE, "opacity model settable")
 
+# The registry of names: every class, by its short and its class name.
+names = [piecewise.vtkPiecewiseRayIntegrator.GetIntegratorName(i)
+         for i in range(piecewise.vtkPiecewiseRayIntegrator.GetNumberOfIntegratorNames())]
+check(sorted(names) == sorted(cls.__name__[len("vtkPiecewise"):-len("Integrator")]
+                              for cls in integrators), "registry names %s" % names)
+for name in names:
+    made = piecewise.vtkPiecewiseRayIntegrator.NewByName(name)
+    check(made is not None and made.GetClassName() == "vtkPiecewise%sIntegrator" % name,
+          "NewByName(%r)" % name)
+    check(made.GetReferenceCount() == 1, "NewByName's instance is owned by Python alone")
+check(piecewise.vtkPiecewiseRayIntegrator.NewByName("vtkPiecewiseLinearIntegrator") is not None,
+      "NewByName takes the class name")
+check(piecewise.vtkPiecewiseRayIntegrator.NewByName("nosuch") is None, "unknown name: None")
+
 # Drive one integrator by hand: a thick segment of constant scalar through
 # the scene's transfer functions must give alpha = 1 - exp(-tau * l).
 scene = piecewise.vtkPiecewiseSceneSource()
