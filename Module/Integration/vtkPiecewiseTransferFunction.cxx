@@ -53,8 +53,52 @@ struct Source
   std::vector<double> Points;
   std::vector<unsigned char> Shapes;
 
+  // LabCIEDE2000 colours between the nodes, sampled by VTK's own GetTable
+  // once per node interval (SampledValues samples each): VTK builds the
+  // colour path of an interval anew at every single GetColor (60 ms each in
+  // 9.1) but once per GetTable call. Its colours are rounded to 8 bits, so
+  // the samples' interpolation is as good as VTK's within the slack.
+  static constexpr int SampledValues = 1025;
+  std::vector<double> SampledNodes;
+  std::vector<double> Samples; // 3 SampledValues per node interval
+
+  void Sample()
+  {
+    const int n = this->Color->GetSize();
+    this->SampledNodes.resize(n);
+    for (int i = 0; i < n; ++i)
+    {
+      double v[6];
+      this->Color->GetNodeValue(i, v);
+      this->SampledNodes[i] = v[0];
+    }
+    this->Samples.assign(3 * static_cast<size_t>(SampledValues) * std::max(0, n - 1), 0.0);
+    for (int i = 0; i + 1 < n; ++i)
+    {
+      // Just inside the nodes: at a node itself VTK reads the interval below.
+      const double x0 = this->SampledNodes[i], x1 = this->SampledNodes[i + 1];
+      const double a = std::nextafter(x0, x1), b = std::nextafter(x1, x0);
+      if (b > a)
+      {
+        this->Color->GetTable(a, b, SampledValues, this->Samples.data() + 3 * SampledValues * i);
+      }
+    }
+  }
   void Eval(double s, double out[3]) const
   {
+    const std::vector<double>& x = this->SampledNodes;
+    if (!x.empty() && s > x.front() && s < x.back())
+    {
+      const size_t k = std::upper_bound(x.begin(), x.end(), s) - x.begin() - 1;
+      const double t = (s - x[k]) / (x[k + 1] - x[k]) * (SampledValues - 1);
+      const int j = std::min(static_cast<int>(t), SampledValues - 2);
+      const double* p = this->Samples.data() + 3 * (SampledValues * k + j);
+      for (int c = 0; c < 3; ++c)
+      {
+        out[c] = p[c] + (t - j) * (p[c + 3] - p[c]);
+      }
+      return;
+    }
     if (this->Color)
     {
       this->Color->GetColor(s, out);
@@ -223,6 +267,10 @@ bool ReadColor(vtkColorTransferFunction* f, Source& src, std::string& error)
   f->GetRange(range);
   const bool logScale = f->GetScale() == VTK_CTF_LOG10 && range[0] > 0.0;
   src.Quantized = space == VTK_CTF_LAB_CIEDE2000;
+  if (src.Quantized)
+  {
+    src.Sample();
+  }
   const int n = f->GetSize();
   double v[6], w[6];
   for (int i = 0; i + 1 < n; ++i)

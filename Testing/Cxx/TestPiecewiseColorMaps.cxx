@@ -219,6 +219,37 @@ void TestRefusalsAndLogScale()
   const double d = Deviation(m, p, 0.5, 120.0, 100000);
   Check(d <= 1.5e-5, "log-scale colour within tolerance, deviation " + Str(d));
   Check(m.GetNumberOfBreakpoints() > 4, "log scale is not linear: refined");
+  // LabCIEDE2000: VTK 9.1 rounds its colours to 8 bits; the model's chords
+  // follow the rounded samples within the tolerance plus half a step, so
+  // they stay within the tolerance plus 1.5 steps of VTK's rounded colours
+  // (a step of rounding at each end of a chord, half a step between), with
+  // a bounded count (not one breakpoint per rounding step).
+  f->SetScaleToLinear();
+  f->SetColorSpaceToLabCIEDE2000();
+  Check(Build(m, p, 1e-4, error), "CIEDE2000 builds: " + error);
+  // VTK's colours from one GetTable (a GetColor builds the path each time,
+  // 60 ms in VTK 9.1), at points off the nodes.
+  double dc = 0.0;
+  {
+    const int n = 20000;
+    std::vector<double> table(3 * n);
+    f->GetTable(1.0 + 0.37e-3, 100.0 - 0.37e-3, n, table.data());
+    for (int i = 0; i < n; ++i)
+    {
+      const double x = (1.0 + 0.37e-3) + (99.0 - 0.74e-3) * i / (n - 1.0);
+      const Value v = m.Evaluate(x);
+      for (int k = 0; k < 3; ++k)
+      {
+        dc = std::max(dc, std::abs(v.L[k] - table[3 * i + k]) - 1.5 / 255.0);
+      }
+    }
+  }
+  std::cout << "CIEDE2000 at 1e-4: " << m.GetNumberOfBreakpoints() << " breakpoints, "
+            << m.GetNumberOfEvaluations() << " evaluations, " << 1e3 * m.GetBuildTime()
+            << " ms, deviation beyond 1.5 8-bit steps " << dc << "\n";
+  Check(dc <= 1.5e-4, "CIEDE2000 within tolerance + 1.5/255, deviation " + Str(dc));
+  Check(m.GetNumberOfBreakpoints() < 400, "CIEDE2000: bounded breakpoints, " +
+      std::to_string(m.GetNumberOfBreakpoints()));
   // The step colour space: constant intervals of the next node's colour.
   f->SetScaleToLinear();
   f->SetColorSpaceToStep();
