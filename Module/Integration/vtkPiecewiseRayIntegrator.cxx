@@ -1,5 +1,6 @@
 #include "vtkPiecewiseRayIntegrator.h"
 
+#include "vtkPiecewiseMessages.h"
 #include "vtkAbstractVolumeMapper.h"
 #include "vtkColorTransferFunction.h"
 #include "vtkDataArray.h"
@@ -95,7 +96,7 @@ void vtkPiecewiseRayIntegrator::WarnNaN()
 {
   if (!this->NaNWarned.exchange(true))
   {
-    vtkWarningMacro("NaN scalars: the segments that have them are left transparent "
+    vtkPiecewiseWarningMacro("NaN scalars: the segments that have them are left transparent "
                     "(reported once per Initialize).");
   }
 }
@@ -113,7 +114,8 @@ void vtkPiecewiseRayIntegrator::Initialize(vtkVolume* volume, vtkDataArray* scal
   vtkVolumeProperty* property = volume ? volume->GetProperty() : nullptr;
   if (!property || !scalars)
   {
-    vtkErrorMacro(<< (!volume ? "No volume" : (!property ? "The volume has no property" : "No scalars"))
+    this->LastMessage.clear();
+    vtkPiecewiseErrorMacro(<< (!volume ? "No volume" : (!property ? "The volume has no property" : "No scalars"))
                   << ": nothing will be rendered.");
     this->Valid = false;
     this->ModelKey = 0;
@@ -155,11 +157,12 @@ void vtkPiecewiseRayIntegrator::Initialize(vtkVolume* volume, vtkDataArray* scal
 //------------------------------------------------------------------------------
 bool vtkPiecewiseRayIntegrator::BuildModel(vtkVolume* volume, vtkDataArray* scalars)
 {
+  this->LastMessage.clear();
   vtkVolumeProperty* property = volume->GetProperty();
   const int nc = scalars->GetNumberOfComponents();
   if (nc < 1 || nc > 4)
   {
-    vtkErrorMacro("Scalars with " << nc << " components: 1 to 4 are supported.");
+    vtkPiecewiseErrorMacro("Scalars with " << nc << " components: 1 to 4 are supported.");
     return false;
   }
   this->NumberOfComponents = nc;
@@ -187,7 +190,7 @@ bool vtkPiecewiseRayIntegrator::BuildModel(vtkVolume* volume, vtkDataArray* scal
   }
   else
   {
-    vtkErrorMacro("Dependent components need 2 (luminance, alpha) or 4 (RGB, alpha) "
+    vtkPiecewiseErrorMacro("Dependent components need 2 (luminance, alpha) or 4 (RGB, alpha) "
                   "components, not "
       << nc << ".");
     return false;
@@ -239,7 +242,7 @@ bool vtkPiecewiseRayIntegrator::BuildModel(vtkVolume* volume, vtkDataArray* scal
       }
       if ((!color || color->GetSize() == 0) && (!gray || gray->GetSize() == 0))
       {
-        vtkErrorMacro("The colour transfer function of component "
+        vtkPiecewiseErrorMacro("The colour transfer function of component "
           << cc << " is missing or empty: nothing will be rendered.");
         return false;
       }
@@ -250,7 +253,7 @@ bool vtkPiecewiseRayIntegrator::BuildModel(vtkVolume* volume, vtkDataArray* scal
       opacity = property->GetScalarOpacity(oc);
       if (!opacity || opacity->GetSize() == 0)
       {
-        vtkErrorMacro("The scalar opacity function of component "
+        vtkPiecewiseErrorMacro("The scalar opacity function of component "
           << oc << " is missing or empty: nothing will be rendered.");
         return false;
       }
@@ -260,13 +263,13 @@ bool vtkPiecewiseRayIntegrator::BuildModel(vtkVolume* volume, vtkDataArray* scal
           property->GetScalarOpacityUnitDistance(unitComponent), this->OpacityModel,
           this->GetBuildTolerance(), &error))
     {
-      vtkErrorMacro("Component " << unitComponent << ": " << error
+      vtkPiecewiseErrorMacro("Component " << unitComponent << ": " << error
                                  << ": nothing will be rendered.");
       return false;
     }
     if (!this->Functions[k].IsWithinTolerance())
     {
-      vtkWarningMacro("Component "
+      vtkPiecewiseWarningMacro("Component "
         << unitComponent << ": the transfer functions could not be followed within "
         << this->GetBuildTolerance() << " by "
         << vtkPiecewiseTransferFunction::MaximumRefinedBreakpoints

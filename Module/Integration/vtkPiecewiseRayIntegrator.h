@@ -46,6 +46,7 @@
 #include "vtkWrappingHints.h"             // For VTK_NEWINSTANCE
 
 #include <atomic> // For the once-per-Initialize warning
+#include <string> // For the last message
 #include <vector> // For the per-component functions
 
 class vtkVolumeProperty;
@@ -101,6 +102,14 @@ public:
 
   /// False when the last Initialize() failed (the integrator is transparent).
   bool IsValid() const { return this->Valid; }
+
+  /**
+   * The last error or warning this integrator reported, prefixed "error: "
+   * or "warning: " ("" when Initialize() reported none). Kept also when VTK's
+   * messages are not displayed (vtkObject::GlobalWarningDisplayOff(), which
+   * vedo's Plotter calls for the whole process).
+   */
+  const char* GetLastMessage() const { return this->LastMessage.c_str(); }
 
   ///@{
   /**
@@ -227,6 +236,7 @@ private:
   bool BuildModel(vtkVolume* volume, vtkDataArray* scalars);
 
   std::atomic<bool> NaNWarned;
+  std::string LastMessage;
   const void* ChordDataSet = nullptr; // identity only, never dereferenced
   vtkMTimeType ChordDataSetTime = 0;
   double LongestChord = 0.0;

@@ -197,6 +197,40 @@ shown = piecewise.float_image_to_numpy(pt)
 check(shown.shape == (30, 40, 4) and shown[..., 3].max() > 0.05,
       "the mapper's float image after its window closed: %s, max alpha %g"
       % (shown.shape, shown[..., 3].max()))
+# Messages stay readable when VTK's display of them is off (as vedo does).
+from vtkmodules.vtkCommonCore import vtkObject
+from vtkmodules.vtkRenderingVolume import vtkUnstructuredGridHomogeneousRayIntegrator
+
+vtkObject.GlobalWarningDisplayOff()
+silent = PT()
+silent.SetInputConnection(scene.GetOutputPort())
+silent.SetRayIntegrator(vtkUnstructuredGridHomogeneousRayIntegrator())
+silent_volume = vtkVolume()
+silent_volume.SetMapper(silent)
+silent_volume.SetProperty(prop)
+renderer.RemoveAllViewProps()
+renderer.AddVolume(silent_volume)
+window = vtkRenderWindow()
+window.SetOffScreenRendering(1)
+window.SetSize(20, 20)
+window.AddRenderer(renderer)
+window.Render()
+check("error: " in silent.GetLastMessage() and "no GPU kernel" in silent.GetLastMessage(),
+      "the mapper's refusal is readable with messages off: %r" % silent.GetLastMessage())
+bad = vtkVolumeProperty()
+bad.SetScalarOpacityUnitDistance(0.0)
+piecewise.vtkPiecewiseSceneSource.ConfigureProperty(bad)
+bad.SetScalarOpacityUnitDistance(0.0)
+quiet = piecewise.vtkPiecewiseLinearIntegrator()
+bad_volume = vtkVolume()
+bad_volume.SetProperty(bad)
+quiet.Initialize(bad_volume, scalars)
+check(not quiet.IsValid() and "unit distance" in quiet.GetLastMessage(),
+      "the integrator's error is readable with messages off: %r" % quiet.GetLastMessage())
+vtkObject.GlobalWarningDisplayOn()
+window.Finalize()
+del window
+
 try:
     piecewise.float_image_to_numpy(PT())
     check(False, "an unrendered mapper has no image: ValueError")

@@ -1,5 +1,6 @@
 #include "vtkPiecewiseProjectedTetrahedraMapper.h"
 
+#include "vtkPiecewiseMessages.h"
 #include "vtkCamera.h"
 #include "vtkCellType.h"
 #include "vtkDataArray.h"
@@ -1280,6 +1281,7 @@ void vtkPiecewiseProjectedTetrahedraMapper::ReleaseGraphicsResources(vtkWindow* 
 void vtkPiecewiseProjectedTetrahedraMapper::Render(vtkRenderer* renderer, vtkVolume* volume)
 {
   vtkInternals* internals = this->Internals;
+  this->LastMessage.clear();
   this->Kernel = KERNEL_NONE;
   this->NumberOfTetrahedra = 0;
   this->NumberOfSlabs = 0;
@@ -1291,7 +1293,7 @@ void vtkPiecewiseProjectedTetrahedraMapper::Render(vtkRenderer* renderer, vtkVol
   vtkUnstructuredGridBase* input = this->GetInput();
   if (!renWin || !input || !volume || !volume->GetProperty())
   {
-    vtkErrorMacro("Needs an OpenGL render window, an input and a volume with a property.");
+    vtkPiecewiseErrorMacro("Needs an OpenGL render window, an input and a volume with a property.");
     return;
   }
   if (input->GetNumberOfCells() == 0)
@@ -1308,7 +1310,7 @@ void vtkPiecewiseProjectedTetrahedraMapper::Render(vtkRenderer* renderer, vtkVol
   int kernel = GetKernelFor(this->RayIntegrator);
   if (kernel == KERNEL_NONE)
   {
-    vtkErrorMacro(<< this->RayIntegrator->GetClassName()
+    vtkPiecewiseErrorMacro(<< this->RayIntegrator->GetClassName()
                   << " has no GPU kernel: use a Piecewise integrator. Nothing drawn.");
     return;
   }
@@ -1317,7 +1319,7 @@ void vtkPiecewiseProjectedTetrahedraMapper::Render(vtkRenderer* renderer, vtkVol
     input, this->ScalarMode, this->ArrayAccessMode, this->ArrayId, this->ArrayName, cellFlag);
   if (!scalars)
   {
-    vtkErrorMacro("No scalars to render. Nothing drawn.");
+    vtkPiecewiseErrorMacro("No scalars to render. Nothing drawn.");
     return;
   }
   // One component, four dependent ones (RGB direct, opacity from the
@@ -1333,7 +1335,7 @@ void vtkPiecewiseProjectedTetrahedraMapper::Render(vtkRenderer* renderer, vtkVol
   }
   if (layout < 0)
   {
-    vtkErrorMacro("Scalars with " << components << (dependent ? " dependent" : " independent")
+    vtkPiecewiseErrorMacro("Scalars with " << components << (dependent ? " dependent" : " independent")
                                   << " components: one component, or two or four dependent ones, "
                                      "are supported. Nothing drawn.");
     return;
@@ -1410,7 +1412,7 @@ void vtkPiecewiseProjectedTetrahedraMapper::Render(vtkRenderer* renderer, vtkVol
             property->GetScalarOpacityUnitDistance(0), integrator->GetOpacityModel(),
             integrator->GetTransferFunctionTolerance(), &error))
       {
-        vtkErrorMacro("The opacity function: " << error << ". Nothing drawn.");
+        vtkPiecewiseErrorMacro("The opacity function: " << error << ". Nothing drawn.");
         return;
       }
       internals->OpacityModelKey = key;
@@ -1786,7 +1788,7 @@ void vtkPiecewiseProjectedTetrahedraMapper::Render(vtkRenderer* renderer, vtkVol
   {
     if (!internals->WarnedSceneDepth)
     {
-      vtkWarningMacro("The renderer's depth buffer cannot be read: opaque geometry does not "
+      vtkPiecewiseWarningMacro("The renderer's depth buffer cannot be read: opaque geometry does not "
                       "occlude the volume.");
       internals->WarnedSceneDepth = true;
     }
@@ -1797,7 +1799,7 @@ void vtkPiecewiseProjectedTetrahedraMapper::Render(vtkRenderer* renderer, vtkVol
     layout == LAYOUT_LA, stepColors && useKernel != KERNEL_PRE_INTEGRATION);
   if (!program)
   {
-    vtkErrorMacro("The shader program did not compile. Nothing drawn.");
+    vtkPiecewiseErrorMacro("The shader program did not compile. Nothing drawn.");
     return;
   }
   if (program != internals->VAOProgram)

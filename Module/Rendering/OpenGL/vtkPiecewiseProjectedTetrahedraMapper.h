@@ -86,6 +86,8 @@
 #include "PiecewiseRenderingOpenGLModule.h" // For export macro
 #include "vtkUnstructuredGridVolumeMapper.h"
 
+#include <string> // For the last message
+
 class vtkImageData;
 class vtkUnstructuredGridVolumeRayIntegrator;
 
@@ -177,6 +179,15 @@ public:
    */
   vtkImageData* GetFloatImage();
 
+  /**
+   * The last error or warning the mapper reported, prefixed "error: " or
+   * "warning: " ("" when the last render reported none; the integrator's
+   * own are its GetLastMessage()). Kept also when VTK's messages are not
+   * displayed (vtkObject::GlobalWarningDisplayOff(), which vedo's Plotter
+   * calls for the whole process).
+   */
+  const char* GetLastMessage() const { return this->LastMessage.c_str(); }
+
   /// Tetrahedra of the input the last render used (skipped cells excluded).
   vtkGetMacro(NumberOfTetrahedra, vtkIdType);
 
@@ -216,6 +227,7 @@ protected:
   vtkIdType NumberOfSlabs;
   vtkIdType NumberOfForcedCells;
   double LastSortTime;
+  std::string LastMessage;
 
 private:
   class vtkInternals;
