@@ -13,24 +13,19 @@
 #include "vtkSetGet.h"
 
 #include <sstream> // For the message
+#include <string>  // For the prefix
 
-#define vtkPiecewiseErrorMacro(x)                                                                  \
+// `report` is vtkErrorMacro or vtkWarningMacro, `kind` the message's prefix.
+#define vtkPiecewiseReportMacro(report, kind, x)                                                   \
   do                                                                                               \
   {                                                                                                \
     std::ostringstream piecewiseMessage;                                                           \
     piecewiseMessage << "" x;                                                                      \
-    this->LastMessage = "error: " + piecewiseMessage.str();                                        \
-    vtkErrorMacro(<< piecewiseMessage.str());                                                     \
+    this->LastMessage = std::string(kind ": ") + piecewiseMessage.str();                           \
+    report(<< piecewiseMessage.str());                                                             \
   } while (false)
-
-#define vtkPiecewiseWarningMacro(x)                                                                \
-  do                                                                                               \
-  {                                                                                                \
-    std::ostringstream piecewiseMessage;                                                           \
-    piecewiseMessage << "" x;                                                                      \
-    this->LastMessage = "warning: " + piecewiseMessage.str();                                      \
-    vtkWarningMacro(<< piecewiseMessage.str());                                                   \
-  } while (false)
+#define vtkPiecewiseErrorMacro(x) vtkPiecewiseReportMacro(vtkErrorMacro, "error", x)
+#define vtkPiecewiseWarningMacro(x) vtkPiecewiseReportMacro(vtkWarningMacro, "warning", x)
 
 #endif
 // VTK-HeaderTest-Exclude: vtkPiecewiseMessages.h

@@ -4,6 +4,7 @@
 #include "vtkDiscretizableColorTransferFunction.h"
 #include "vtkPiecewiseFunction.h"
 
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -790,6 +791,8 @@ bool vtkPiecewiseTransferFunction::BuildLinear(
 //------------------------------------------------------------------------------
 void vtkPiecewiseTransferFunction::Finish()
 {
+  static std::atomic<unsigned long long> versions(0);
+  this->Version = ++versions;
   const int n = static_cast<int>(this->X.size());
   this->P.clear();
   if (n > 0)

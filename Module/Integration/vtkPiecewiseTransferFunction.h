@@ -129,6 +129,10 @@ public:
   double GetBuildTime() const { return this->BuildSeconds; }
   /// Breakpoints where the model jumps (steps, range edges without clamping).
   int GetNumberOfJumps() const;
+  /// Distinct for every model built (Build, BuildLinear, Simplified), kept
+  /// by copies: consumers that derive something from a model (the PT
+  /// mapper's slabs) redo it only when this changes.
+  unsigned long long GetVersion() const { return this->Version; }
 
   /// Number of distinct breakpoints (0 when empty).
   int GetNumberOfBreakpoints() const { return static_cast<int>(this->X.size()); }
@@ -267,6 +271,7 @@ private:
   double MeasuredDeviation = 0.0;
   long long Evaluations = 0;
   double BuildSeconds = 0.0;
+  unsigned long long Version = 0;
 };
 
 //------------------------------------------------------------------------------

@@ -179,20 +179,26 @@ array = piecewise.float_image_to_numpy(render)
 check(array.shape == (16, 24, 4) and array.dtype == numpy.float32, "numpy H x W x 4 float32")
 check(array[0, 5, 3] == rgba.GetComponent(15 * 24 + 5, 3)
       and array[15, 5, 3] == rgba.GetComponent(5, 3), "numpy rows top first")
-pt_volume = vtkVolume()
-pt_volume.SetMapper(pt)
-pt_volume.SetProperty(prop)
-pt.SetInputConnection(scene.GetOutputPort())
-renderer = vtkRenderer()
-renderer.AddVolume(pt_volume)
-window = vtkRenderWindow()
-window.SetOffScreenRendering(1)
-window.SetSize(40, 30)
-window.AddRenderer(renderer)
-renderer.ResetCamera()
-window.Render()
-window.Finalize()  # closes the window: its framebuffers are released
-del window
+
+
+def render_once(mapper, width, height):
+    """Draw the scene with `mapper` in a new off-screen window, then close it."""
+    mapper.SetInputConnection(scene.GetOutputPort())
+    volume = vtkVolume()
+    volume.SetMapper(mapper)
+    volume.SetProperty(prop)
+    renderer = vtkRenderer()
+    renderer.AddVolume(volume)
+    window = vtkRenderWindow()
+    window.SetOffScreenRendering(1)
+    window.SetSize(width, height)
+    window.AddRenderer(renderer)
+    renderer.ResetCamera()
+    window.Render()
+    window.Finalize()  # closes the window: its framebuffers are released
+
+
+render_once(pt, 40, 30)
 shown = piecewise.float_image_to_numpy(pt)
 check(shown.shape == (30, 40, 4) and shown[..., 3].max() > 0.05,
       "the mapper's float image after its window closed: %s, max alpha %g"
@@ -203,18 +209,8 @@ from vtkmodules.vtkRenderingVolume import vtkUnstructuredGridHomogeneousRayInteg
 
 vtkObject.GlobalWarningDisplayOff()
 silent = PT()
-silent.SetInputConnection(scene.GetOutputPort())
 silent.SetRayIntegrator(vtkUnstructuredGridHomogeneousRayIntegrator())
-silent_volume = vtkVolume()
-silent_volume.SetMapper(silent)
-silent_volume.SetProperty(prop)
-renderer.RemoveAllViewProps()
-renderer.AddVolume(silent_volume)
-window = vtkRenderWindow()
-window.SetOffScreenRendering(1)
-window.SetSize(20, 20)
-window.AddRenderer(renderer)
-window.Render()
+render_once(silent, 20, 20)
 check("error: " in silent.GetLastMessage() and "no GPU kernel" in silent.GetLastMessage(),
       "the mapper's refusal is readable with messages off: %r" % silent.GetLastMessage())
 bad = vtkVolumeProperty()
@@ -228,8 +224,6 @@ quiet.Initialize(bad_volume, scalars)
 check(not quiet.IsValid() and "unit distance" in quiet.GetLastMessage(),
       "the integrator's error is readable with messages off: %r" % quiet.GetLastMessage())
 vtkObject.GlobalWarningDisplayOn()
-window.Finalize()
-del window
 
 try:
     piecewise.float_image_to_numpy(PT())

@@ -283,8 +283,10 @@ public:
   };
   std::vector<Tet> Tets;
   double LongestChord = 0.0; // the largest cell bounding-box diagonal
-  // The integrator's models simplified within SlabTolerance (Render).
+  // The integrator's models simplified within SlabTolerance (Render), and
+  // what they were made from (the models' versions, the tolerance, L_max).
   vtkPiecewiseTransferFunction SlabModel, SlabColorModel;
+  std::array<double, 4> SlabModelKey = { { -1.0, -1.0, -1.0, -1.0 } };
   // A discretized colour map walked per fragment: its bins' colours (the
   // texture), and the opacity's own model that the slabs then follow.
   std::vector<float> StepColors, UploadedStepColors;
@@ -1435,11 +1437,18 @@ void vtkPiecewiseProjectedTetrahedraMapper::Render(vtkRenderer* renderer, vtkVol
       lmax = std::max(lmax, scalars->GetRange(c)[1] * colorScale);
     }
     const double tol = this->SlabTolerance;
-    internals->SlabModel = fullModel->Simplified(0.5 * tol, 0.25 * tol / std::max(lmax, 1e-300));
-    if (fullColorModel)
+    // Once per change of the models or the tolerance, not per frame.
+    const std::array<double, 4> key = { static_cast<double>(fullModel->GetVersion()),
+      fullColorModel ? static_cast<double>(fullColorModel->GetVersion()) : 0.0, tol, lmax };
+    if (key != internals->SlabModelKey)
     {
-      internals->SlabColorModel =
-        fullColorModel->Simplified(0.5 * tol, 0.25 * tol / std::max(lmax, 1e-300));
+      internals->SlabModel = fullModel->Simplified(0.5 * tol, 0.25 * tol / std::max(lmax, 1e-300));
+      if (fullColorModel)
+      {
+        internals->SlabColorModel =
+          fullColorModel->Simplified(0.5 * tol, 0.25 * tol / std::max(lmax, 1e-300));
+      }
+      internals->SlabModelKey = key;
     }
   }
   const vtkPiecewiseTransferFunction* model = &internals->SlabModel;
