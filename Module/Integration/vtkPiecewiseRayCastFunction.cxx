@@ -5,6 +5,7 @@
 #include "vtkDoubleArray.h"
 #include "vtkIdList.h"
 #include "vtkMatrix4x4.h"
+#include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPiecewiseTetraTraversal.h"
 #include "vtkRenderer.h"
@@ -45,6 +46,9 @@ public:
 
   // The camera's near clipping distance: where every ray starts.
   double Near = 0.0;
+
+  // The camera without its explicit projection matrix, if it has one.
+  vtkNew<vtkCamera> DepthCamera;
 
   // The ray parameters of the depths 0 (tStart: the near plane), b0 and b1
   // on the ray of pixel (x, y); false if [t0, t1] is empty.
@@ -290,7 +294,20 @@ void vtkPiecewiseRayCastFunction::Initialize(vtkRenderer* ren, vtkVolume* vol)
   in.View.SetPixelMapping(mapping[0][0], mapping[0][1], mapping[1][0], mapping[1][1]);
   in.View.SetModelToWorld(&vol->GetMatrix()->Element[0][0]);
 
-  vtkMatrix4x4* projection = camera->GetProjectionTransformMatrix(aspect, 0.0, 1.0);
+  // The depth of the mapper's Bounds: 0 at the near plane, 1 at the far one,
+  // from the camera's parameters, as the rays are. Not from an explicit
+  // projection matrix: ParaView's parallel compositing (IceT) sets one, in
+  // OpenGL's [-1, 1] depth, and the camera then ignores the [0, 1] asked for,
+  // which put depth 0 halfway through the view and cut off the near half of
+  // every rank's piece under a parallel projection.
+  vtkCamera* depthCamera = camera;
+  if (camera->GetUseExplicitProjectionTransformMatrix())
+  {
+    in.DepthCamera->DeepCopy(camera);
+    in.DepthCamera->UseExplicitProjectionTransformMatrixOff();
+    depthCamera = in.DepthCamera;
+  }
+  vtkMatrix4x4* projection = depthCamera->GetProjectionTransformMatrix(aspect, 0.0, 1.0);
   for (int c = 0; c < 4; ++c)
   {
     in.Depth[0][c] = projection->GetElement(2, c);

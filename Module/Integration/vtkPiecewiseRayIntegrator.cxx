@@ -46,6 +46,7 @@ namespace
 struct Named
 {
   const char* Name;
+  const char* Label; // as user interfaces (ParaView's property) show it
   vtkPiecewiseRayIntegrator* (*Make)();
 };
 template <typename T>
@@ -53,13 +54,13 @@ vtkPiecewiseRayIntegrator* Make()
 {
   return T::New();
 }
-const Named Integrators[] = { { "Adaptive", Make<vtkPiecewiseAdaptiveIntegrator> },
-  { "Homogeneous", Make<vtkPiecewiseHomogeneousIntegrator> },
-  { "Linear", Make<vtkPiecewiseLinearIntegrator> },
-  { "PartialPre", Make<vtkPiecewisePartialPreIntegrator> },
-  { "Pre", Make<vtkPiecewisePreIntegrator> },
-  { "Quadrature", Make<vtkPiecewiseQuadratureIntegrator> },
-  { "Reference", Make<vtkPiecewiseReferenceIntegrator> } };
+const Named Integrators[] = { { "Adaptive", "Adaptive", Make<vtkPiecewiseAdaptiveIntegrator> },
+  { "Homogeneous", "Homogeneous", Make<vtkPiecewiseHomogeneousIntegrator> },
+  { "Linear", "Linear", Make<vtkPiecewiseLinearIntegrator> },
+  { "PartialPre", "Partial pre-integration", Make<vtkPiecewisePartialPreIntegrator> },
+  { "Pre", "Pre-integration", Make<vtkPiecewisePreIntegrator> },
+  { "Quadrature", "Quadrature", Make<vtkPiecewiseQuadratureIntegrator> },
+  { "Reference", "Reference", Make<vtkPiecewiseReferenceIntegrator> } };
 } // namespace
 
 vtkPiecewiseRayIntegrator* vtkPiecewiseRayIntegrator::NewByName(const char* name)
@@ -67,7 +68,7 @@ vtkPiecewiseRayIntegrator* vtkPiecewiseRayIntegrator::NewByName(const char* name
   const std::string n = name ? name : "";
   for (const Named& i : Integrators)
   {
-    if (n == i.Name || n == std::string("vtkPiecewise") + i.Name + "Integrator")
+    if (n == i.Name || n == i.Label || n == std::string("vtkPiecewise") + i.Name + "Integrator")
     {
       return i.Make();
     }
@@ -83,6 +84,11 @@ int vtkPiecewiseRayIntegrator::GetNumberOfIntegratorNames()
 const char* vtkPiecewiseRayIntegrator::GetIntegratorName(int i)
 {
   return i >= 0 && i < GetNumberOfIntegratorNames() ? Integrators[i].Name : nullptr;
+}
+
+const char* vtkPiecewiseRayIntegrator::GetIntegratorLabel(int i)
+{
+  return i >= 0 && i < GetNumberOfIntegratorNames() ? Integrators[i].Label : nullptr;
 }
 
 //------------------------------------------------------------------------------

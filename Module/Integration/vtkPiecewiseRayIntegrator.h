@@ -115,14 +115,16 @@ public:
   /**
    * The Piecewise integrators by name: "Adaptive", "Homogeneous", "Linear",
    * "PartialPre", "Pre", "Quadrature", "Reference" (the class name without
-   * vtkPiecewise...Integrator; the full class names are accepted too).
-   * NewByName() returns a new instance (the caller owns it) or nullptr for
-   * an unknown name; GetNumberOfIntegratorNames() and GetIntegratorName(i)
-   * list them.
+   * vtkPiecewise...Integrator; the full class names are accepted too, and
+   * the labels user interfaces show: "Partial pre-integration",
+   * "Pre-integration"). NewByName() returns a new instance (the caller owns
+   * it) or nullptr for an unknown name; GetNumberOfIntegratorNames(),
+   * GetIntegratorName(i) and GetIntegratorLabel(i) list them.
    */
   VTK_NEWINSTANCE static vtkPiecewiseRayIntegrator* NewByName(const char* name);
   static int GetNumberOfIntegratorNames();
   static const char* GetIntegratorName(int i);
+  static const char* GetIntegratorLabel(int i);
   ///@}
 
   /// The model of component `c` (valid after Initialize()).

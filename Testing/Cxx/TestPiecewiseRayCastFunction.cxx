@@ -25,6 +25,7 @@
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkMath.h"
+#include "vtkMatrix4x4.h"
 #include "vtkNew.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPiecewiseLinearIntegrator.h"
@@ -363,6 +364,42 @@ void TestAgainstFilter()
   }
 }
 
+// 3a. An explicit projection matrix (ParaView's parallel compositing sets
+// one, in OpenGL's [-1, 1] depth) must not move the near plane: under a
+// parallel projection it used to start the rays halfway through the view.
+void TestExplicitProjection()
+{
+  vtkNew<vtkPiecewiseSceneSource> source;
+  source->SetResolution(10);
+  source->Update();
+  vtkNew<vtkVolumeProperty> property;
+  vtkPiecewiseSceneSource::ConfigureProperty(property);
+  const int n = 160;
+  for (int parallel = 0; parallel < 2; ++parallel)
+  {
+    Scene scene(source->GetOutput(), property, n, n);
+    vtkNew<vtkPiecewiseRayCastFunction> function;
+    scene.Use(function);
+    DefaultView(scene.Renderer);
+    scene.Camera()->SetParallelProjection(parallel);
+    scene.Renderer->ResetCamera();
+    const std::vector<float> plain = scene.Render();
+    vtkNew<vtkMatrix4x4> explicitMatrix;
+    explicitMatrix->DeepCopy(scene.Camera()->GetProjectionTransformMatrix(1.0, -1.0, 1.0));
+    scene.Camera()->SetExplicitProjectionTransformMatrix(explicitMatrix);
+    scene.Camera()->UseExplicitProjectionTransformMatrixOn();
+    const std::vector<float> withExplicit = scene.Render();
+    const double mean = MeanRGBDifference(withExplicit, plain);
+    const std::string what = parallel ? "parallel" : "perspective";
+    std::cout << "explicit projection matrix, " << what << ": mean |RGB| " << mean * 255.0
+              << "/255 from the same camera without it\n";
+    Check(mean <= 0.1 / 255.0,
+      what + " projection: an explicit projection matrix changes nothing, mean " +
+        Num(mean * 255.0) + "/255");
+    Check(scene.Events->Count == 0, what + " explicit projection: no error or warning");
+  }
+}
+
 // 3b. Cell scalars: the mapper looks the values up from the returned cells.
 void TestCellScalars()
 {
@@ -697,6 +734,7 @@ int TestPiecewiseRayCastFunction(int argc, char* argv[])
   const int baseline = TestBaseline(argc, argv);
   TestWatertight();
   TestAgainstFilter();
+  TestExplicitProjection();
   TestCellScalars();
   TestHexahedra();
   TestIntermixed();

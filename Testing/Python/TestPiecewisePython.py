@@ -53,6 +53,14 @@ for name in names:
 check(piecewise.vtkPiecewiseRayIntegrator.NewByName("vtkPiecewiseLinearIntegrator") is not None,
       "NewByName takes the class name")
 check(piecewise.vtkPiecewiseRayIntegrator.NewByName("nosuch") is None, "unknown name: None")
+# Labels (ParaView's PiecewiseIntegrator property) name the same classes.
+for i, name in enumerate(names):
+    label = piecewise.vtkPiecewiseRayIntegrator.GetIntegratorLabel(i)
+    made = piecewise.vtkPiecewiseRayIntegrator.NewByName(label)
+    check(made is not None and made.GetClassName() == "vtkPiecewise%sIntegrator" % name,
+          "NewByName(label %r)" % label)
+check(piecewise.vtkPiecewiseRayIntegrator.GetIntegratorLabel(len(names)) is None,
+      "label past the end: None")
 
 # Drive one integrator by hand: a thick segment of constant scalar through
 # the scene's transfer functions must give alpha = 1 - exp(-tau * l).
