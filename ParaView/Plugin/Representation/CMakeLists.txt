@@ -1,0 +1,2 @@
+vtk_module_add_module(Piecewise::ParaViewRepresentation
+  CLASSES vtkPiecewiseVolumeRepresentation)
