@@ -80,5 +80,36 @@
         </ExposedProperties>
       </SubProxy>
     </Extension>
+
+    <Extension name="StructuredGridRepresentation">
+      <Documentation>The same type for structured grids (split into tetrahedra).</Documentation>
+      <RepresentationType subproxy="PiecewiseVolumeRepresentation"
+                          text="Piecewise Volume" />
+      <SubProxy>
+        <Proxy name="PiecewiseVolumeRepresentation"
+               proxygroup="representations"
+               proxyname="PiecewiseVolumeRepresentation" />
+        <!-- Colour and opacity maps, arrays, unit distance: those of the
+             Volume representation. -->
+        <ShareProperties subproxy="VolumeRepresentation">
+          <Exception name="Input" />
+          <Exception name="Visibility" />
+          <Exception name="SelectMapper" />
+        </ShareProperties>
+        <ExposedProperties>
+          <PropertyGroup label="Piecewise Volume">
+            <Property name="PiecewiseMode" />
+            <Property name="PiecewiseIntegrator" />
+            <Property name="PiecewiseTolerance" />
+            <Hints>
+              <PropertyWidgetDecorator type="GenericDecorator"
+                                       mode="visibility"
+                                       property="Representation"
+                                       value="Piecewise Volume" />
+            </Hints>
+          </PropertyGroup>
+        </ExposedProperties>
+      </SubProxy>
+    </Extension>
   </ProxyGroup>
 </ServerManagerConfiguration>

@@ -31,13 +31,16 @@ set(paraview_env
 set(check_env "PYTHONPATH=${PIECEWISE_MAIN_BUILD}/lib/python3/site-packages")
 
 function (piecewise_paraview_render tag)
-  cmake_parse_arguments(arg "" "RANKS" "EXTRA" ${ARGN})
+  cmake_parse_arguments(arg "" "RANKS;DATA" "EXTRA" ${ARGN})
+  if (NOT arg_DATA)
+    set(arg_DATA "${data}")
+  endif ()
   set(command "${PIECEWISE_PVBATCH}")
   if (arg_RANKS GREATER 1)
     set(command "${PIECEWISE_MPIRUN}" -np "${arg_RANKS}" "${PIECEWISE_PVBATCH}")
   endif ()
   add_test(NAME "PiecewiseParaView-Render-${tag}"
-    COMMAND ${command} "${render}" --plugin "${plugin}" --data "${data}" --out "${out}"
+    COMMAND ${command} "${render}" --plugin "${plugin}" --data "${arg_DATA}" --out "${out}"
       --tag "${tag}" ${arg_EXTRA})
   set_tests_properties("PiecewiseParaView-Render-${tag}" PROPERTIES
     ENVIRONMENT "${paraview_env}" FIXTURES_SETUP "pv_${tag}" TIMEOUT 300)
@@ -63,6 +66,10 @@ piecewise_paraview_check(Filter-np1 REQUIRES np1 ARGS filter --tag np1 --data "$
 piecewise_paraview_render(viridis RANKS 1
   EXTRA --preset "Viridis (matplotlib)" --integrator Linear)
 piecewise_paraview_check(Filter-viridis REQUIRES viridis ARGS filter --tag viridis --data "${data}")
+# A structured grid (hexahedra, split by ParaView's preprocessing).
+set(office "${CMAKE_CURRENT_SOURCE_DIR}/../../Testing/Data/office.binary.vtk")
+piecewise_paraview_render(office RANKS 1 DATA "${office}" EXTRA --array scalars --fit)
+piecewise_paraview_check(Filter-office REQUIRES office ARGS filter --tag office --data "${office}")
 # Distributed: ordered compositing of the ranks' pieces must give the serial image.
 foreach (ranks IN ITEMS 2 4)
   piecewise_paraview_render("np${ranks}" RANKS ${ranks})

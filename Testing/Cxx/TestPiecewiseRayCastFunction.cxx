@@ -170,6 +170,21 @@ struct Scene
   }
 };
 
+// The generated scene at a resolution, with the property it is meant for.
+struct GeneratedScene
+{
+  vtkNew<vtkPiecewiseSceneSource> Source;
+  vtkNew<vtkVolumeProperty> Property;
+  explicit GeneratedScene(int resolution, bool cellScalars = false)
+  {
+    this->Source->SetResolution(resolution);
+    this->Source->SetCellScalars(cellScalars);
+    this->Source->Update();
+    vtkPiecewiseSceneSource::ConfigureProperty(this->Property);
+  }
+  vtkDataSet* Data() { return this->Source->GetOutput(); }
+};
+
 // The float filter's image for the same data, property and camera.
 std::vector<float> FilterImage(vtkDataSet* data, vtkVolumeProperty* property, vtkCamera* camera,
   int w, int h)
@@ -220,12 +235,10 @@ void DefaultView(vtkRenderer* renderer)
 // 1. Baseline image of the generated scene.
 int TestBaseline(int argc, char* argv[])
 {
-  vtkNew<vtkPiecewiseSceneSource> source;
-  source->SetResolution(10);
-  source->Update();
-  vtkNew<vtkVolumeProperty> property;
-  vtkPiecewiseSceneSource::ConfigureProperty(property);
-  Scene scene(source->GetOutput(), property, 200, 200);
+  GeneratedScene generated(10);
+  vtkDataSet* data = generated.Data();
+  vtkVolumeProperty* property = generated.Property;
+  Scene scene(data, property, 200, 200);
   vtkNew<vtkPiecewiseRayCastFunction> function;
   scene.Use(function);
   DefaultView(scene.Renderer);
@@ -324,15 +337,13 @@ void TestWatertight()
 // 3. The mapper's 8-bit image against the float filter's.
 void TestAgainstFilter()
 {
-  vtkNew<vtkPiecewiseSceneSource> source;
-  source->SetResolution(10);
-  source->Update();
-  vtkNew<vtkVolumeProperty> property;
-  vtkPiecewiseSceneSource::ConfigureProperty(property);
+  GeneratedScene generated(10);
+  vtkDataSet* data = generated.Data();
+  vtkVolumeProperty* property = generated.Property;
   const int n = 200;
   for (int bunyk = 0; bunyk < 2; ++bunyk)
   {
-    Scene scene(source->GetOutput(), property, n, n);
+    Scene scene(data, property, n, n);
     vtkSmartPointer<vtkUnstructuredGridVolumeRayCastFunction> function;
     if (bunyk)
     {
@@ -345,7 +356,7 @@ void TestAgainstFilter()
     scene.Use(function);
     DefaultView(scene.Renderer);
     const std::vector<float> img = scene.Render();
-    const std::vector<float> ref = FilterImage(source->GetOutput(), property, scene.Camera(), n, n);
+    const std::vector<float> ref = FilterImage(data, property, scene.Camera(), n, n);
     const double mean = MeanRGBDifference(img, ref);
     double lit = 0.0;
     for (size_t k = 0; k < img.size(); k += 4)
@@ -369,15 +380,13 @@ void TestAgainstFilter()
 // parallel projection it used to start the rays halfway through the view.
 void TestExplicitProjection()
 {
-  vtkNew<vtkPiecewiseSceneSource> source;
-  source->SetResolution(10);
-  source->Update();
-  vtkNew<vtkVolumeProperty> property;
-  vtkPiecewiseSceneSource::ConfigureProperty(property);
+  GeneratedScene generated(10);
+  vtkDataSet* data = generated.Data();
+  vtkVolumeProperty* property = generated.Property;
   const int n = 160;
   for (int parallel = 0; parallel < 2; ++parallel)
   {
-    Scene scene(source->GetOutput(), property, n, n);
+    Scene scene(data, property, n, n);
     vtkNew<vtkPiecewiseRayCastFunction> function;
     scene.Use(function);
     DefaultView(scene.Renderer);
@@ -403,20 +412,17 @@ void TestExplicitProjection()
 // 3b. Cell scalars: the mapper looks the values up from the returned cells.
 void TestCellScalars()
 {
-  vtkNew<vtkPiecewiseSceneSource> source;
-  source->SetResolution(6);
-  source->CellScalarsOn();
-  source->Update();
-  vtkNew<vtkVolumeProperty> property;
-  vtkPiecewiseSceneSource::ConfigureProperty(property);
+  GeneratedScene generated(6, true);
+  vtkDataSet* data = generated.Data();
+  vtkVolumeProperty* property = generated.Property;
   const int n = 120;
-  Scene scene(source->GetOutput(), property, n, n);
+  Scene scene(data, property, n, n);
   vtkNew<vtkPiecewiseRayCastFunction> function;
   scene.Use(function);
   DefaultView(scene.Renderer);
   const std::vector<float> img = scene.Render();
   const double mean =
-    MeanRGBDifference(img, FilterImage(source->GetOutput(), property, scene.Camera(), n, n));
+    MeanRGBDifference(img, FilterImage(data, property, scene.Camera(), n, n));
   std::cout << "Piecewise with cell scalars vs float filter: mean |RGB| " << mean * 255.0
             << "/255\n";
   Check(mean <= 1.0 / 255.0, "cell scalars: within 1/255 mean of the filter, " + Num(mean * 255.0));
@@ -684,12 +690,10 @@ void RealView(vtkRenderer* renderer, vtkDataSet*)
 
 void RunBenchmarks(const std::string& dir)
 {
-  vtkNew<vtkPiecewiseSceneSource> source;
-  source->SetResolution(16);
-  source->Update();
-  vtkNew<vtkVolumeProperty> property;
-  vtkPiecewiseSceneSource::ConfigureProperty(property);
-  Benchmark(source->GetOutput(), property, "scene(16)", SceneView);
+  GeneratedScene generated(16);
+  vtkDataSet* data = generated.Data();
+  vtkVolumeProperty* property = generated.Property;
+  Benchmark(data, property, "scene(16)", SceneView);
 
   // Real scenes, tetrahedralised so that Bunyk's function can render them too.
   const std::pair<const char*, const char*> files[] = { { "post.vtk", "Pressure" },

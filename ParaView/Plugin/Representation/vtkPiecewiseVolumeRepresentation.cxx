@@ -1,5 +1,8 @@
 #include "vtkPiecewiseVolumeRepresentation.h"
 
+#include "vtkAlgorithm.h"
+#include "vtkInformation.h"
+#include "vtkInformationStringVectorKey.h"
 #include "vtkObjectFactory.h"
 #include "vtkPiecewiseAdaptiveIntegrator.h"
 #include "vtkPiecewiseProjectedTetrahedraMapper.h"
@@ -42,6 +45,17 @@ vtkPiecewiseVolumeRepresentation::vtkPiecewiseVolumeRepresentation()
 
 //------------------------------------------------------------------------------
 vtkPiecewiseVolumeRepresentation::~vtkPiecewiseVolumeRepresentation() = default;
+
+//------------------------------------------------------------------------------
+int vtkPiecewiseVolumeRepresentation::FillInputPortInformation(int port, vtkInformation* info)
+{
+  if (!this->Superclass::FillInputPortInformation(port, info))
+  {
+    return 0;
+  }
+  info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkStructuredGrid");
+  return 1;
+}
 
 //------------------------------------------------------------------------------
 void vtkPiecewiseVolumeRepresentation::SetPiecewiseMode(const char* mode)

@@ -19,6 +19,10 @@
  * projected-tetrahedra mapper's SlabTolerance is half of it, so that the two
  * errors together stay within it.
  *
+ * Structured grids are accepted too (ParaView's StructuredGridRepresentation
+ * offers the type as well): the inherited preprocessing splits their cells
+ * into tetrahedra, as for ParaView's own structured-grid volume rendering.
+ *
  * The inherited SelectMapper (ParaView's choice among its stock mappers) is
  * ignored: this representation draws with Piecewise's mappers only.
  *
@@ -89,6 +93,10 @@ public:
 protected:
   vtkPiecewiseVolumeRepresentation();
   ~vtkPiecewiseVolumeRepresentation() override;
+
+  /// Unstructured grids, structured grids and composites of them: ParaView's
+  /// preprocessing splits every cell into tetrahedra.
+  int FillInputPortInformation(int port, vtkInformation* info) override;
 
 private:
   vtkPiecewiseVolumeRepresentation(const vtkPiecewiseVolumeRepresentation&) = delete;

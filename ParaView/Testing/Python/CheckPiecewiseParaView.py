@@ -21,11 +21,12 @@ import sys
 import numpy as np
 from vtkmodules.vtkCommonCore import vtkLookupTable  # noqa: F401 (VTK's core first)
 from vtkmodules.vtkIOImage import vtkPNGReader
-from vtkmodules.vtkIOLegacy import vtkUnstructuredGridReader
 from vtkmodules.vtkRenderingCore import (vtkCamera, vtkColorTransferFunction,
                                          vtkDiscretizableColorTransferFunction,
                                          vtkVolumeProperty)
 from vtkmodules.vtkCommonDataModel import vtkPiecewiseFunction
+from vtkmodules.vtkFiltersGeneral import vtkDataSetTriangleFilter
+from vtkmodules.vtkIOLegacy import vtkDataSetReader
 from vtkmodules.util.numpy_support import vtk_to_numpy
 
 import piecewise
@@ -75,11 +76,16 @@ def colour_map(lut):
 
 def filter_image(scene, data_path):
     """The float filter's premultiplied RGBA for the scene, over the background."""
-    reader = vtkUnstructuredGridReader()
+    reader = vtkDataSetReader()
     reader.SetFileName(data_path)
     reader.ReadAllScalarsOn()
-    reader.Update()
-    grid = reader.GetOutput()
+    # The cells split as ParaView's volume preprocessing splits them
+    # (vtkDataSetTriangleFilter, tetrahedra only): the same linear pieces.
+    split = vtkDataSetTriangleFilter()
+    split.SetInputConnection(reader.GetOutputPort())
+    split.TetrahedraOnlyOn()
+    split.Update()
+    grid = split.GetOutput()
     grid.GetPointData().SetActiveScalars(scene["array"])
 
     prop = vtkVolumeProperty()

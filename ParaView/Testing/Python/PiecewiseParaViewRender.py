@@ -1,4 +1,4 @@
-"""Render post.vtk with ParaView's "Piecewise Volume" representation.
+"""Render a mesh (post.vtk by default) with ParaView's "Piecewise Volume" representation.
 
 Run by pvbatch (serial or under mpirun) or by pvpython connected to a
 pvserver; writes, for each PiecewiseMode, OUT/<mode>-<tag>.png, and
@@ -7,7 +7,7 @@ ParaView set them, for CheckPiecewiseParaView.py to rebuild the same scene
 in plain VTK and compare.
 
   pvbatch PiecewiseParaViewRender.py --plugin P --data post.vtk --out DIR --tag np1
-        [--server HOST:PORT] [--integrator NAME] [--colormap default|preset NAME]
+        [--server HOST:PORT] [--integrator NAME] [--preset NAME] [--array NAME] [--fit]
 """
 import argparse
 import json
@@ -31,6 +31,9 @@ def main():
     parser.add_argument("--server")
     parser.add_argument("--integrator", default="Adaptive")
     parser.add_argument("--preset", help="apply this ParaView preset instead of the default map")
+    parser.add_argument("--array", default="Pressure", help="point array to colour by")
+    parser.add_argument("--fit", action="store_true",
+                        help="frame the data from the same direction (default: post.vtk's fixed camera)")
     args = parser.parse_args()
 
     if args.server:
@@ -49,9 +52,9 @@ def main():
     view.UseColorPaletteForBackground = 0
     view.Background = [0.32, 0.34, 0.43]
     display = Show(reader, view)
-    ColorBy(display, ("POINTS", "Pressure"))
+    ColorBy(display, ("POINTS", args.array))
     display.RescaleTransferFunctionToDataRange(True, False)
-    lut = GetColorTransferFunction("Pressure")
+    lut = GetColorTransferFunction(args.array)
     if args.preset:
         lut.ApplyPreset(args.preset, True)
     display.SetRepresentationType("Piecewise Volume")
@@ -62,6 +65,9 @@ def main():
     view.CameraViewUp = [0.0, 0.0, 1.0]
     view.CameraViewAngle = 30.0
     view.CameraParallelProjection = 0
+    if args.fit:
+        view.CameraFocalPoint = [0.0, 0.0, 0.0]
+        view.ResetCamera(False)
 
     os.makedirs(args.out, exist_ok=True)
     for mode in MODES:
@@ -82,7 +88,7 @@ def main():
     display.SetRepresentationType("Piecewise Volume")
 
     camera = view.GetActiveCamera()
-    opacity = GetOpacityTransferFunction("Pressure")
+    opacity = GetOpacityTransferFunction(args.array)
     scene = {
         "ranks": ranks,
         "size": SIZE,
@@ -94,7 +100,7 @@ def main():
             "view_angle": camera.GetViewAngle(),
             "clipping_range": list(camera.GetClippingRange()),
         },
-        "array": "Pressure",
+        "array": args.array,
         "unit_distance": display.ScalarOpacityUnitDistance,
         "integrator": args.integrator,
         "lut": {
