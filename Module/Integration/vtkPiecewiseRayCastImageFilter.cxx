@@ -39,6 +39,27 @@ namespace
 constexpr int BatchSize = 32;
 // Pixels per side of a binning tile.
 constexpr int TileSize = 8;
+
+// Whether every point of the mesh is strictly in front of the plane the rays
+// start on (camera-space z < 0), so that no tetrahedron holds a ray's start.
+bool InFrontOfStartPlane(
+  const vtkPiecewiseTetraTraversal& mesh, const vtkPiecewiseTetraTraversal::View& view)
+{
+  const double* points = mesh.GetPoints();
+  const vtkIdType n = mesh.GetNumberOfPoints();
+  const double* row = view.HasModel ? view.ModelToCamera[2] : nullptr;
+  for (vtkIdType k = 0; k < n; ++k)
+  {
+    const double* p = points + 3 * k;
+    const double z = row ? row[0] * p[0] + row[1] * p[1] + row[2] * p[2] + row[3]
+                         : view.R[2][0] * p[0] + view.R[2][1] * p[1] + view.R[2][2] * p[2] + view.T[2];
+    if (!(z < 0.0))
+    {
+      return false;
+    }
+  }
+  return true;
+}
 using Traversal = vtkPiecewiseTetraTraversal;
 } // namespace
 
@@ -306,18 +327,24 @@ int vtkPiecewiseRayCastImageFilter::RequestData(
   source.Cells = cellScalars;
   source.Round = scalarType != VTK_FLOAT && scalarType != VTK_DOUBLE;
 
-  // Binning: projected boxes into tiles.
+  // Rays start at t = 0, on the camera-space plane z = 0 (the eye, or the
+  // plane through a parallel camera's position). With the whole mesh in front
+  // of it, each ray enters through boundary faces and walks from neighbour to
+  // neighbour: only the cells on the ray are intersected, front to back, and
+  // the walk stops at alpha 1. A mesh that reaches the plane (the eye inside
+  // or beside it) is cast by intersecting each ray with every tetrahedron
+  // binned in its tile, then sorting. Both give the same segments.
+  const bool walk = InFrontOfStartPlane(mesh, view);
   Traversal::Bins bins;
-  bins.Build(mesh, view, TileSize);
+  bins.Build(mesh, view, TileSize, walk, 0.0);
   const int tilesX = bins.TilesX, tilesY = bins.TilesY;
 
-  // Casting, one tile at a time: each listed cell is loaded once for the
-  // up to TileSize^2 rays of the tile that its pixel range covers.
   constexpr int TilePixels = TileSize * TileSize;
   struct Scratch
   {
     Traversal::RaySegments Rays[TilePixels];
     Traversal::RayFrame Frames[TilePixels];
+    Traversal::Walk Walk;
     vtkSmartPointer<vtkDoubleArray> Lengths;
     vtkSmartPointer<vtkDataArray> Near;
     vtkSmartPointer<vtkDataArray> Far;
@@ -342,35 +369,47 @@ int vtkPiecewiseRayCastImageFilter::RequestData(
           a->SetNumberOfTuples(BatchSize);
         }
       }
+      // Integrate segments [first, first + count) of `ray` into `color`.
+      auto integrate = [&](const Traversal::RaySegments& ray, size_t first, int count,
+                         float color[4]) {
+        mesh.Fill(ray, first, count, source, s.Lengths, s.Near, s.Far, nullptr);
+        integrator->Integrate(s.Lengths, s.Near, s.Far, color);
+        s.Count += count;
+      };
       for (vtkIdType tile = tileBegin; tile < tileEnd; ++tile)
       {
         const int i0 = static_cast<int>(tile % tilesX) * TileSize;
         const int j0 = static_cast<int>(tile / tilesX) * TileSize;
         const int i1 = std::min(W, i0 + TileSize) - 1, j1 = std::min(H, j0 + TileSize) - 1;
-        for (int j = j0; j <= j1; ++j)
+        if (!walk)
         {
-          for (int i = i0; i <= i1; ++i)
+          // Each listed cell is loaded once for the up to TileSize^2 rays of
+          // the tile that its pixel range covers.
+          for (int j = j0; j <= j1; ++j)
           {
-            const int p = (j - j0) * TileSize + (i - i0);
-            double o[3], d[3];
-            view.Ray(i, j, o, d);
-            s.Frames[p].Set(o, d);
-            s.Rays[p].Clear();
-          }
-        }
-        for (const vtkIdType* it = bins.Begin(static_cast<int>(tile));
-             it != bins.End(static_cast<int>(tile)); ++it)
-        {
-          const vtkIdType t = *it;
-          const int* r = bins.Ranges.data() + 4 * t;
-          const int ja = std::max(j0, r[2]), jb = std::min(j1, r[3]);
-          const int ia = std::max(i0, r[0]), ib = std::min(i1, r[1]);
-          for (int j = ja; j <= jb; ++j)
-          {
-            for (int i = ia; i <= ib; ++i)
+            for (int i = i0; i <= i1; ++i)
             {
               const int p = (j - j0) * TileSize + (i - i0);
-              mesh.AddSegment(s.Frames[p], t, 0.0, tMax, s.Rays[p]);
+              double o[3], d[3];
+              view.Ray(i, j, o, d);
+              s.Frames[p].Set(o, d);
+              s.Rays[p].Clear();
+            }
+          }
+          for (const vtkIdType* it = bins.Begin(static_cast<int>(tile));
+               it != bins.End(static_cast<int>(tile)); ++it)
+          {
+            const vtkIdType t = *it;
+            const int* r = bins.Ranges.data() + 4 * t;
+            const int ja = std::max(j0, r[2]), jb = std::min(j1, r[3]);
+            const int ia = std::max(i0, r[0]), ib = std::min(i1, r[1]);
+            for (int j = ja; j <= jb; ++j)
+            {
+              for (int i = ia; i <= ib; ++i)
+              {
+                const int p = (j - j0) * TileSize + (i - i0);
+                mesh.AddSegment(s.Frames[p], t, 0.0, tMax, s.Rays[p]);
+              }
             }
           }
         }
@@ -378,18 +417,27 @@ int vtkPiecewiseRayCastImageFilter::RequestData(
         {
           for (int i = i0; i <= i1; ++i)
           {
-            const int p = (j - j0) * TileSize + (i - i0);
-            Traversal::RaySegments& ray = s.Rays[p];
-            ray.Sort();
             float color[4] = { 0.0f, 0.0f, 0.0f, 0.0f };
-            const size_t n = ray.Segments.size();
             // Past alpha 1 nothing behind can show: stop handing segments over.
-            for (size_t b = 0; b < n && color[3] < 1.0f; b += BatchSize)
+            if (walk)
             {
-              const int count = static_cast<int>(std::min<size_t>(BatchSize, n - b));
-              mesh.Fill(ray, b, count, source, s.Lengths, s.Near, s.Far, nullptr);
-              integrator->Integrate(s.Lengths, s.Near, s.Far, color);
-              s.Count += count;
+              Traversal::RaySegments& ray = s.Rays[0];
+              mesh.StartWalk(view, bins, i, j, 0.0, 0.0, tMax, s.Walk);
+              int count = 0;
+              while (color[3] < 1.0f && (count = mesh.WalkSegments(s.Walk, BatchSize, ray)) > 0)
+              {
+                integrate(ray, 0, count, color);
+              }
+            }
+            else
+            {
+              Traversal::RaySegments& ray = s.Rays[(j - j0) * TileSize + (i - i0)];
+              ray.Sort();
+              const size_t n = ray.Segments.size();
+              for (size_t b = 0; b < n && color[3] < 1.0f; b += BatchSize)
+              {
+                integrate(ray, b, static_cast<int>(std::min<size_t>(BatchSize, n - b)), color);
+              }
             }
             float* px = image + 4 * (static_cast<size_t>(j) * W + i);
             for (int c = 0; c < 4; ++c)

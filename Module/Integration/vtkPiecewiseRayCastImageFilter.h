@@ -51,16 +51,21 @@
  * bit for bit on the shared end point.
  *
  * Traversal (shared with vtkPiecewiseRayCastFunction, the front end for
- * VTK's vtkUnstructuredGridVolumeRayCastMapper). The tetrahedra are projected
- * and binned by their pixel bounding box (1e-6 pixel margin) into 8 x 8 pixel
- * tiles; those crossing the eye plane
- * of a perspective camera get boxes unbounded towards where they cross it.
- * Each tile intersects its listed tetrahedra with the rays of the pixels
- * their box covers; per pixel the segments (clipped to t >= 0) are sorted by
- * entry depth (ties by exit depth, then cell) and handed to the integrator
- * front to back in batches of at most 32, the colour accumulated in front
- * carried from batch to batch, until the pixel is opaque. Empty space between
- * segments (non-convex meshes, holes) contributes nothing.
+ * VTK's vtkUnstructuredGridVolumeRayCastMapper). When the whole mesh lies in
+ * front of the plane the rays start on (camera-space z < 0: the usual view
+ * from outside), each ray enters through the boundary faces it crosses
+ * (boundary tetrahedra binned by their pixel bounding box, 1e-6 pixel
+ * margin, into 8 x 8 pixel tiles) and walks from neighbour to neighbour
+ * through the faces it crosses, front to back. Otherwise (the eye inside or
+ * beside the mesh) every tetrahedron is binned, those crossing the eye plane
+ * of a perspective camera with boxes unbounded towards where they cross it,
+ * each tile intersects its listed tetrahedra with the rays of the pixels
+ * their box covers, and per pixel the segments (clipped to t >= 0) are
+ * sorted by entry depth (ties by exit depth, then cell). Both give the same
+ * segments. They are handed to the integrator front to back in batches of at
+ * most 32, the colour accumulated in front carried from batch to batch, until
+ * the pixel is opaque (a walk then stops). Empty space between segments
+ * (non-convex meshes, holes) contributes nothing.
  *
  * Threading. RequestData calls the integrator's Initialize() once on the
  * calling thread (with an internal vtkVolume holding the property and no
