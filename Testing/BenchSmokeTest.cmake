@@ -68,14 +68,33 @@ function (check_exr file)
   endif ()
 endfunction ()
 
+# Run piecewise-bench with the arguments after `what`; fail unless it exits
+# 0. Its stdout and stderr are left in `out` and `err` for the caller's checks.
+function (bench_ok what)
+  execute_process(COMMAND ${launcher} "${BENCH}" ${ARGN}
+    RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if (NOT rc EQUAL 0)
+    message(FATAL_ERROR "${what} failed (${rc})\nstdout:\n${out}\nstderr:\n${err}")
+  endif ()
+  set(out "${out}" PARENT_SCOPE)
+  set(err "${err}" PARENT_SCOPE)
+endfunction ()
+
+# Run it expecting a usage error: exit code 2 and a message matching `pattern`.
+function (bench_refused what pattern)
+  execute_process(COMMAND ${launcher} "${BENCH}" ${ARGN}
+    RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if (NOT rc EQUAL 2)
+    message(FATAL_ERROR "${what} gave exit code ${rc}, expected 2\n${err}")
+  endif ()
+  if (NOT err MATCHES "${pattern}")
+    message(FATAL_ERROR "${what} gave no message naming it; stderr:\n${err}")
+  endif ()
+endfunction ()
+
 # 1. A small run.
-execute_process(
-  COMMAND ${launcher} "${BENCH}" --output "${OUT}" --size 48 --repeats 1
-          --integrators PiecewiseLinear,VTKHomogeneous
-  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-if (NOT rc EQUAL 0)
-  message(FATAL_ERROR "piecewise-bench failed (${rc})\nstdout:\n${out}\nstderr:\n${err}")
-endif ()
+bench_ok("piecewise-bench" --output "${OUT}" --size 48 --repeats 1
+  --integrators PiecewiseLinear,VTKHomogeneous)
 # stderr: the progress bar only, ending at 3/3.
 if (NOT err MATCHES "3/3" OR err MATCHES "ERR|[Ww]arning")
   message(FATAL_ERROR "unexpected stderr:\n${err}")
@@ -178,27 +197,13 @@ if (prefixed)
 endif ()
 
 # 2. A missing scene file: exit code 2 and a message on stderr.
-execute_process(
-  COMMAND ${launcher} "${BENCH}" --output "${OUT}/missing" --size 8
-          --scene "${OUT}/no-such-file.vtk" --array Pressure
-  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-if (NOT rc EQUAL 2)
-  message(FATAL_ERROR "a missing --scene file gave exit code ${rc}, expected 2\n${err}")
-endif ()
-if (NOT err MATCHES "no-such-file\\.vtk")
-  message(FATAL_ERROR "a missing --scene file gave no message naming it; stderr:\n${err}")
-endif ()
+bench_refused("a missing --scene file" "no-such-file\\.vtk" --output "${OUT}/missing" --size 8
+  --scene "${OUT}/no-such-file.vtk" --array Pressure)
 
 # 3. Two colour maps: the whole run once per map, in order.
 set(maps_out "${OUT}/maps")
-execute_process(
-  COMMAND ${launcher} "${BENCH}" --output "${maps_out}" --colormap default,paraview --size 32
-          --repeats 1 --integrators PiecewiseLinear
-  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-if (NOT rc EQUAL 0)
-  message(FATAL_ERROR "piecewise-bench --colormap default,paraview failed (${rc})\n"
-    "stdout:\n${out}\nstderr:\n${err}")
-endif ()
+bench_ok("piecewise-bench --colormap default,paraview" --output "${maps_out}"
+  --colormap default,paraview --size 32 --repeats 1 --integrators PiecewiseLinear)
 # One progress bar over both maps: 2 maps x 2 integrators.
 if (NOT err MATCHES "4/4" OR err MATCHES "ERR|[Ww]arning")
   message(FATAL_ERROR "unexpected stderr:\n${err}")
@@ -266,28 +271,16 @@ if (NOT EXISTS "${maps_out}/chart.png")
 endif ()
 
 # 4. An unknown colour map: exit code 2, a message naming it, nothing rendered.
-execute_process(
-  COMMAND ${launcher} "${BENCH}" --output "${OUT}/nosuchmap" --size 8 --colormap nosuchmap
-  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-if (NOT rc EQUAL 2)
-  message(FATAL_ERROR "--colormap nosuchmap gave exit code ${rc}, expected 2\n${err}")
-endif ()
-if (NOT err MATCHES "'nosuchmap'")
-  message(FATAL_ERROR "--colormap nosuchmap gave no message naming it; stderr:\n${err}")
-endif ()
+bench_refused("--colormap nosuchmap" "'nosuchmap'" --output "${OUT}/nosuchmap" --size 8
+  --colormap nosuchmap)
 if (EXISTS "${OUT}/nosuchmap")
   message(FATAL_ERROR "--colormap nosuchmap created its output directory: it was not checked first")
 endif ()
 
 # 5. A duplicated map is rendered once: one map, so today's file names.
 set(dup_out "${OUT}/duplicate")
-execute_process(
-  COMMAND ${launcher} "${BENCH}" --output "${dup_out}" --colormap paraview,paraview --size 8
-          --repeats 1 --integrators PiecewiseLinear
-  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-if (NOT rc EQUAL 0)
-  message(FATAL_ERROR "--colormap paraview,paraview failed (${rc})\nstderr:\n${err}")
-endif ()
+bench_ok("--colormap paraview,paraview" --output "${dup_out}" --colormap paraview,paraview
+  --size 8 --repeats 1 --integrators PiecewiseLinear)
 read_results("${dup_out}" header rows comments)
 list(LENGTH rows nrows)
 if (NOT nrows EQUAL 2 OR NOT rows MATCHES "^paraview,PiecewiseReference,")

@@ -40,26 +40,6 @@ constexpr int BatchSize = 32;
 // Pixels per side of a binning tile.
 constexpr int TileSize = 8;
 
-// Whether every point of the mesh is strictly in front of the plane the rays
-// start on (camera-space z < 0), so that no tetrahedron holds a ray's start.
-bool InFrontOfStartPlane(
-  const vtkPiecewiseTetraTraversal& mesh, const vtkPiecewiseTetraTraversal::View& view)
-{
-  const double* points = mesh.GetPoints();
-  const vtkIdType n = mesh.GetNumberOfPoints();
-  const double* row = view.HasModel ? view.ModelToCamera[2] : nullptr;
-  for (vtkIdType k = 0; k < n; ++k)
-  {
-    const double* p = points + 3 * k;
-    const double z = row ? row[0] * p[0] + row[1] * p[1] + row[2] * p[2] + row[3]
-                         : view.R[2][0] * p[0] + view.R[2][1] * p[1] + view.R[2][2] * p[2] + view.T[2];
-    if (!(z < 0.0))
-    {
-      return false;
-    }
-  }
-  return true;
-}
 using Traversal = vtkPiecewiseTetraTraversal;
 } // namespace
 
@@ -334,7 +314,7 @@ int vtkPiecewiseRayCastImageFilter::RequestData(
   // the walk stops at alpha 1. A mesh that reaches the plane (the eye inside
   // or beside it) is cast by intersecting each ray with every tetrahedron
   // binned in its tile, then sorting. Both give the same segments.
-  const bool walk = InFrontOfStartPlane(mesh, view);
+  const bool walk = mesh.InFrontOf(view, 0.0);
   Traversal::Bins bins;
   bins.Build(mesh, view, TileSize, walk, 0.0);
   const int tilesX = bins.TilesX, tilesY = bins.TilesY;

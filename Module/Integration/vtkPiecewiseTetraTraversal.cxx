@@ -790,14 +790,7 @@ void vtkPiecewiseTetraTraversal::Bins::Build(const vtkPiecewiseTetraTraversal& m
   vtkSMPTools::For(0, np, [&](vtkIdType begin, vtkIdType end) {
     for (vtkIdType i = begin; i < end; ++i)
     {
-      const double* p = points + 3 * i;
-      for (int r = 0; r < 3; ++r)
-      {
-        cam[3 * i + r] = view.HasModel
-          ? view.ModelToCamera[r][0] * p[0] + view.ModelToCamera[r][1] * p[1] +
-            view.ModelToCamera[r][2] * p[2] + view.ModelToCamera[r][3]
-          : view.R[r][0] * p[0] + view.R[r][1] * p[1] + view.R[r][2] * p[2] + view.T[r];
-      }
+      view.ToCamera(points + 3 * i, cam.data() + 3 * i);
     }
   });
   this->Ranges.resize(4 * static_cast<size_t>(nt));
@@ -952,6 +945,34 @@ void vtkPiecewiseTetraTraversal::TraceRay(
 static inline bool Enters(int sign, int orientation)
 {
   return sign * orientation < 0;
+}
+
+//------------------------------------------------------------------------------
+void vtkPiecewiseTetraTraversal::View::ToCamera(const double p[3], double c[3]) const
+{
+  for (int r = 0; r < 3; ++r)
+  {
+    c[r] = this->HasModel
+      ? this->ModelToCamera[r][0] * p[0] + this->ModelToCamera[r][1] * p[1] +
+        this->ModelToCamera[r][2] * p[2] + this->ModelToCamera[r][3]
+      : this->R[r][0] * p[0] + this->R[r][1] * p[1] + this->R[r][2] * p[2] + this->T[r];
+  }
+}
+
+//------------------------------------------------------------------------------
+bool vtkPiecewiseTetraTraversal::InFrontOf(const View& view, double startZ) const
+{
+  const double* points = this->Points.data();
+  for (vtkIdType k = 0, n = this->GetNumberOfPoints(); k < n; ++k)
+  {
+    double c[3];
+    view.ToCamera(points + 3 * k, c);
+    if (!(c[2] < startZ))
+    {
+      return false;
+    }
+  }
+  return true;
 }
 
 //------------------------------------------------------------------------------

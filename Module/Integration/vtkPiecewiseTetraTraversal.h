@@ -136,6 +136,8 @@ public:
     void Ray(int i, int j, double o[3], double d[3]) const;
     /// The camera-space point and direction of the same ray.
     void CameraRay(int i, int j, double o[3], double d[3]) const;
+    /// A point of the dataset in camera space.
+    void ToCamera(const double p[3], double c[3]) const;
   };
 
   /// Tetrahedra binned by their pixel bounding box (1e-6 pixel margin) into
@@ -262,6 +264,11 @@ public:
    */
   void StartWalk(const View& view, const Bins& startBins, int i, int j, double tStart,
     double tMin, double tMax, Walk& walk) const;
+
+  /// Every point strictly in front of the camera-space plane z = startZ, so
+  /// that no tetrahedron holds a ray's start: walks then start only at
+  /// boundary faces.
+  bool InFrontOf(const View& view, double startZ) const;
 
   /// The next (up to) `count` segments of the walk, front to back, in `out`
   /// (cleared first); 0 at the end of the ray.

@@ -78,6 +78,10 @@ void vtkPiecewiseVolumeRepresentation::SetPiecewiseMode(const char* mode)
 //------------------------------------------------------------------------------
 void vtkPiecewiseVolumeRepresentation::SetPiecewiseIntegrator(const char* name)
 {
+  if (name && this->PiecewiseIntegrator == name)
+  {
+    return;
+  }
   // Two instances, not one shared: each mapper initializes its integrator
   // for its own input and property.
   vtkSmartPointer<vtkPiecewiseRayIntegrator> pt;
@@ -95,10 +99,6 @@ void vtkPiecewiseVolumeRepresentation::SetPiecewiseIntegrator(const char* name)
     vtkErrorMacro("PiecewiseIntegrator \"" << (name ? name : "") << "\" is unknown (known: "
                                             << known << "); left \"" << this->PiecewiseIntegrator
                                             << "\".");
-    return;
-  }
-  if (this->PiecewiseIntegrator == name)
-  {
     return;
   }
   this->PiecewiseIntegrator = name;

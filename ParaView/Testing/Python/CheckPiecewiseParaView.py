@@ -19,7 +19,6 @@ import os
 import sys
 
 import numpy as np
-from vtkmodules.vtkCommonCore import vtkLookupTable  # noqa: F401 (VTK's core first)
 from vtkmodules.vtkIOImage import vtkPNGReader
 from vtkmodules.vtkRenderingCore import (vtkCamera, vtkColorTransferFunction,
                                          vtkDiscretizableColorTransferFunction,
