@@ -29,6 +29,9 @@ public:
   vtkTypeMacro(vtkPiecewiseHomogeneousIntegrator, vtkPiecewiseRayIntegrator);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
+  /// KERNEL_HOMOGENEOUS.
+  int GetKernel() const override { return KERNEL_HOMOGENEOUS; }
+
   void Integrate(vtkDoubleArray* intersectionLengths, vtkDataArray* nearIntersections,
     vtkDataArray* farIntersections, float color[4]) override;
 

@@ -30,6 +30,9 @@ public:
   vtkTypeMacro(vtkPiecewiseLinearIntegrator, vtkPiecewiseRayIntegrator);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
+  /// KERNEL_LINEAR.
+  int GetKernel() const override { return KERNEL_LINEAR; }
+
   void Integrate(vtkDoubleArray* intersectionLengths, vtkDataArray* nearIntersections,
     vtkDataArray* farIntersections, float color[4]) override;
 

@@ -246,6 +246,15 @@ void vtkPiecewisePartialPreIntegrator::Integrate(
 }
 
 //------------------------------------------------------------------------------
+void vtkPiecewisePartialPreIntegrator::Describe(vtkPiecewiseIntegratorDescription& d) const
+{
+  this->Superclass::Describe(d);
+  d.PsiTable = this->Table;
+  d.PsiTableSize[0] = this->TableInUse[0];
+  d.PsiTableSize[1] = this->TableInUse[1];
+}
+
+//------------------------------------------------------------------------------
 void vtkPiecewisePartialPreIntegrator::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);

@@ -51,6 +51,13 @@ public:
   vtkTypeMacro(vtkPiecewisePartialPreIntegrator, vtkPiecewiseRayIntegrator);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
+  /// KERNEL_PSI_TABLE.
+  int GetKernel() const override { return KERNEL_PSI_TABLE; }
+#ifndef __VTK_WRAP__
+  /// Adds the shared table in use.
+  void Describe(vtkPiecewiseIntegratorDescription& description) const override;
+#endif
+
   void Integrate(vtkDoubleArray* intersectionLengths, vtkDataArray* nearIntersections,
     vtkDataArray* farIntersections, float color[4]) override;
 

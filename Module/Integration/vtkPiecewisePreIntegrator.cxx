@@ -31,9 +31,8 @@ constexpr double MinimumLengthRatio = 1e-4;
 /// Beyond this many sub-segments the exact path costs less than the lookups.
 constexpr double MaximumSplit = 64.0;
 
-/// T is stored in float; an infinite attenuation (opacity 1 under the
-/// per-unit-distance model) would make the tau weights inf * 0 = NaN.
-constexpr double MaximumStoredTau = 1e30;
+/// T is stored in float, finite (inf * 0 tau weights would be NaN).
+constexpr double MaximumStoredTau = vtkPiecewiseIntegratorDescription::MaximumStoredTau;
 
 /// A piece of a length-1 segment: fraction of its length and end values.
 struct Piece
@@ -869,6 +868,35 @@ void vtkPiecewisePreIntegrator::Integrate(vtkDoubleArray* lengths, vtkDataArray*
     });
   };
   this->IntegrateWith(segment, lengths, nearScalars, farScalars, color);
+}
+
+//------------------------------------------------------------------------------
+void vtkPiecewisePreIntegrator::Describe(vtkPiecewiseIntegratorDescription& d) const
+{
+  this->Superclass::Describe(d);
+  d.TableScalarResolution = this->GetTableScalarResolution();
+  d.TableLengthResolution = this->GetTableLengthResolution();
+  if (d.Kernel == KERNEL_NONE)
+  {
+    return;
+  }
+  if (d.TableScalarResolution < 2 || d.TableLengthResolution < 2 || this->NumberOfExactCells > 0 ||
+    this->DataLayout != SINGLE)
+  {
+    // No tables for this layout, or cells a TableTolerance left to the exact
+    // path (which a lookup-only kernel cannot take): the exact kernel keeps
+    // the tolerance.
+    d.Kernel = KERNEL_LINEAR;
+    d.KernelIsOwn = false;
+    return;
+  }
+  d.MeanTauTable = &this->MeanTau;
+  d.ColorPerOpacityTable = &this->ColorPerOpacity;
+  this->GetTableScalarRange(d.TableScalarRange);
+  d.TableLogMinimumLength = this->LogMinimumLength;
+  d.TableLogLengthScale = this->LogLengthScale;
+  d.TableMaximumLength = this->TableMaximumLength;
+  d.LongestTabulatedSegment = MaximumSplit * this->TableMaximumLength;
 }
 
 //------------------------------------------------------------------------------

@@ -104,6 +104,17 @@ public:
   vtkTypeMacro(vtkPiecewisePreIntegrator, vtkPiecewiseRayIntegrator);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
+  /// KERNEL_PRE_INTEGRATION.
+  int GetKernel() const override { return KERNEL_PRE_INTEGRATION; }
+#ifndef __VTK_WRAP__
+  /**
+   * Adds the tables and the longest segment they serve; KERNEL_LINEAR when
+   * the tables do not serve every segment of this input (no tables for its
+   * layout, or cells that a TableTolerance left to the exact path).
+   */
+  void Describe(vtkPiecewiseIntegratorDescription& description) const override;
+#endif
+
   ///@{
   /**
    * Number of samples of each scalar axis (front and back), uniform over the

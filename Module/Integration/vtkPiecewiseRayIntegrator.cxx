@@ -48,19 +48,31 @@ struct Named
   const char* Name;
   const char* Label; // as user interfaces (ParaView's property) show it
   vtkPiecewiseRayIntegrator* (*Make)();
+  const char* Bound; // at the defaults; Documentation/integrators.md derives them
 };
 template <typename T>
 vtkPiecewiseRayIntegrator* Make()
 {
   return T::New();
 }
-const Named Integrators[] = { { "Adaptive", "Adaptive", Make<vtkPiecewiseAdaptiveIntegrator> },
-  { "Homogeneous", "Homogeneous", Make<vtkPiecewiseHomogeneousIntegrator> },
-  { "Linear", "Linear", Make<vtkPiecewiseLinearIntegrator> },
-  { "PartialPre", "Partial pre-integration", Make<vtkPiecewisePartialPreIntegrator> },
-  { "Pre", "Pre-integration", Make<vtkPiecewisePreIntegrator> },
-  { "Quadrature", "Quadrature", Make<vtkPiecewiseQuadratureIntegrator> },
-  { "Reference", "Reference", Make<vtkPiecewiseReferenceIntegrator> } };
+// The one list of the Piecewise integrators: tests, the fuzzer, the tools,
+// the atlas, Python and ParaView's property all read it.
+const Named Integrators[] = {
+  { "Adaptive", "Adaptive", Make<vtkPiecewiseAdaptiveIntegrator>,
+    "every pixel within Tolerance (default 1/1024)" },
+  { "Homogeneous", "Homogeneous", Make<vtkPiecewiseHomogeneousIntegrator>,
+    "(t/12)*alpha*|L_b - L_f| per piece (t: optical depth)" },
+  { "Linear", "Linear", Make<vtkPiecewiseLinearIntegrator>, "relative 1e-12 per piece" },
+  { "PartialPre", "Partial pre-integration", Make<vtkPiecewisePartialPreIntegrator>,
+    "1.7e-4 * alpha*|L_b - L_f| per piece (Psi table, 512 x 128)" },
+  { "Pre", "Pre-integration", Make<vtkPiecewisePreIntegrator>,
+    "second order in the table's scalar spacing (measured, GetTableError); "
+    "every pixel within TableTolerance when set" },
+  { "Quadrature", "Quadrature", Make<vtkPiecewiseQuadratureIntegrator>,
+    "O(l^2/N^2) where the transfer function is smooth, O(1/N) per node crossed" },
+  { "Reference", "Reference", Make<vtkPiecewiseReferenceIntegrator>,
+    "relative Tolerance per weight (default 1e-12)" },
+};
 } // namespace
 
 vtkPiecewiseRayIntegrator* vtkPiecewiseRayIntegrator::NewByName(const char* name)
@@ -91,10 +103,40 @@ const char* vtkPiecewiseRayIntegrator::GetIntegratorLabel(int i)
   return i >= 0 && i < GetNumberOfIntegratorNames() ? Integrators[i].Label : nullptr;
 }
 
+const char* vtkPiecewiseRayIntegrator::GetIntegratorBound(int i)
+{
+  return i >= 0 && i < GetNumberOfIntegratorNames() ? Integrators[i].Bound : nullptr;
+}
+
 //------------------------------------------------------------------------------
 const vtkPiecewiseTransferFunction* vtkPiecewiseRayIntegrator::GetTransferFunctionModel(int c) const
 {
   return (c >= 0 && c < static_cast<int>(this->Functions.size())) ? &this->Functions[c] : nullptr;
+}
+
+//------------------------------------------------------------------------------
+void vtkPiecewiseRayIntegrator::Describe(vtkPiecewiseIntegratorDescription& d) const
+{
+  d = vtkPiecewiseIntegratorDescription();
+  d.DataLayout = this->DataLayout;
+  d.NumberOfComponents = this->NumberOfComponents;
+  d.ColorScale = this->ColorScale;
+  d.OpacityUnits = this->OpacityModel;
+  d.TransferFunctionTolerance = this->TransferFunctionTolerance;
+  d.KernelIsOwn = this->GetKernelIsOwn();
+  const vtkPiecewiseTransferFunction* opacity =
+    this->Valid ? this->GetTransferFunctionModel(this->DataLayout == DEPENDENT_LA ? 1 : 0) : nullptr;
+  const vtkPiecewiseTransferFunction* color =
+    this->DataLayout == DEPENDENT_LA && opacity ? this->GetTransferFunctionModel(0) : nullptr;
+  // An empty model adds nothing to any ray: nothing for a mapper to draw.
+  if (!opacity || opacity->GetNumberOfBreakpoints() == 0 ||
+    (this->DataLayout == DEPENDENT_LA && (!color || color->GetNumberOfBreakpoints() == 0)))
+  {
+    return;
+  }
+  d.OpacityModel = opacity;
+  d.ColorModel = color;
+  d.Kernel = this->GetKernel();
 }
 
 //------------------------------------------------------------------------------

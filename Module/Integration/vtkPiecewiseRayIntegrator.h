@@ -42,7 +42,8 @@
 #include "PiecewiseIntegrationModule.h" // For export macro
 #include "vtkUnstructuredGridVolumeRayIntegrator.h"
 
-#include "vtkPiecewiseTransferFunction.h" // For the transfer-function core
+#include "vtkPiecewiseIntegratorDescription.h" // For Describe()
+#include "vtkPiecewiseTransferFunction.h"       // For the transfer-function core
 #include "vtkWrappingHints.h"             // For VTK_NEWINSTANCE
 
 #include <atomic> // For the once-per-Initialize warning
@@ -119,16 +120,61 @@ public:
    * the labels user interfaces show: "Partial pre-integration",
    * "Pre-integration"). NewByName() returns a new instance (the caller owns
    * it) or nullptr for an unknown name; GetNumberOfIntegratorNames(),
-   * GetIntegratorName(i) and GetIntegratorLabel(i) list them.
+   * GetIntegratorName(i) and GetIntegratorLabel(i) list them, and
+   * GetIntegratorBound(i) states each one's documented error bound at its
+   * defaults (Documentation/integrators.md). This is the one list of the
+   * integrators: a new one added here appears in the tests, the fuzzer, the
+   * tools, Python and the ParaView plugin. Its kernel for mappers is the
+   * instance's GetKernel().
    */
   VTK_NEWINSTANCE static vtkPiecewiseRayIntegrator* NewByName(const char* name);
   static int GetNumberOfIntegratorNames();
   static const char* GetIntegratorName(int i);
   static const char* GetIntegratorLabel(int i);
+  static const char* GetIntegratorBound(int i);
   ///@}
 
   /// The model of component `c` (valid after Initialize()).
   const vtkPiecewiseTransferFunction* GetTransferFunctionModel(int c) const;
+
+  /// How Initialize() read the scalars (Data handling above).
+  enum Layout
+  {
+    SINGLE,
+    INDEPENDENT,
+    DEPENDENT_LA,  // luminance (colour TF of comp 0) + alpha (opacity TF of comp 1)
+    DEPENDENT_RGBA // RGB direct + alpha (opacity TF of comp 3)
+  };
+
+  /// The piece kernels a mapper may run in place of Integrate() (the PT mapper's shaders).
+  enum Kernel
+  {
+    KERNEL_NONE = 0,
+    KERNEL_HOMOGENEOUS,
+    KERNEL_LINEAR,
+    KERNEL_PSI_TABLE,
+    KERNEL_PRE_INTEGRATION
+  };
+
+  /**
+   * The kernel that reproduces this integrator's pieces, as the class
+   * declares it: its own, or KERNEL_LINEAR (the exact integral) standing in
+   * for one without a closed form (GetKernelIsOwn() false). Describe() may
+   * narrow it once the input is known (pre-integration without tables for
+   * the input, say). KERNEL_NONE here.
+   */
+  virtual int GetKernel() const { return KERNEL_NONE; }
+  /// False when GetKernel() stands in for the integrator's own kernel.
+  virtual bool GetKernelIsOwn() const { return true; }
+
+#ifndef __VTK_WRAP__
+  /**
+   * What a mapper needs to reproduce Integrate() for the last Initialize():
+   * layout, models, kernel, tables and limits. Subclasses with tables add
+   * them (and may narrow the kernel) after calling this.
+   */
+  virtual void Describe(vtkPiecewiseIntegratorDescription& description) const;
+#endif
 
 protected:
   vtkPiecewiseRayIntegrator();
@@ -162,14 +208,6 @@ protected:
    * is unknown.
    */
   double GetMaximumOpticalDepth(vtkVolume* volume);
-
-  enum Layout
-  {
-    SINGLE,
-    INDEPENDENT,
-    DEPENDENT_LA,  // luminance (colour TF of comp 0) + alpha (opacity TF of comp 1)
-    DEPENDENT_RGBA // RGB direct + alpha (opacity TF of comp 3)
-  };
 
   /// Called once per segment whose NaN scalars made it transparent.
   void WarnNaN();

@@ -37,6 +37,13 @@ public:
   vtkTypeMacro(vtkPiecewiseReferenceIntegrator, vtkPiecewiseRayIntegrator);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
+  ///@{
+  /// KERNEL_LINEAR, standing in (the exact integral, which this integrator
+  /// approximates within its bound).
+  int GetKernel() const override { return KERNEL_LINEAR; }
+  bool GetKernelIsOwn() const override { return false; }
+  ///@}
+
   void Integrate(vtkDoubleArray* intersectionLengths, vtkDataArray* nearIntersections,
     vtkDataArray* farIntersections, float color[4]) override;
 

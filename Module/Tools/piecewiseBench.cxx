@@ -45,10 +45,7 @@
 #include "vtkOpenEXRWriter.h"
 #include "vtkPen.h"
 #include "vtkPiecewiseAdaptiveIntegrator.h"
-#include "vtkPiecewiseHomogeneousIntegrator.h"
 #include "vtkPiecewiseLinearIntegrator.h"
-#include "vtkPiecewisePartialPreIntegrator.h"
-#include "vtkPiecewisePreIntegrator.h"
 #include "vtkPiecewiseQuadratureIntegrator.h"
 #include "vtkPiecewiseRayCastImageFilter.h"
 #include "vtkPiecewiseRayIntegrator.h"
@@ -134,33 +131,64 @@ Entry Quadrature(const char* name, int samples, int rule)
           } };
 }
 
+// The parameterisations the chart compares, by registry name; an integrator
+// of vtkPiecewiseRayIntegrator's registry not named here is benchmarked at
+// its defaults as "Piecewise<Name>".
+std::vector<Entry> Variants(const std::string& name)
+{
+  if (name == "Adaptive")
+  {
+    return { Adaptive("PiecewiseAdaptive256", 1.0 / 256),
+      Adaptive("PiecewiseAdaptive1024", 1.0 / 1024) };
+  }
+  if (name == "Quadrature")
+  {
+    return { Quadrature("PiecewiseQuadrature4", 4, vtkPiecewiseQuadratureIntegrator::MIDPOINT),
+      Quadrature("PiecewiseQuadrature16", 16, vtkPiecewiseQuadratureIntegrator::MIDPOINT),
+      Quadrature("PiecewiseGaussLegendre8", 8, vtkPiecewiseQuadratureIntegrator::GAUSS_LEGENDRE) };
+  }
+  if (name == "Reference")
+  {
+    return { { ReferenceName, [] {
+                // Its model ten times finer than the others' (10^-6), not its
+                // own 10^-9: curved 256-node maps have 10^5 breakpoints at
+                // 10^-9 and each piece a segment crosses is a quadrature
+                // (hours for viridis at 96 x 96); at 10^-7 the others' model
+                // error still shows.
+                auto r = vtkSmartPointer<vtkPiecewiseReferenceIntegrator>::New();
+                r->SetModelTolerance(1e-7);
+                return vtkSmartPointer<vtkUnstructuredGridVolumeRayIntegrator>(r);
+              } } };
+  }
+  return {};
+}
+
 std::vector<Entry> AllEntries()
 {
-  return {
-    Plain<vtkPiecewiseHomogeneousIntegrator>("PiecewiseHomogeneous"),
-    Plain<vtkPiecewiseLinearIntegrator>("PiecewiseLinear"),
-    Plain<vtkPiecewisePartialPreIntegrator>("PiecewisePartialPre"),
-    Plain<vtkPiecewisePreIntegrator>("PiecewisePre"),
-    Adaptive("PiecewiseAdaptive256", 1.0 / 256),
-    Adaptive("PiecewiseAdaptive1024", 1.0 / 1024),
-    Quadrature("PiecewiseQuadrature4", 4, vtkPiecewiseQuadratureIntegrator::MIDPOINT),
-    Quadrature("PiecewiseQuadrature16", 16, vtkPiecewiseQuadratureIntegrator::MIDPOINT),
-    Quadrature("PiecewiseGaussLegendre8", 8, vtkPiecewiseQuadratureIntegrator::GAUSS_LEGENDRE),
-    { ReferenceName,
-      [] {
-        // Its model ten times finer than the others' (10^-6), not its own
-        // 10^-9: curved 256-node maps have 10^5 breakpoints at 10^-9 and
-        // each piece a segment crosses is a quadrature (hours for viridis at
-        // 96 x 96); at 10^-7 the others' model error still shows.
-        auto r = vtkSmartPointer<vtkPiecewiseReferenceIntegrator>::New();
-        r->SetModelTolerance(1e-7);
-        return vtkSmartPointer<vtkUnstructuredGridVolumeRayIntegrator>(r);
-      } },
-    Plain<vtkUnstructuredGridHomogeneousRayIntegrator>("VTKHomogeneous"),
-    Plain<vtkUnstructuredGridLinearRayIntegrator>("VTKLinear"),
-    Plain<vtkUnstructuredGridPartialPreIntegration>("VTKPartialPreIntegration"),
-    Plain<vtkUnstructuredGridPreIntegration>("VTKPreIntegration"),
-  };
+  std::vector<Entry> all;
+  for (int i = 0; i < vtkPiecewiseRayIntegrator::GetNumberOfIntegratorNames(); ++i)
+  {
+    const std::string name = vtkPiecewiseRayIntegrator::GetIntegratorName(i);
+    std::vector<Entry> variants = Variants(name);
+    if (variants.empty())
+    {
+      variants.push_back({ "Piecewise" + name, [name] {
+                            vtkSmartPointer<vtkUnstructuredGridVolumeRayIntegrator> integrator;
+                            integrator.TakeReference(
+                              vtkPiecewiseRayIntegrator::NewByName(name.c_str()));
+                            return integrator;
+                          } });
+    }
+    all.insert(all.end(), variants.begin(), variants.end());
+  }
+  for (Entry vtk : { Plain<vtkUnstructuredGridHomogeneousRayIntegrator>("VTKHomogeneous"),
+         Plain<vtkUnstructuredGridLinearRayIntegrator>("VTKLinear"),
+         Plain<vtkUnstructuredGridPartialPreIntegration>("VTKPartialPreIntegration"),
+         Plain<vtkUnstructuredGridPreIntegration>("VTKPreIntegration") })
+  {
+    all.push_back(vtk);
+  }
+  return all;
 }
 
 bool IsVtk(const std::string& name)

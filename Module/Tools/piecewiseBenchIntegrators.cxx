@@ -21,13 +21,8 @@
 #include "vtkDoubleArray.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
-#include "vtkPiecewiseAdaptiveIntegrator.h"
-#include "vtkPiecewiseHomogeneousIntegrator.h"
 #include "vtkPiecewiseLinearIntegrator.h"
-#include "vtkPiecewisePartialPreIntegrator.h"
-#include "vtkPiecewisePreIntegrator.h"
-#include "vtkPiecewiseQuadratureIntegrator.h"
-#include "vtkPiecewiseReferenceIntegrator.h"
+#include "vtkPiecewiseRayIntegrator.h"
 #include "vtkPiecewiseSceneSource.h"
 #include "vtkPointData.h"
 #include "vtkRenderWindow.h"
@@ -229,19 +224,22 @@ int main(int argc, char** argv)
             << size << "x" << size << ", " << scene.Record->NumberOfSegments() << " segments in "
             << scene.Record->NumberOfCalls() << " batches\n";
 
-  const std::vector<std::pair<std::string, Factory>> integrators = {
-    { "PiecewiseAdaptive", Make<vtkPiecewiseAdaptiveIntegrator>() },
-    { "PiecewiseHomogeneous", Make<vtkPiecewiseHomogeneousIntegrator>() },
-    { "PiecewiseLinear", Make<vtkPiecewiseLinearIntegrator>() },
-    { "PiecewisePartialPre", Make<vtkPiecewisePartialPreIntegrator>() },
-    { "PiecewisePre", Make<vtkPiecewisePreIntegrator>() },
-    { "PiecewiseQuadrature4", Make<vtkPiecewiseQuadratureIntegrator>() },
-    { "PiecewiseReference", Make<vtkPiecewiseReferenceIntegrator>() },
-    { "VTKHomogeneous", Make<vtkUnstructuredGridHomogeneousRayIntegrator>() },
-    { "VTKLinear", Make<vtkUnstructuredGridLinearRayIntegrator>() },
-    { "VTKPartialPreIntegration", Make<vtkUnstructuredGridPartialPreIntegration>() },
-    { "VTKPreIntegration", Make<vtkUnstructuredGridPreIntegration>() },
-  };
+  // Every integrator of the registry at its defaults, then VTK's.
+  std::vector<std::pair<std::string, Factory>> integrators;
+  for (int i = 0; i < vtkPiecewiseRayIntegrator::GetNumberOfIntegratorNames(); ++i)
+  {
+    const std::string name = vtkPiecewiseRayIntegrator::GetIntegratorName(i);
+    integrators.emplace_back("Piecewise" + name, [name] {
+      vtkSmartPointer<vtkUnstructuredGridVolumeRayIntegrator> integrator;
+      integrator.TakeReference(vtkPiecewiseRayIntegrator::NewByName(name.c_str()));
+      return integrator;
+    });
+  }
+  integrators.emplace_back("VTKHomogeneous", Make<vtkUnstructuredGridHomogeneousRayIntegrator>());
+  integrators.emplace_back("VTKLinear", Make<vtkUnstructuredGridLinearRayIntegrator>());
+  integrators.emplace_back(
+    "VTKPartialPreIntegration", Make<vtkUnstructuredGridPartialPreIntegration>());
+  integrators.emplace_back("VTKPreIntegration", Make<vtkUnstructuredGridPreIntegration>());
   benchmark::RegisterBenchmark("Segments/ArrayFillOnly", BM_Load)->Unit(benchmark::kMillisecond);
   for (const auto& e : integrators)
   {

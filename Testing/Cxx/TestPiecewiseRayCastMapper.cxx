@@ -17,47 +17,10 @@
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
 
-#include "vtkPiecewiseHomogeneousIntegrator.h"
-#include "vtkPiecewiseLinearIntegrator.h"
-#include "vtkPiecewisePartialPreIntegrator.h"
-#include "vtkPiecewisePreIntegrator.h"
-#include "vtkPiecewiseQuadratureIntegrator.h"
-#include "vtkPiecewiseReferenceIntegrator.h"
+#include "vtkPiecewiseRayIntegrator.h"
 
 #include <cstring>
 #include <iostream>
-
-namespace
-{
-vtkSmartPointer<vtkUnstructuredGridVolumeRayIntegrator> MakeIntegrator(const char* name)
-{
-  if (!std::strcmp(name, "Homogeneous"))
-  {
-    return vtkSmartPointer<vtkPiecewiseHomogeneousIntegrator>::New();
-  }
-  if (!std::strcmp(name, "Linear"))
-  {
-    return vtkSmartPointer<vtkPiecewiseLinearIntegrator>::New();
-  }
-  if (!std::strcmp(name, "PartialPre"))
-  {
-    return vtkSmartPointer<vtkPiecewisePartialPreIntegrator>::New();
-  }
-  if (!std::strcmp(name, "Pre"))
-  {
-    return vtkSmartPointer<vtkPiecewisePreIntegrator>::New();
-  }
-  if (!std::strcmp(name, "Quadrature"))
-  {
-    return vtkSmartPointer<vtkPiecewiseQuadratureIntegrator>::New();
-  }
-  if (!std::strcmp(name, "Reference"))
-  {
-    return vtkSmartPointer<vtkPiecewiseReferenceIntegrator>::New();
-  }
-  return nullptr;
-}
-} // namespace
 
 int TestPiecewiseRayCastMapper(int argc, char* argv[])
 {
@@ -69,7 +32,8 @@ int TestPiecewiseRayCastMapper(int argc, char* argv[])
       which = argv[++i];
     }
   }
-  auto integrator = MakeIntegrator(which);
+  vtkSmartPointer<vtkUnstructuredGridVolumeRayIntegrator> integrator;
+  integrator.TakeReference(vtkPiecewiseRayIntegrator::NewByName(which));
   if (!integrator)
   {
     std::cerr << "unknown integrator " << which << "\n";

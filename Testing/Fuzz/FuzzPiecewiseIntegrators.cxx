@@ -8,13 +8,9 @@
 #include "vtkDoubleArray.h"
 #include "vtkNew.h"
 #include "vtkObject.h"
-#include "vtkPiecewiseAdaptiveIntegrator.h"
 #include "vtkPiecewiseFunction.h"
-#include "vtkPiecewiseHomogeneousIntegrator.h"
-#include "vtkPiecewiseLinearIntegrator.h"
-#include "vtkPiecewisePartialPreIntegrator.h"
 #include "vtkPiecewisePreIntegrator.h"
-#include "vtkPiecewiseQuadratureIntegrator.h"
+#include "vtkPiecewiseRayIntegrator.h"
 #include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"
 #include "vtkVolume.h"
@@ -24,6 +20,7 @@
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
+#include <string>
 #include <vector>
 
 namespace
@@ -108,23 +105,32 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
     farS->InsertNextValue(in.Real());
   }
 
-  std::vector<vtkSmartPointer<vtkPiecewiseRayIntegrator>> integrators = {
-    vtkSmartPointer<vtkPiecewiseLinearIntegrator>::New(),
-    vtkSmartPointer<vtkPiecewiseHomogeneousIntegrator>::New(),
-    vtkSmartPointer<vtkPiecewisePartialPreIntegrator>::New(),
-    vtkSmartPointer<vtkPiecewiseAdaptiveIntegrator>::New(),
-    vtkSmartPointer<vtkPiecewiseQuadratureIntegrator>::New(),
-  };
+  // Every integrator of the registry, at its defaults but two: full
+  // pre-integration with tables chosen from a tolerance (small caps keep a
+  // run short; the chooser, its measurement and the exact cells are what is
+  // exercised), and no reference (an adaptive quadrature to 1e-12 per piece
+  // takes seconds on the fuzzer's wildest functions).
+  std::vector<vtkSmartPointer<vtkPiecewiseRayIntegrator>> integrators;
+  for (int i = 0; i < vtkPiecewiseRayIntegrator::GetNumberOfIntegratorNames(); ++i)
   {
-    // Full pre-integration with tables chosen from a tolerance (small caps
-    // keep a run short; the chooser, its measurement and the exact cells are
-    // what is exercised).
-    auto pre = vtkSmartPointer<vtkPiecewisePreIntegrator>::New();
-    pre->SetScalarResolution(32);
-    pre->SetLengthResolution(8);
-    const int t = in.Byte();
-    pre->SetTableTolerance(t % 4 == 0 ? 0.0 : std::ldexp(1.0, -(1 + t % 20)));
-    integrators.push_back(pre);
+    const std::string name = vtkPiecewiseRayIntegrator::GetIntegratorName(i);
+    if (name == "Reference")
+    {
+      continue;
+    }
+    if (name == "Pre")
+    {
+      auto pre = vtkSmartPointer<vtkPiecewisePreIntegrator>::New();
+      pre->SetScalarResolution(32);
+      pre->SetLengthResolution(8);
+      const int t = in.Byte();
+      pre->SetTableTolerance(t % 4 == 0 ? 0.0 : std::ldexp(1.0, -(1 + t % 20)));
+      integrators.push_back(pre);
+      continue;
+    }
+    vtkSmartPointer<vtkPiecewiseRayIntegrator> integrator;
+    integrator.TakeReference(vtkPiecewiseRayIntegrator::NewByName(name.c_str()));
+    integrators.push_back(integrator);
   }
   for (auto& integ : integrators)
   {

@@ -61,6 +61,16 @@ for i, name in enumerate(names):
           "NewByName(label %r)" % label)
 check(piecewise.vtkPiecewiseRayIntegrator.GetIntegratorLabel(len(names)) is None,
       "label past the end: None")
+# Each states its bound and names a kernel a mapper can run (its own, or
+# the exact one standing in).
+for i, name in enumerate(names):
+    bound = piecewise.vtkPiecewiseRayIntegrator.GetIntegratorBound(i)
+    check(bound is not None and len(bound) > 10, "%s: documented bound %r" % (name, bound))
+    made = piecewise.vtkPiecewiseRayIntegrator.NewByName(name)
+    check(made.GetKernel() != made.KERNEL_NONE, "%s: a mapper kernel" % name)
+    check(made.GetKernelIsOwn() == (name in ("Homogeneous", "Linear", "PartialPre", "Pre")),
+          "%s: own kernel or the exact one standing in" % name)
+check(piecewise.vtkPiecewiseRayIntegrator.GetIntegratorBound(-1) is None, "bound of -1: None")
 
 # Drive one integrator by hand: a thick segment of constant scalar through
 # the scene's transfer functions must give alpha = 1 - exp(-tau * l).

@@ -31,14 +31,9 @@
 #include "vtkWeakPointer.h"
 #include "vtk_glew.h"
 
-#include "vtkPiecewiseAdaptiveIntegrator.h"
-#include "vtkPiecewiseHomogeneousIntegrator.h"
+#include "vtkPiecewiseIntegratorDescription.h"
 #include "vtkPiecewiseLinearIntegrator.h"
 #include "vtkPiecewiseLinearKernel.h"
-#include "vtkPiecewisePartialPreIntegrator.h"
-#include "vtkPiecewisePreIntegrator.h"
-#include "vtkPiecewiseQuadratureIntegrator.h"
-#include "vtkPiecewiseReferenceIntegrator.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPiecewiseTetraTraversal.h"
 #include "vtkPiecewiseTransferFunction.h"
@@ -87,13 +82,7 @@ enum Layout
 // (4 + 4 * (CellVec4s + colour vec4s) + 12 [+ 8]: vtkInternals::VertexFloats().)
 // The unbounded scalar interval of an unsplit cell (the pre-integration kernel).
 constexpr double Unbounded = 3e38;
-// vtkPiecewisePreIntegrator integrates segments longer than this many
-// maximum lengths exactly; the shader looks them up in at most this many parts.
-constexpr double MaximumPreSplit = 64.0;
-
-// Attenuation stored as float must stay finite (the per-unit-distance model
-// maps opacity 1 to infinity); beyond this a piece is opaque anyway.
-constexpr double MaximumStoredTau = 1e30;
+constexpr double MaximumStoredTau = vtkPiecewiseIntegratorDescription::MaximumStoredTau;
 // Discretized maps up to this many values are walked in the shader (one
 // texel each); larger ones are cut into slabs like any other model.
 constexpr int MaximumStepColors = 4096;
@@ -341,6 +330,8 @@ public:
   int CaptureSceneDepth(vtkOpenGLRenderWindow* renWin, int x, int y, int w, int h);
   vtkMTimeType PreKey = 0;
   const void* PreIntegrator = nullptr;
+  /// The integrator's description at this render (its pointers are its own).
+  vtkPiecewiseIntegratorDescription Description;
   vtkNew<vtkOpenGLFramebufferObject> FBO;
   int FBOSize[2] = { 0, 0 };
   std::unique_ptr<vtkOpenGLQuadHelper> Quad;
@@ -1196,27 +1187,8 @@ vtkPiecewiseProjectedTetrahedraMapper::~vtkPiecewiseProjectedTetrahedraMapper()
 int vtkPiecewiseProjectedTetrahedraMapper::GetKernelFor(
   vtkUnstructuredGridVolumeRayIntegrator* integrator)
 {
-  if (vtkPiecewiseHomogeneousIntegrator::SafeDownCast(integrator))
-  {
-    return KERNEL_HOMOGENEOUS;
-  }
-  if (vtkPiecewisePartialPreIntegrator::SafeDownCast(integrator))
-  {
-    return KERNEL_PSI_TABLE;
-  }
-  if (vtkPiecewisePreIntegrator::SafeDownCast(integrator))
-  {
-    return KERNEL_PRE_INTEGRATION;
-  }
-  // The exact kernel stands in for the integrators without a GPU kernel.
-  if (vtkPiecewiseLinearIntegrator::SafeDownCast(integrator) ||
-    vtkPiecewiseAdaptiveIntegrator::SafeDownCast(integrator) ||
-    vtkPiecewiseReferenceIntegrator::SafeDownCast(integrator) ||
-    vtkPiecewiseQuadratureIntegrator::SafeDownCast(integrator))
-  {
-    return KERNEL_LINEAR;
-  }
-  return KERNEL_NONE;
+  auto* piecewise = vtkPiecewiseRayIntegrator::SafeDownCast(integrator);
+  return piecewise ? piecewise->GetKernel() : KERNEL_NONE;
 }
 
 //------------------------------------------------------------------------------
@@ -1309,8 +1281,7 @@ void vtkPiecewiseProjectedTetrahedraMapper::Render(vtkRenderer* renderer, vtkVol
     vtkNew<vtkPiecewiseLinearIntegrator> linear;
     this->SetRayIntegrator(linear);
   }
-  int kernel = GetKernelFor(this->RayIntegrator);
-  if (kernel == KERNEL_NONE)
+  if (GetKernelFor(this->RayIntegrator) == KERNEL_NONE)
   {
     vtkPiecewiseErrorMacro(<< this->RayIntegrator->GetClassName()
                   << " has no GPU kernel: use a Piecewise integrator. Nothing drawn.");
@@ -1324,67 +1295,41 @@ void vtkPiecewiseProjectedTetrahedraMapper::Render(vtkRenderer* renderer, vtkVol
     vtkPiecewiseErrorMacro("No scalars to render. Nothing drawn.");
     return;
   }
-  // One component, four dependent ones (RGB direct, opacity from the
-  // fourth through the opacity function) or two (colour from the first
-  // through the colour function, opacity from the second), as the C++ core
-  // reads them.
-  const int components = scalars->GetNumberOfComponents();
-  const bool dependent = !volume->GetProperty()->GetIndependentComponents();
-  int layout = components == 1 ? LAYOUT_SINGLE : -1;
-  if (dependent && (components == 2 || components == 4))
+  // The integrator classifies the scalars and builds the models; the mapper
+  // reads its description only (vtkPiecewiseIntegratorDescription).
+  auto* integrator = static_cast<vtkPiecewiseRayIntegrator*>(this->RayIntegrator);
+  integrator->Initialize(volume, scalars);
+  vtkPiecewiseIntegratorDescription& described = internals->Description;
+  integrator->Describe(described);
+  if (integrator->IsValid() && described.DataLayout == vtkPiecewiseRayIntegrator::INDEPENDENT)
   {
-    layout = components == 4 ? LAYOUT_RGBA : LAYOUT_LA;
-  }
-  if (layout < 0)
-  {
-    vtkPiecewiseErrorMacro("Scalars with " << components << (dependent ? " dependent" : " independent")
-                                  << " components: one component, or two or four dependent ones, "
-                                     "are supported. Nothing drawn.");
+    vtkPiecewiseErrorMacro("Scalars with " << described.NumberOfComponents
+                                  << " independent components: one component, or two or four "
+                                     "dependent ones, are supported. Nothing drawn.");
     return;
   }
-  const bool directColor = layout != LAYOUT_SINGLE;
-  double colorScale = 0.0;
-  if (layout == LAYOUT_RGBA)
-  {
-    const int type = scalars->GetDataType();
-    colorScale = (type == VTK_FLOAT || type == VTK_DOUBLE) ? 1.0 : 1.0 / scalars->GetDataTypeMax();
-  }
-  auto* integrator = vtkPiecewiseRayIntegrator::SafeDownCast(this->RayIntegrator);
-  integrator->Initialize(volume, scalars);
-  // The opacity's model (the second of two dependent components' models)
-  // and for two dependent components the colour's.
-  const vtkPiecewiseTransferFunction* fullModel = integrator->IsValid()
-    ? integrator->GetTransferFunctionModel(layout == LAYOUT_LA ? 1 : 0)
-    : nullptr;
-  const vtkPiecewiseTransferFunction* fullColorModel =
-    layout == LAYOUT_LA && fullModel ? integrator->GetTransferFunctionModel(0) : nullptr;
-  if (!fullModel || fullModel->GetNumberOfBreakpoints() == 0 ||
-    (layout == LAYOUT_LA && (!fullColorModel || fullColorModel->GetNumberOfBreakpoints() == 0)))
+  if (described.Kernel == KERNEL_NONE)
   {
     return; // the integrator reported why; it would add nothing to any ray
   }
+  // The layouts drawn: one component; four dependent ones (RGB direct,
+  // opacity from the fourth); two dependent ones (colour from the first
+  // through the colour function, opacity from the second).
+  const int layout = described.DataLayout == vtkPiecewiseRayIntegrator::DEPENDENT_RGBA
+    ? LAYOUT_RGBA
+    : (described.DataLayout == vtkPiecewiseRayIntegrator::DEPENDENT_LA ? LAYOUT_LA : LAYOUT_SINGLE);
+  const bool directColor = layout != LAYOUT_SINGLE;
+  const double colorScale = described.ColorScale;
+  const vtkPiecewiseTransferFunction* fullModel = described.OpacityModel;
+  const vtkPiecewiseTransferFunction* fullColorModel = described.ColorModel;
   if (!internals->UpdateMesh(this, input, scalars, cellFlag, layout, colorScale))
   {
     return;
   }
-  auto* pre = vtkPiecewisePreIntegrator::SafeDownCast(integrator);
-  if (pre && directColor)
+  int kernel = described.Kernel;
+  if (kernel == KERNEL_PRE_INTEGRATION && internals->LongestChord > described.LongestTabulatedSegment)
   {
-    // Pre-integration tables are for one component; its C++ integrator
-    // integrates other layouts exactly.
-    kernel = KERNEL_LINEAR;
-  }
-  if (pre && pre->GetNumberOfExactCells() > 0)
-  {
-    // Tables chosen from a TableTolerance leave cells that no lookup serves
-    // within it, and the shader has no per-cell exact path: keep the
-    // tolerance with the exact kernel.
-    kernel = KERNEL_LINEAR;
-  }
-  if (pre && kernel == KERNEL_PRE_INTEGRATION &&
-    internals->LongestChord > MaximumPreSplit * pre->GetEffectiveMaximumLength())
-  {
-    // Its C++ integrator integrates segments longer than 64 maximum lengths
+    // The C++ integrator integrates segments longer than its tables serve
     // exactly, which the shader cannot: the exact kernel for this mesh.
     kernel = KERNEL_LINEAR;
   }
@@ -1411,8 +1356,8 @@ void vtkPiecewiseProjectedTetrahedraMapper::Render(vtkRenderer* renderer, vtkVol
     {
       std::string error;
       if (!internals->OpacityModel.Build(nullptr, nullptr, opacity,
-            property->GetScalarOpacityUnitDistance(0), integrator->GetOpacityModel(),
-            integrator->GetTransferFunctionTolerance(), &error))
+            property->GetScalarOpacityUnitDistance(0), described.OpacityUnits,
+            described.TransferFunctionTolerance, &error))
       {
         vtkPiecewiseErrorMacro("The opacity function: " << error << ". Nothing drawn.");
         return;
@@ -1708,13 +1653,10 @@ void vtkPiecewiseProjectedTetrahedraMapper::Render(vtkRenderer* renderer, vtkVol
   vtkTextureObject* psiTexture = nullptr;
   vtkTextureObject* preTau = nullptr;
   vtkTextureObject* preColor = nullptr;
-  int useKernel = kernel;
   if (kernel == KERNEL_PSI_TABLE)
   {
-    auto* ppi = vtkPiecewisePartialPreIntegrator::SafeDownCast(integrator);
-    int size[2];
-    ppi->GetTableInUse(size); // TableSize, or the size TableTolerance chose
-    auto table = vtkPiecewisePartialPreIntegrator::GetSharedTable(size[0], size[1]);
+    const int* size = described.PsiTableSize; // TableSize, or the size TableTolerance chose
+    const auto& table = described.PsiTable;
     if (table != internals->PsiTable)
     {
       internals->PsiTable = table;
@@ -1729,52 +1671,44 @@ void vtkPiecewiseProjectedTetrahedraMapper::Render(vtkRenderer* renderer, vtkVol
   }
   else if (kernel == KERNEL_PRE_INTEGRATION)
   {
-    const int n = pre->GetTableScalarResolution(), nk = pre->GetTableLengthResolution();
-    if (n < 2 || nk < 2)
+    const int n = described.TableScalarResolution, nk = described.TableLengthResolution;
+    // The tables change with the model (property), the integrator and the
+    // input (automatic maximum length).
+    const vtkMTimeType key = std::max(
+      { volume->GetProperty()->GetMTime(), integrator->GetMTime(), input->GetMTime() });
+    if (key != internals->PreKey || internals->PreIntegrator != integrator)
     {
-      useKernel = KERNEL_LINEAR; // no table (multi-component): its exact path
-    }
-    else
-    {
-      // The tables change with the model (property), the integrator and the
-      // input (automatic maximum length).
-      const vtkMTimeType key = std::max(
-        { volume->GetProperty()->GetMTime(), pre->GetMTime(), input->GetMTime() });
-      if (key != internals->PreKey || internals->PreIntegrator != pre)
+      internals->PreKey = key;
+      internals->PreIntegrator = integrator;
+      // The hardware's (tri)linear filter is the lookup's interpolation.
+      ResetTexture(internals->PreTauTexture, renWin, vtkTextureObject::Linear);
+      ResetTexture(internals->PreColorTexture, renWin, vtkTextureObject::Linear);
+      const std::vector<float>& tau = *described.MeanTauTable;
+      const std::vector<float>& ratio = *described.ColorPerOpacityTable;
+      internals->PreTauTexture->Create2DFromRaw(n, n, 1, VTK_FLOAT, const_cast<float*>(tau.data()));
+      // T C / alpha: its trilinear filter is the tau-weighted interpolation
+      // sum_c w_c T_c (C / alpha)_c of vtkPiecewisePreIntegrator::LookUp.
+      std::vector<float> weighted(ratio.size());
+      for (size_t e = 0; e < tau.size(); ++e)
       {
-        internals->PreKey = key;
-        internals->PreIntegrator = pre;
-        // The hardware's (tri)linear filter is the lookup's interpolation.
-        ResetTexture(internals->PreTauTexture, renWin, vtkTextureObject::Linear);
-        ResetTexture(internals->PreColorTexture, renWin, vtkTextureObject::Linear);
-        const std::vector<float>& tau = pre->GetMeanTauTable();
-        const std::vector<float>& ratio = pre->GetColorPerOpacityTable();
-        internals->PreTauTexture->Create2DFromRaw(n, n, 1, VTK_FLOAT, const_cast<float*>(tau.data()));
-        // T C / alpha: its trilinear filter is the tau-weighted interpolation
-        // sum_c w_c T_c (C / alpha)_c of vtkPiecewisePreIntegrator::LookUp.
-        std::vector<float> weighted(ratio.size());
-        for (size_t e = 0; e < tau.size(); ++e)
+        for (size_t q = 3 * e * nk; q < 3 * (e + 1) * nk; ++q)
         {
-          for (size_t q = 3 * e * nk; q < 3 * (e + 1) * nk; ++q)
-          {
-            weighted[q] = tau[e] * ratio[q];
-          }
+          weighted[q] = tau[e] * ratio[q];
         }
-        internals->PreColorTexture->Create3DFromRaw(nk, n, n, 3, VTK_FLOAT, weighted.data());
       }
-      double srange[2];
-      pre->GetTableScalarRange(srange);
-      preAxes[0] = static_cast<float>(srange[0]);
-      preAxes[1] = static_cast<float>(srange[1]);
-      preAxes[2] = static_cast<float>((n - 1) / (srange[1] - srange[0]));
-      preAxes[3] = static_cast<float>(n);
-      preLengths[0] = static_cast<float>(pre->GetTableLogMinimumLength());
-      preLengths[1] = static_cast<float>(pre->GetTableLogLengthScale());
-      preLengths[2] = static_cast<float>(nk);
-      preLengths[3] = static_cast<float>(pre->GetEffectiveMaximumLength());
-      preTau = internals->PreTauTexture;
-      preColor = internals->PreColorTexture;
+      internals->PreColorTexture->Create3DFromRaw(nk, n, n, 3, VTK_FLOAT, weighted.data());
     }
+    const double* srange = described.TableScalarRange;
+    preAxes[0] = static_cast<float>(srange[0]);
+    preAxes[1] = static_cast<float>(srange[1]);
+    preAxes[2] = static_cast<float>((n - 1) / (srange[1] - srange[0]));
+    preAxes[3] = static_cast<float>(n);
+    preLengths[0] = static_cast<float>(described.TableLogMinimumLength);
+    preLengths[1] = static_cast<float>(described.TableLogLengthScale);
+    preLengths[2] = static_cast<float>(nk);
+    preLengths[3] = static_cast<float>(described.TableMaximumLength);
+    preTau = internals->PreTauTexture;
+    preColor = internals->PreColorTexture;
   }
 
   // Opaque geometry drawn before the volume ends the rays at its depth, as
@@ -1804,8 +1738,8 @@ void vtkPiecewiseProjectedTetrahedraMapper::Render(vtkRenderer* renderer, vtkVol
   }
   sceneDepth = captured > 0;
   vtkShaderProgram* program = internals->ReadyProgram(
-    renWin, useKernel, parallel, nearClip, lengthScale > 0.0f, sceneDepth, directColor,
-    layout == LAYOUT_LA, stepColors && useKernel != KERNEL_PRE_INTEGRATION);
+    renWin, kernel, parallel, nearClip, lengthScale > 0.0f, sceneDepth, directColor,
+    layout == LAYOUT_LA, stepColors && kernel != KERNEL_PRE_INTEGRATION);
   if (!program)
   {
     vtkPiecewiseErrorMacro("The shader program did not compile. Nothing drawn.");
@@ -1926,7 +1860,7 @@ void vtkPiecewiseProjectedTetrahedraMapper::Render(vtkRenderer* renderer, vtkVol
     program->SetUniform4f("preLengths", preLengths);
 
     std::vector<std::pair<const char*, vtkTextureObject*>> textures;
-    if (stepColors && useKernel != KERNEL_PRE_INTEGRATION)
+    if (stepColors && kernel != KERNEL_PRE_INTEGRATION)
     {
       const int n = static_cast<int>(internals->StepColors.size() / 3);
       if (internals->StepColors != internals->UploadedStepColors)
@@ -2012,7 +1946,7 @@ void vtkPiecewiseProjectedTetrahedraMapper::Render(vtkRenderer* renderer, vtkVol
     }
   }
   vtkOpenGLCheckErrorMacro("failed after Render");
-  this->Kernel = useKernel;
+  this->Kernel = kernel;
   drawTimer->StopTimer();
   this->TimeToDraw = drawTimer->GetElapsedTime();
   this->NumberOfTetrahedra = static_cast<vtkIdType>(internals->Tets.size());
@@ -2029,8 +1963,9 @@ void vtkPiecewiseProjectedTetrahedraMapper::PrintSelf(ostream& os, vtkIndent ind
     static const char* names[] = { "none (unsupported)", "Homogeneous", "Linear", "PsiTable",
       "PreIntegration" };
     const int k = GetKernelFor(this->RayIntegrator);
+    auto* piecewise = vtkPiecewiseRayIntegrator::SafeDownCast(this->RayIntegrator);
     os << this->RayIntegrator->GetClassName() << " (GPU kernel " << names[k]
-       << (k == KERNEL_LINEAR && !vtkPiecewiseLinearIntegrator::SafeDownCast(this->RayIntegrator)
+       << (piecewise && !piecewise->GetKernelIsOwn()
               ? ", the exact kernel in place of the integrator's own"
               : "")
        << ")\n";

@@ -84,6 +84,7 @@
 #define vtkPiecewiseProjectedTetrahedraMapper_h
 
 #include "PiecewiseRenderingOpenGLModule.h" // For export macro
+#include "vtkPiecewiseRayIntegrator.h" // For the kernels
 #include "vtkUnstructuredGridVolumeMapper.h"
 
 #include <string> // For the last message
@@ -110,14 +111,14 @@ public:
   vtkGetObjectMacro(RayIntegrator, vtkUnstructuredGridVolumeRayIntegrator);
   ///@}
 
-  /// GPU kernels.
+  /// GPU kernels: one shader per vtkPiecewiseRayIntegrator::Kernel.
   enum
   {
-    KERNEL_NONE = 0,
-    KERNEL_HOMOGENEOUS,
-    KERNEL_LINEAR,
-    KERNEL_PSI_TABLE,
-    KERNEL_PRE_INTEGRATION
+    KERNEL_NONE = vtkPiecewiseRayIntegrator::KERNEL_NONE,
+    KERNEL_HOMOGENEOUS = vtkPiecewiseRayIntegrator::KERNEL_HOMOGENEOUS,
+    KERNEL_LINEAR = vtkPiecewiseRayIntegrator::KERNEL_LINEAR,
+    KERNEL_PSI_TABLE = vtkPiecewiseRayIntegrator::KERNEL_PSI_TABLE,
+    KERNEL_PRE_INTEGRATION = vtkPiecewiseRayIntegrator::KERNEL_PRE_INTEGRATION
   };
 
   ///@{
@@ -144,7 +145,12 @@ public:
   /// Breakpoints of the (simplified) model the last render cut the cells at.
   vtkGetMacro(NumberOfSlabBreakpoints, int);
 
-  /// The kernel used for `integrator` (KERNEL_NONE: not supported).
+  /**
+   * The kernel used for `integrator`, as the integrator declares it
+   * (vtkPiecewiseRayIntegrator::GetKernel(); KERNEL_NONE: not a Piecewise
+   * integrator). A render may still fall back to KERNEL_LINEAR for an input
+   * the integrator's tables do not serve (GetKernel() reports it).
+   */
   static int GetKernelFor(vtkUnstructuredGridVolumeRayIntegrator* integrator);
 
   /// The kernel of the last render (KERNEL_NONE before or after a failure).
