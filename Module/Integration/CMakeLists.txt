@@ -18,6 +18,7 @@ set(nowrap_sources
   vtkPiecewiseLinearKernel.cxx)
 set(nowrap_headers
   vtkPiecewiseCompositing.h
+  vtkPiecewiseIntegratorDescription.h
   vtkPiecewiseKernels.h
   vtkPiecewiseLinearKernel.h)
 set(private_headers
