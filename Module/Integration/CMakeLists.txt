@@ -15,18 +15,31 @@ set(classes
 set(nowrap_classes
   vtkPiecewiseTransferFunction)
 set(nowrap_sources
-  vtkPiecewiseLinearKernel.cxx)
+  vtkPiecewiseLinearKernel.cxx
+  vtkPiecewiseLinearKernelFits.cxx)
 set(nowrap_headers
   vtkPiecewiseCompositing.h
   vtkPiecewiseIntegratorDescription.h
   vtkPiecewiseKernels.h
-  vtkPiecewiseLinearKernel.h)
+  vtkPiecewiseLinearKernel.h
+  vtkPiecewiseLinearKernelFits.h)
 set(private_headers
+  vtkPiecewiseCameraRays.h
+  vtkPiecewiseExactPredicates.h
+  vtkPiecewiseImageCaster.h
   vtkPiecewiseRayIntegratorImpl.h
-  vtkPiecewiseTetraTraversal.h)
-# Shared ray-tetrahedron traversal of the ray-cast filter and function (not installed).
+  vtkPiecewiseRayTraversal.h
+  vtkPiecewiseTetraMesh.h)
+# Not installed: the ray casting behind the filter and the ray-cast function, and
+# the second file of vtkPiecewisePreIntegrator.
 set(private_sources
-  vtkPiecewiseTetraTraversal.cxx)
+  vtkPiecewiseCameraRays.cxx
+  vtkPiecewiseExactPredicates.cxx
+  vtkPiecewiseImageCaster.cxx
+  # vtkPiecewisePreIntegrator's table choice under a TableTolerance.
+  vtkPiecewisePreIntegratorChooser.cxx
+  vtkPiecewiseRayTraversal.cxx
+  vtkPiecewiseTetraMesh.cxx)
 
 vtk_module_add_module(Piecewise::Integration
   CLASSES ${classes}

@@ -253,6 +253,9 @@ public:
     vtkDataArray* farIntersections, float color[4]) override;
 
 protected:
+  /// First length sample relative to the maximum length (the log axis spans 1e4).
+  static constexpr double MinimumLengthRatio = 1e-4;
+
   vtkPiecewisePreIntegrator();
   ~vtkPiecewisePreIntegrator() override;
 

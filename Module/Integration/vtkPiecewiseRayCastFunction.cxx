@@ -7,7 +7,9 @@
 #include "vtkMatrix4x4.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
-#include "vtkPiecewiseTetraTraversal.h"
+#include "vtkPiecewiseCameraRays.h"
+#include "vtkPiecewiseRayTraversal.h"
+#include "vtkPiecewiseTetraMesh.h"
 #include "vtkRenderer.h"
 #include "vtkUnstructuredGridBase.h"
 #include "vtkUnstructuredGridVolumeRayCastIterator.h"
@@ -21,17 +23,17 @@
 
 namespace
 {
-using Traversal = vtkPiecewiseTetraTraversal;
-// Pixels per side of a binning tile.
-constexpr int TileSize = 8;
+namespace Traversal = vtkPiecewiseRayTraversal;
 } // namespace
 
 //------------------------------------------------------------------------------
 class vtkPiecewiseRayCastFunction::vtkInternals
 {
 public:
-  Traversal Mesh3D;
-  Traversal::View View;
+  // The input's tetrahedra and their neighbours, cached on its MTime.
+  vtkPiecewiseTetraMesh Tetrahedra;
+  // This render's rays and the tetrahedra where walks start.
+  vtkPiecewiseCameraRays View;
   Traversal::Bins Bins;
   bool Valid = false;
   // Point scalars as doubles (empty for cell scalars: the mapper looks them
@@ -135,7 +137,7 @@ void vtkPiecewiseRayCastFunctionIterator::Initialize(int x, int y)
   {
     return;
   }
-  in->Mesh3D.StartWalk(in->View, in->Bins, x, y, tStart, t0, t1, this->Walk);
+  Traversal::StartWalk(in->Tetrahedra, in->View, in->Bins, x, y, tStart, t0, t1, this->Walk);
 }
 
 //------------------------------------------------------------------------------
@@ -165,7 +167,7 @@ vtkIdType vtkPiecewiseRayCastFunctionIterator::GetNextIntersections(vtkIdList* i
     nearIntersections = farIntersections = nullptr;
   }
   const int count = usable
-    ? in->Mesh3D.WalkSegments(this->Walk,
+    ? Traversal::WalkSegments(in->Tetrahedra, this->Walk,
         static_cast<int>(std::max<vtkIdType>(1, this->MaxNumberOfIntersections)), this->Ray)
     : 0;
   if (count == 0)
@@ -180,8 +182,8 @@ vtkIdType vtkPiecewiseRayCastFunctionIterator::GetNextIntersections(vtkIdList* i
     }
     return 0;
   }
-  in->Mesh3D.Fill(this->Ray, 0, count, source, intersectionLengths, nearIntersections,
-    farIntersections, intersectedCells);
+  Traversal::Fill(in->Tetrahedra, this->Ray, 0, count, source, intersectionLengths,
+    nearIntersections, farIntersections, intersectedCells);
   return count;
 }
 
@@ -240,8 +242,8 @@ void vtkPiecewiseRayCastFunction::Initialize(vtkRenderer* ren, vtkVolume* vol)
     return; // the mapper reports it
   }
 
-  in.Mesh3D.Update(input);
-  if (in.Mesh3D.GetNumberOfTetrahedra() == 0)
+  in.Tetrahedra.Update(input);
+  if (in.Tetrahedra.GetNumberOfTetrahedra() == 0)
   {
     return;
   }
@@ -316,7 +318,7 @@ void vtkPiecewiseRayCastFunction::Initialize(vtkRenderer* ren, vtkVolume* vol)
 
   // Walks start at boundary cells or at those cut by the near plane.
   in.Near = camera->GetClippingRange()[0];
-  in.Bins.Build(in.Mesh3D, in.View, TileSize, true, -in.Near);
+  in.Bins.Build(in.Tetrahedra, in.View, Traversal::DefaultTileSize, true, -in.Near);
   in.Valid = true;
 }
 
@@ -338,13 +340,13 @@ vtkUnstructuredGridVolumeRayCastIterator* vtkPiecewiseRayCastFunction::NewIterat
 //------------------------------------------------------------------------------
 vtkIdType vtkPiecewiseRayCastFunction::GetNumberOfTetrahedralizations()
 {
-  return this->Internals->Mesh3D.GetNumberOfTetrahedralizations();
+  return this->Internals->Tetrahedra.GetNumberOfTetrahedralizations();
 }
 
 //------------------------------------------------------------------------------
 vtkIdType vtkPiecewiseRayCastFunction::GetNumberOfTetrahedra()
 {
-  return this->Internals->Mesh3D.GetNumberOfTetrahedra();
+  return this->Internals->Tetrahedra.GetNumberOfTetrahedra();
 }
 
 //------------------------------------------------------------------------------

@@ -6,19 +6,19 @@
 #include "vtkDataObject.h"
 #include "vtkDataSet.h"
 #include "vtkDataSetAttributes.h"
-#include "vtkDoubleArray.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
+#include "vtkPiecewiseCameraRays.h"
+#include "vtkPiecewiseImageCaster.h"
 #include "vtkPiecewiseLinearIntegrator.h"
-#include "vtkPiecewiseTetraTraversal.h"
+#include "vtkPiecewiseRayTraversal.h"
+#include "vtkPiecewiseTetraMesh.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
-#include "vtkSMPThreadLocal.h"
-#include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkUnstructuredGrid.h"
@@ -28,20 +28,7 @@
 #include "vtkVolumeProperty.h"
 
 #include <algorithm>
-#include <cmath>
-#include <limits>
-#include <utility>
 #include <vector>
-
-namespace
-{
-// Segments per Integrate() call, as in VTK's unstructured-grid mappers.
-constexpr int BatchSize = 32;
-// Pixels per side of a binning tile.
-constexpr int TileSize = 8;
-
-using Traversal = vtkPiecewiseTetraTraversal;
-} // namespace
 
 namespace
 {
@@ -63,47 +50,46 @@ vtkStandardNewMacro(MeshOnlyMapper);
 class vtkPiecewiseRayCastImageFilter::vtkInternals
 {
 public:
-  // The tetrahedralisation of the input and the ray traversal (shared with
-  // vtkPiecewiseRayCastFunction).
-  Traversal Mesh3D;
+  // The input's tetrahedra and their neighbours, cached on its MTime.
+  vtkPiecewiseTetraMesh Tetrahedra;
 
+  // What the integrator's Initialize() sees: the volume, with the property
+  // and a mapper whose input is the input itself when it is an unstructured
+  // grid, else the tetrahedra; rebuilt with them.
   vtkNew<vtkVolume> Volume;
   vtkNew<MeshOnlyMapper> Mapper;
-  // The mesh given to Mapper: the input itself when it is an unstructured
-  // grid, else the tetrahedralisation.
-  vtkSmartPointer<vtkUnstructuredGrid> Mesh;
-  vtkDataSet* MeshOf = nullptr;
-  vtkMTimeType MeshTime = 0;
+  vtkSmartPointer<vtkUnstructuredGrid> MapperInput;
+  vtkIdType MapperInputBuild = -1; // Tetrahedra's tetrahedralisation it was made from
 
-  void UpdateMesh(vtkDataSet* input)
+  void UpdateMapperInput(vtkDataSet* input)
   {
-    if (this->MeshOf == input && this->MeshTime == input->GetMTime() && this->Mesh)
+    const vtkIdType build = this->Tetrahedra.GetNumberOfTetrahedralizations();
+    if (this->MapperInputBuild == build && this->MapperInput)
     {
       return;
     }
-    this->MeshOf = input;
-    this->MeshTime = input->GetMTime();
-    this->Mesh = vtkUnstructuredGrid::SafeDownCast(input);
-    if (!this->Mesh)
+    this->MapperInputBuild = build;
+    this->MapperInput = vtkUnstructuredGrid::SafeDownCast(input);
+    if (!this->MapperInput)
     {
-      this->Mesh = vtkSmartPointer<vtkUnstructuredGrid>::New();
+      this->MapperInput = vtkSmartPointer<vtkUnstructuredGrid>::New();
       vtkNew<vtkPoints> points;
       points->SetDataTypeToDouble();
-      const vtkIdType np = this->Mesh3D.GetNumberOfPoints();
+      const vtkIdType np = this->Tetrahedra.GetNumberOfPoints();
       points->SetNumberOfPoints(np);
       for (vtkIdType i = 0; i < np; ++i)
       {
-        points->SetPoint(i, this->Mesh3D.GetPoints() + 3 * i);
+        points->SetPoint(i, this->Tetrahedra.GetPoints() + 3 * i);
       }
-      this->Mesh->SetPoints(points);
-      const vtkIdType nt = this->Mesh3D.GetNumberOfTetrahedra();
-      this->Mesh->Allocate(nt);
+      this->MapperInput->SetPoints(points);
+      const vtkIdType nt = this->Tetrahedra.GetNumberOfTetrahedra();
+      this->MapperInput->Allocate(nt);
       for (vtkIdType t = 0; t < nt; ++t)
       {
-        this->Mesh->InsertNextCell(VTK_TETRA, 4, this->Mesh3D.GetTetra() + 4 * t);
+        this->MapperInput->InsertNextCell(VTK_TETRA, 4, this->Tetrahedra.GetTetra() + 4 * t);
       }
     }
-    this->Mapper->SetInputData(this->Mesh);
+    this->Mapper->SetInputData(this->MapperInput);
     this->Volume->SetMapper(this->Mapper);
   }
 };
@@ -206,14 +192,6 @@ int vtkPiecewiseRayCastImageFilter::RequestUpdateExtent(
 }
 
 //------------------------------------------------------------------------------
-//------------------------------------------------------------------------------
-void vtkPiecewiseRayCastImageFilter::UpdateTetrahedra(vtkDataSet* input)
-{
-  this->Internals->Mesh3D.Update(input);
-}
-
-
-//------------------------------------------------------------------------------
 int vtkPiecewiseRayCastImageFilter::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -265,9 +243,9 @@ int vtkPiecewiseRayCastImageFilter::RequestData(
     return 1;
   }
 
-  this->UpdateTetrahedra(input);
   vtkInternals& in = *this->Internals;
-  const Traversal& mesh = in.Mesh3D;
+  in.Tetrahedra.Update(input);
+  const vtkPiecewiseTetraMesh& mesh = in.Tetrahedra;
   const vtkIdType nt = mesh.GetNumberOfTetrahedra();
   this->NumberOfTetrahedra = nt;
   if (nt == 0)
@@ -284,11 +262,11 @@ int vtkPiecewiseRayCastImageFilter::RequestData(
   }
   vtkUnstructuredGridVolumeRayIntegrator* integrator = this->RayIntegrator;
   in.Volume->SetProperty(this->VolumeProperty);
-  in.UpdateMesh(input);
+  in.UpdateMapperInput(input);
   integrator->Initialize(in.Volume, scalars);
 
   // The view: pixel centres, aspect W / H.
-  Traversal::View view;
+  vtkPiecewiseCameraRays view;
   if (!view.Set(this->Camera, W, H, static_cast<double>(W) / H))
   {
     vtkErrorMacro(
@@ -297,147 +275,19 @@ int vtkPiecewiseRayCastImageFilter::RequestData(
   }
 
   // Scalars as doubles: per point or per cell.
-  const int ncomp = scalars->GetNumberOfComponents();
   std::vector<double> values;
-  Traversal::ToDoubles(scalars, values);
+  vtkPiecewiseRayTraversal::ToDoubles(scalars, values);
   const int scalarType = scalars->GetDataType();
-  Traversal::Scalars source;
+  vtkPiecewiseRayTraversal::Scalars source;
   source.Values = values.data();
-  source.NComp = ncomp;
+  source.NComp = scalars->GetNumberOfComponents();
   source.Cells = cellScalars;
   source.Round = scalarType != VTK_FLOAT && scalarType != VTK_DOUBLE;
 
-  // Rays start at t = 0, on the camera-space plane z = 0 (the eye, or the
-  // plane through a parallel camera's position). With the whole mesh in front
-  // of it, each ray enters through boundary faces and walks from neighbour to
-  // neighbour: only the cells on the ray are intersected, front to back, and
-  // the walk stops at alpha 1. A mesh that reaches the plane (the eye inside
-  // or beside it) is cast by intersecting each ray with every tetrahedron
-  // binned in its tile, then sorting. Both give the same segments.
-  const bool walk = mesh.InFrontOf(view, 0.0);
-  Traversal::Bins bins;
-  bins.Build(mesh, view, TileSize, walk, 0.0);
-  const int tilesX = bins.TilesX, tilesY = bins.TilesY;
-
-  constexpr int TilePixels = TileSize * TileSize;
-  struct Scratch
-  {
-    Traversal::RaySegments Rays[TilePixels];
-    Traversal::RayFrame Frames[TilePixels];
-    Traversal::Walk Walk;
-    vtkSmartPointer<vtkDoubleArray> Lengths;
-    vtkSmartPointer<vtkDataArray> Near;
-    vtkSmartPointer<vtkDataArray> Far;
-    vtkIdType Count = 0;
-  };
-  vtkSMPThreadLocal<Scratch> scratch;
-  float* image = rgba->GetPointer(0);
-  constexpr double tMax = std::numeric_limits<double>::infinity();
-
-  vtkSMPTools::For(
-    0, static_cast<vtkIdType>(tilesX) * tilesY, 1, [&](vtkIdType tileBegin, vtkIdType tileEnd) {
-      Scratch& s = scratch.Local();
-      if (!s.Lengths)
-      {
-        s.Lengths = vtkSmartPointer<vtkDoubleArray>::New();
-        s.Lengths->SetNumberOfTuples(BatchSize);
-        s.Near = vtkSmartPointer<vtkDataArray>::Take(vtkDataArray::CreateDataArray(scalarType));
-        s.Far = vtkSmartPointer<vtkDataArray>::Take(vtkDataArray::CreateDataArray(scalarType));
-        for (vtkDataArray* a : { s.Near.Get(), s.Far.Get() })
-        {
-          a->SetNumberOfComponents(ncomp);
-          a->SetNumberOfTuples(BatchSize);
-        }
-      }
-      // Integrate segments [first, first + count) of `ray` into `color`.
-      auto integrate = [&](const Traversal::RaySegments& ray, size_t first, int count,
-                         float color[4]) {
-        mesh.Fill(ray, first, count, source, s.Lengths, s.Near, s.Far, nullptr);
-        integrator->Integrate(s.Lengths, s.Near, s.Far, color);
-        s.Count += count;
-      };
-      for (vtkIdType tile = tileBegin; tile < tileEnd; ++tile)
-      {
-        const int i0 = static_cast<int>(tile % tilesX) * TileSize;
-        const int j0 = static_cast<int>(tile / tilesX) * TileSize;
-        const int i1 = std::min(W, i0 + TileSize) - 1, j1 = std::min(H, j0 + TileSize) - 1;
-        if (!walk)
-        {
-          // Each listed cell is loaded once for the up to TileSize^2 rays of
-          // the tile that its pixel range covers.
-          for (int j = j0; j <= j1; ++j)
-          {
-            for (int i = i0; i <= i1; ++i)
-            {
-              const int p = (j - j0) * TileSize + (i - i0);
-              double o[3], d[3];
-              view.Ray(i, j, o, d);
-              s.Frames[p].Set(o, d);
-              s.Rays[p].Clear();
-            }
-          }
-          for (const vtkIdType* it = bins.Begin(static_cast<int>(tile));
-               it != bins.End(static_cast<int>(tile)); ++it)
-          {
-            const vtkIdType t = *it;
-            const int* r = bins.Ranges.data() + 4 * t;
-            const int ja = std::max(j0, r[2]), jb = std::min(j1, r[3]);
-            const int ia = std::max(i0, r[0]), ib = std::min(i1, r[1]);
-            for (int j = ja; j <= jb; ++j)
-            {
-              for (int i = ia; i <= ib; ++i)
-              {
-                const int p = (j - j0) * TileSize + (i - i0);
-                mesh.AddSegment(s.Frames[p], t, 0.0, tMax, s.Rays[p]);
-              }
-            }
-          }
-        }
-        for (int j = j0; j <= j1; ++j)
-        {
-          for (int i = i0; i <= i1; ++i)
-          {
-            float color[4] = { 0.0f, 0.0f, 0.0f, 0.0f };
-            // Past alpha 1 nothing behind can show: stop handing segments over.
-            if (walk)
-            {
-              Traversal::RaySegments& ray = s.Rays[0];
-              mesh.StartWalk(view, bins, i, j, 0.0, 0.0, tMax, s.Walk);
-              int count = 0;
-              while (color[3] < 1.0f && (count = mesh.WalkSegments(s.Walk, BatchSize, ray)) > 0)
-              {
-                integrate(ray, 0, count, color);
-              }
-            }
-            else
-            {
-              Traversal::RaySegments& ray = s.Rays[(j - j0) * TileSize + (i - i0)];
-              ray.Sort();
-              const size_t n = ray.Segments.size();
-              for (size_t b = 0; b < n && color[3] < 1.0f; b += BatchSize)
-              {
-                integrate(ray, b, static_cast<int>(std::min<size_t>(BatchSize, n - b)), color);
-              }
-            }
-            float* px = image + 4 * (static_cast<size_t>(j) * W + i);
-            for (int c = 0; c < 4; ++c)
-            {
-              px[c] = color[c];
-            }
-          }
-        }
-      }
-    });
-
-  vtkIdType total = 0;
-  for (const Scratch& s : scratch)
-  {
-    total += s.Count;
-  }
-  this->NumberOfSegments = total;
+  this->NumberOfSegments =
+    vtkPiecewiseImageCaster::Cast(mesh, view, source, scalarType, integrator, rgba->GetPointer(0));
   return 1;
 }
-
 
 //------------------------------------------------------------------------------
 void vtkPiecewiseRayCastImageFilter::PrintSelf(ostream& os, vtkIndent indent)

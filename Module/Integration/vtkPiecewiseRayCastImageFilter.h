@@ -33,22 +33,15 @@
  * starts at t = 0 with the scalar interpolated at the eye.
  *
  * Exactness and watertightness. Each ray is intersected with each candidate
- * tetrahedron exactly: the vertices are moved into a ray-centred frame (origin
- * on the ray, ray along +z after a permutation and shear, as in Woop, Benthin
- * and Wald 2013), and the 2-D edge functions (cross products of the projected
- * end points) are evaluated with the end points in increasing point-id order
- * and negated for the other orientation, so both faces that share an edge see
- * exactly opposite values. Their signs are exact (a floating-point filter,
- * then an error-free expansion of the 2x2 determinant), and an exact zero is
- * resolved by symbolic perturbation of the ray to (eps, eps^2) in the frame:
- * the sign becomes -sign(dy), or sign(dx) when dy = 0, of the edge direction.
- * Every face is then either crossed or not, identically for both cells that
- * share it, and each tetrahedron has either no crossed face or exactly two:
- * a ray through a vertex, an edge or along a face is counted in exactly one of
- * the cells around it, never in none or two. Depth and scalars at a crossed
- * face come from its barycentric weights (linear on the face, so
- * perspective-correct), summed in point-id order, so neighbouring cells agree
- * bit for bit on the shared end point.
+ * tetrahedron exactly (a ray-centred frame, edge functions with exact signs
+ * and a symbolic-perturbation tie-break on the point ids; the method is
+ * explained in the source tree's Module/Integration/vtkPiecewiseExactPredicates.h):
+ * every face is either crossed or not, identically for both cells that share
+ * it, so a ray through a vertex, an edge or along a face is counted in exactly
+ * one of the cells around it, never in none or two. Depth and scalars at a
+ * crossed face come from its barycentric weights (linear on the face, so
+ * perspective-correct), so neighbouring cells agree bit for bit on the shared
+ * end point.
  *
  * Traversal (shared with vtkPiecewiseRayCastFunction, the front end for
  * VTK's vtkUnstructuredGridVolumeRayCastMapper). When the whole mesh lies in
@@ -165,8 +158,6 @@ protected:
 private:
   class vtkInternals;
   vtkInternals* Internals;
-
-  void UpdateTetrahedra(vtkDataSet* input);
 
   vtkPiecewiseRayCastImageFilter(const vtkPiecewiseRayCastImageFilter&) = delete;
   void operator=(const vtkPiecewiseRayCastImageFilter&) = delete;

@@ -1,11 +1,17 @@
 set(classes
   vtkPiecewiseProjectedTetrahedraMapper)
 
-# MPVO visibility order and the GLSL sources: private to this module.
+# The mapper's phases, private to this module (not installed): the CPU slab
+# geometry, the MPVO visibility order, the OpenGL resources and draw, and
+# the GLSL sources.
 set(private_headers
+  vtkPiecewiseProjectedTetrahedraGPU.h
   vtkPiecewiseProjectedTetrahedraShaders.h
+  vtkPiecewiseSlabGeometry.h
   vtkPiecewiseVisibilitySort.h)
 set(private_sources
+  vtkPiecewiseProjectedTetrahedraGPU.cxx
+  vtkPiecewiseSlabGeometry.cxx
   vtkPiecewiseVisibilitySort.cxx)
 
 vtk_module_add_module(Piecewise::RenderingOpenGL

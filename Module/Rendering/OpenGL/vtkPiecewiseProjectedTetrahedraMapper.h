@@ -24,7 +24,8 @@
  * - vtkPiecewiseHomogeneousIntegrator: Homogeneous;
  * - vtkPiecewiseLinearIntegrator: Linear, evaluated in the shader (power
  *   series, erfcx and Dawson as in vtkPiecewiseLinearKernel, in float, the
- *   special functions from Chebyshev fits of the C++ kernel's);
+ *   special functions from Chebyshev fits of the C++ kernel's,
+ *   vtkPiecewiseLinearKernelFits);
  * - vtkPiecewisePartialPreIntegrator: PsiTable, its shared beta table as a
  *   float 2-D texture with linear filtering (partial pre-integration);
  * - vtkPiecewisePreIntegrator: its (s_f, s_b, log l) tables as a 2-D and a
@@ -238,6 +239,26 @@ protected:
 private:
   class vtkInternals;
   vtkInternals* Internals;
+
+  ///@{
+  /**
+   * The steps of Render(), in order; each hands on what it found in the
+   * render's state, and a false return ends the render (after reporting
+   * why, when it is an error).
+   */
+  struct vtkRenderState;
+  bool ValidateInput(vtkRenderer* renderer, vtkVolume* volume, vtkRenderState& state);
+  bool DescribeIntegrator(vtkVolume* volume, vtkRenderState& state);
+  bool UpdateMesh(vtkRenderState& state);
+  void ChooseKernel(vtkRenderState& state);
+  bool ChooseSlabModel(vtkVolume* volume, vtkRenderState& state);
+  bool SetUpView(vtkRenderer* renderer, vtkVolume* volume, vtkRenderState& state);
+  void SortSlabs(vtkRenderState& state);
+  void PrepareKernelTables(vtkVolume* volume, vtkRenderState& state);
+  void CaptureSceneDepth(vtkRenderer* renderer, vtkRenderState& state);
+  bool ReadyProgram(vtkRenderState& state);
+  void DrawSlabs(vtkRenderState& state);
+  ///@}
 
   vtkPiecewiseProjectedTetrahedraMapper(const vtkPiecewiseProjectedTetrahedraMapper&) = delete;
   void operator=(const vtkPiecewiseProjectedTetrahedraMapper&) = delete;

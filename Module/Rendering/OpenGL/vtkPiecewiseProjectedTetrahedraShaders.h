@@ -16,14 +16,15 @@
 #ifndef vtkPiecewiseProjectedTetrahedraShaders_h
 #define vtkPiecewiseProjectedTetrahedraShaders_h
 
+#include "vtkPiecewiseLinearKernelFits.h" // For the fits' sizes
+
 namespace vtkPiecewiseProjectedTetrahedraShaders
 {
-/// Chebyshev coefficients of the erfcx fit and of each half of the Dawson
-/// fit (relative fit errors 1e-8 and 8e-9, below float rounding).
-constexpr int ErfcxTerms = 12;
-constexpr int DawsonTerms = 20;
-/// Scale K of the map u = (x - K) / (x + K) of [0, inf) onto [-1, 1).
-constexpr double ChebyshevScale = 3.0;
+/// The special-function fits the Linear kernel evaluates (their sizes and
+/// map; the coefficients are uniforms): vtkPiecewiseLinearKernelFits.
+constexpr int ErfcxTerms = vtkPiecewiseLinearKernelFits::ErfcxTerms;
+constexpr int DawsonTerms = vtkPiecewiseLinearKernelFits::DawsonTerms;
+constexpr double ChebyshevScale = vtkPiecewiseLinearKernelFits::ChebyshevScale;
 /// The Linear kernel's power series for optical depths a + b up to
 /// SeriesMaximum, with SeriesTerms terms (the last below 1e-8 of the sum);
 /// above, the closed forms, whose cancellation is then at most ~5 (a few

@@ -1,0 +1,528 @@
+/**
+ * @file    vtkPiecewiseRayTraversal.cxx
+ * @brief   Binned test-and-sort, neighbour walk and Fill (vtkPiecewiseRayTraversal.h).
+ */
+#include "vtkPiecewiseRayTraversal.h"
+
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkFloatArray.h"
+#include "vtkIdList.h"
+#include "vtkPiecewiseCameraRays.h"
+#include "vtkPiecewiseTetraMesh.h"
+#include "vtkSMPTools.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace vtkPiecewiseRayTraversal
+{
+using vtkPiecewiseExactPredicates::CrossedFace;
+using vtkPiecewiseExactPredicates::Enters;
+using vtkPiecewiseExactPredicates::IntersectTetra;
+using vtkPiecewiseExactPredicates::OrientedEdge;
+using vtkPiecewiseExactPredicates::ToFrame;
+
+//------------------------------------------------------------------------------
+namespace
+{
+// Keep the part of a tetrahedron's crossing (entry and exit hits) in
+// [tMin, tMax], if not empty.
+bool Emit(const FaceHit hits[2], vtkIdType t, double tMin, double tMax, RaySegments& out)
+{
+  const double tIn = hits[0].T, tOut = hits[1].T;
+  if (!(tOut > tIn) || !(tOut > tMin) || !(tIn < tMax))
+  {
+    return false;
+  }
+  const double a = std::max(tIn, tMin), b = std::min(tOut, tMax);
+  if (!(b > a))
+  {
+    return false;
+  }
+  out.Segments.push_back(Segment{ a, b, t, out.Hits.size() });
+  out.Hits.push_back(hits[0]);
+  out.Hits.push_back(hits[1]);
+  return true;
+}
+
+//------------------------------------------------------------------------------
+// The tetrahedra binned in the tile of pixel (i, j), [begin, end), and the
+// pixel's ray in `frame`; false if the pixel is off the image or the tile
+// lists none.
+bool BinnedRay(const vtkPiecewiseCameraRays& view, const Bins& bins, int i, int j,
+  const vtkIdType*& begin, const vtkIdType*& end, RayFrame& frame)
+{
+  if (i < 0 || j < 0 || i >= view.W || j >= view.H || bins.TilesX == 0)
+  {
+    return false;
+  }
+  const int tile = (j / bins.TileSize) * bins.TilesX + i / bins.TileSize;
+  begin = bins.Begin(tile);
+  end = bins.End(tile);
+  if (begin == end)
+  {
+    return false;
+  }
+  double o[3], d[3];
+  view.Ray(i, j, o, d);
+  frame.Set(o, d);
+  return true;
+}
+
+//------------------------------------------------------------------------------
+// The walk's step through tetrahedron t, entered through local face
+// walk.Face: the hits as IntersectTetra() gives them (same arithmetic, so the
+// same bits) and the index (0 or 1) of the exit hit, -1 if the ray does not
+// leave through exactly one other face. The entry face's vertices, edges and
+// hit are those the previous step left in the walk (walk.Shared).
+int Step(
+  const vtkPiecewiseTetraMesh& mesh, Walk& walk, vtkIdType t, FaceHit hits[2], int faces[2])
+{
+  const vtkIdType* ids = mesh.GetTetra() + 4 * t;
+  const int kin = walk.Face;
+  // Recomputed rather than looked up: the same arithmetic gives the same
+  // bits as in the previous cell, and costs less than matching ids.
+  double x[4], y[4], z[4];
+  for (int k = 0; k < 4; ++k)
+  {
+    ToFrame(walk.Frame, mesh.GetPoints() + 3 * ids[k], x[k], y[k], z[k]);
+  }
+  double value[6];
+  int sign[6];
+  for (int e = 0; e < 6; ++e)
+  {
+    OrientedEdge(e, ids, x, y, value[e], sign[e]);
+  }
+  // The entry hit: the previous exit (same bits), or computed.
+  FaceHit hin;
+  int common;
+  if (walk.Shared == 3)
+  {
+    hin = walk.SharedHit;
+  }
+  else if (!CrossedFace(kin, value, sign, ids, z, hin, common))
+  {
+    return -1;
+  }
+  FaceHit hout;
+  int kout = -1;
+  for (int k = 0; k < 4; ++k)
+  {
+    FaceHit h;
+    if (k == kin || !CrossedFace(k, value, sign, ids, z, h, common))
+    {
+      continue;
+    }
+    if (kout >= 0)
+    {
+      return -1; // impossible with exact signs; be safe
+    }
+    kout = k;
+    hout = h;
+  }
+  if (kout < 0)
+  {
+    return -1;
+  }
+  // As IntersectTetra: in face order, then by T.
+  int exit = kin < kout ? 1 : 0;
+  hits[0] = exit == 1 ? hin : hout;
+  hits[1] = exit == 1 ? hout : hin;
+  faces[0] = exit == 1 ? kin : kout;
+  faces[1] = exit == 1 ? kout : kin;
+  if (hits[1].T < hits[0].T)
+  {
+    std::swap(hits[0], hits[1]);
+    std::swap(faces[0], faces[1]);
+    exit = 1 - exit;
+  }
+  // What the next cell shares: the exit face's hit.
+  walk.Shared = 3;
+  walk.SharedHit = hout;
+  return exit;
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+void Bins::Build(const vtkPiecewiseTetraMesh& mesh, const vtkPiecewiseCameraRays& view,
+  int tileSize, bool starts, double startZ)
+{
+  this->TileSize = std::max(1, tileSize);
+  const int W = view.W, H = view.H, ts = this->TileSize;
+  this->TilesX = (W + ts - 1) / ts;
+  this->TilesY = (H + ts - 1) / ts;
+  const vtkIdType nt = mesh.GetNumberOfTetrahedra();
+  const vtkIdType np = mesh.GetNumberOfPoints();
+  const double* points = mesh.GetPoints();
+  const vtkIdType* tetra = mesh.GetTetra();
+
+  // Camera-space points, pixel ranges, tiles.
+  std::vector<double> cam(3 * static_cast<size_t>(np));
+  vtkSMPTools::For(0, np, [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType i = begin; i < end; ++i)
+    {
+      view.ToCamera(points + 3 * i, cam.data() + 3 * i);
+    }
+  });
+  this->Ranges.resize(4 * static_cast<size_t>(nt));
+  std::vector<char> visible(nt);
+  vtkSMPTools::For(0, nt, [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType t = begin; t < end; ++t)
+    {
+      visible[t] = view.ProjectTetra(cam.data(), tetra + 4 * t, this->Ranges.data() + 4 * t);
+      if (visible[t] && starts && !mesh.IsBoundary(t))
+      {
+        // Crossing the start plane (conservatively)?
+        const vtkIdType* ids = tetra + 4 * t;
+        double zmin = cam[3 * ids[0] + 2], zmax = zmin, scale = std::abs(zmin);
+        for (int k = 1; k < 4; ++k)
+        {
+          const double z = cam[3 * ids[k] + 2];
+          zmin = std::min(zmin, z);
+          zmax = std::max(zmax, z);
+          scale = std::max(scale, std::abs(z));
+        }
+        const double eps = 1e-9 * std::max(scale, std::abs(startZ));
+        visible[t] = zmin <= startZ + eps && zmax >= startZ - eps;
+      }
+    }
+  });
+  const int tilesX = this->TilesX;
+  this->TileStart.assign(static_cast<size_t>(tilesX) * this->TilesY + 1, 0);
+  for (vtkIdType t = 0; t < nt; ++t)
+  {
+    if (!visible[t])
+    {
+      continue;
+    }
+    const int* r = this->Ranges.data() + 4 * t;
+    for (int ty = r[2] / ts; ty <= r[3] / ts; ++ty)
+    {
+      for (int tx = r[0] / ts; tx <= r[1] / ts; ++tx)
+      {
+        ++this->TileStart[ty * tilesX + tx + 1];
+      }
+    }
+  }
+  for (size_t k = 1; k < this->TileStart.size(); ++k)
+  {
+    this->TileStart[k] += this->TileStart[k - 1];
+  }
+  this->TileList.resize(static_cast<size_t>(this->TileStart.back()));
+  std::vector<vtkIdType> fill(this->TileStart.begin(), this->TileStart.end() - 1);
+  for (vtkIdType t = 0; t < nt; ++t) // in order: the lists are deterministic
+  {
+    if (!visible[t])
+    {
+      continue;
+    }
+    const int* r = this->Ranges.data() + 4 * t;
+    for (int ty = r[2] / ts; ty <= r[3] / ts; ++ty)
+    {
+      for (int tx = r[0] / ts; tx <= r[1] / ts; ++tx)
+      {
+        this->TileList[fill[ty * tilesX + tx]++] = t;
+      }
+    }
+  }
+}
+
+//------------------------------------------------------------------------------
+void RaySegments::Sort()
+{
+  std::sort(this->Segments.begin(), this->Segments.end());
+}
+
+//------------------------------------------------------------------------------
+bool AddSegment(const vtkPiecewiseTetraMesh& mesh, const RayFrame& ray, vtkIdType t,
+  double tMin, double tMax, RaySegments& out)
+{
+  FaceHit hits[2];
+  if (!IntersectTetra(ray, mesh.GetPoints(), mesh.GetTetra() + 4 * t, hits))
+  {
+    return false;
+  }
+  return Emit(hits, t, tMin, tMax, out);
+}
+
+//------------------------------------------------------------------------------
+void TracePixel(const vtkPiecewiseTetraMesh& mesh, const vtkPiecewiseCameraRays& view,
+  const Bins& bins, int i, int j, double tMin, double tMax, RaySegments& out)
+{
+  out.Clear();
+  const vtkIdType* begin = nullptr;
+  const vtkIdType* end = nullptr;
+  RayFrame frame;
+  if (!BinnedRay(view, bins, i, j, begin, end, frame))
+  {
+    return;
+  }
+  for (const vtkIdType* it = begin; it != end; ++it)
+  {
+    if (bins.Covers(*it, i, j))
+    {
+      AddSegment(mesh, frame, *it, tMin, tMax, out);
+    }
+  }
+  out.Sort();
+}
+
+//------------------------------------------------------------------------------
+void TraceRay(const vtkPiecewiseTetraMesh& mesh, const double o[3], const double d[3],
+  double tMin, double tMax, RaySegments& out)
+{
+  out.Clear();
+  RayFrame frame;
+  frame.Set(o, d);
+  const vtkIdType nt = mesh.GetNumberOfTetrahedra();
+  for (vtkIdType t = 0; t < nt; ++t)
+  {
+    AddSegment(mesh, frame, t, tMin, tMax, out);
+  }
+  out.Sort();
+}
+
+//------------------------------------------------------------------------------
+bool InFrontOf(const vtkPiecewiseTetraMesh& mesh, const vtkPiecewiseCameraRays& view,
+  double startZ)
+{
+  const double* points = mesh.GetPoints();
+  for (vtkIdType k = 0, n = mesh.GetNumberOfPoints(); k < n; ++k)
+  {
+    double c[3];
+    view.ToCamera(points + 3 * k, c);
+    if (!(c[2] < startZ))
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+void StartWalk(const vtkPiecewiseTetraMesh& mesh, const vtkPiecewiseCameraRays& view,
+  const Bins& bins, int i, int j, double tStart, double tMin, double tMax, Walk& walk)
+{
+  walk.Starts.clear();
+  walk.NextStart = 0;
+  walk.Tetra = -1;
+  walk.Face = -1;
+  walk.Steps = 0;
+  walk.TMin = tMin;
+  walk.TMax = tMax;
+  const vtkIdType* begin = nullptr;
+  const vtkIdType* end = nullptr;
+  if (!(tMax > tMin) || !BinnedRay(view, bins, i, j, begin, end, walk.Frame))
+  {
+    return;
+  }
+  FaceHit hits[2];
+  int faces[2], signs[2];
+  for (const vtkIdType* it = begin; it != end; ++it)
+  {
+    const vtkIdType t = *it;
+    if (!bins.Covers(t, i, j) ||
+      !IntersectTetra(walk.Frame, mesh.GetPoints(), mesh.GetTetra() + 4 * t, hits, faces, signs))
+    {
+      continue;
+    }
+    if (hits[0].T < tStart && tStart <= hits[1].T)
+    {
+      // The ray starts inside: its chain starts here.
+      walk.Starts.push_back(Walk::Start{ tStart, t, faces[0] });
+      continue;
+    }
+    for (int h = 0; h < 2; ++h)
+    {
+      if (mesh.GetNeighbor(t, faces[h]) < 0 && Enters(signs[h], mesh.GetOrientation(t)) &&
+        hits[h].T >= tStart && hits[h].T < tMax)
+      {
+        walk.Starts.push_back(Walk::Start{ hits[h].T, t, faces[h] });
+      }
+    }
+  }
+  std::sort(walk.Starts.begin(), walk.Starts.end());
+}
+
+//------------------------------------------------------------------------------
+int WalkSegments(const vtkPiecewiseTetraMesh& mesh, Walk& walk, int count, RaySegments& out)
+{
+  out.Clear();
+  int n = 0;
+  FaceHit hits[2];
+  int faces[2];
+  // Consistent meshes cannot loop; inconsistent ones (duplicated cells) are
+  // cut off after as many steps as there are cells.
+  const vtkIdType maxSteps = mesh.GetNumberOfTetrahedra() + 1;
+  while (n < count)
+  {
+    if (walk.Tetra < 0)
+    {
+      if (walk.NextStart >= walk.Starts.size())
+      {
+        break;
+      }
+      const Walk::Start& s = walk.Starts[walk.NextStart++];
+      walk.Tetra = s.Tetra;
+      walk.Face = s.Face;
+      walk.Steps = 0;
+    }
+    const vtkIdType t = walk.Tetra;
+    if (walk.Steps == 0)
+    {
+      walk.Shared = 0; // a new chain: nothing known yet
+    }
+    const int exit = ++walk.Steps > maxSteps ? -1 : Step(mesh, walk, t, hits, faces);
+    if (exit < 0)
+    {
+      walk.Tetra = -1; // not entered where expected (inconsistent mesh)
+      continue;
+    }
+    n += Emit(hits, t, walk.TMin, walk.TMax, out) ? 1 : 0;
+    const vtkIdType next = mesh.GetNeighbor(t, faces[exit]);
+    if (next < 0 || !(hits[exit].T < walk.TMax))
+    {
+      walk.Tetra = -1;
+      continue;
+    }
+    walk.Tetra = next / 4;
+    walk.Face = static_cast<int>(next % 4);
+  }
+  return n;
+}
+
+//------------------------------------------------------------------------------
+void ToDoubles(vtkDataArray* array, std::vector<double>& values)
+{
+  const int ncomp = array->GetNumberOfComponents();
+  const vtkIdType ntuples = array->GetNumberOfTuples();
+  values.resize(static_cast<size_t>(ntuples) * ncomp);
+  vtkSMPTools::For(0, ntuples, [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType i = begin; i < end; ++i)
+    {
+      for (int c = 0; c < ncomp; ++c)
+      {
+        values[i * ncomp + c] = array->GetComponent(i, c);
+      }
+    }
+  });
+}
+
+//------------------------------------------------------------------------------
+void Fill(const vtkPiecewiseTetraMesh& mesh, const RaySegments& ray, std::size_t first,
+  int count, const Scalars& scalars, vtkDoubleArray* lengths, vtkDataArray* nearValues,
+  vtkDataArray* farValues, vtkIdList* cells)
+{
+  const Segment* segments = ray.Segments.data() + first;
+  const vtkIdType* tetraCell = mesh.GetTetraCell();
+  if (lengths)
+  {
+    lengths->SetNumberOfTuples(count);
+    double* l = lengths->GetPointer(0);
+    for (int k = 0; k < count; ++k)
+    {
+      l[k] = segments[k].TOut - segments[k].TIn;
+    }
+  }
+  if (cells)
+  {
+    cells->SetNumberOfIds(count);
+    for (int k = 0; k < count; ++k)
+    {
+      cells->SetId(k, tetraCell[segments[k].Tetra]);
+    }
+  }
+  if (!nearValues && !farValues)
+  {
+    return;
+  }
+  const int ncomp = scalars.NComp;
+  if (!scalars.Values)
+  {
+    return;
+  }
+  // Fast paths for the usual double and float arrays.
+  double* nearD = nullptr;
+  double* farD = nullptr;
+  float* nearF = nullptr;
+  float* farF = nullptr;
+  for (vtkDataArray* a : { nearValues, farValues })
+  {
+    if (a)
+    {
+      a->SetNumberOfComponents(ncomp);
+      a->SetNumberOfTuples(count);
+    }
+  }
+  if (vtkDoubleArray* a = vtkDoubleArray::FastDownCast(nearValues))
+  {
+    nearD = a->GetPointer(0);
+  }
+  else if (vtkFloatArray* b = vtkFloatArray::FastDownCast(nearValues))
+  {
+    nearF = b->GetPointer(0);
+  }
+  if (vtkDoubleArray* a = vtkDoubleArray::FastDownCast(farValues))
+  {
+    farD = a->GetPointer(0);
+  }
+  else if (vtkFloatArray* b = vtkFloatArray::FastDownCast(farValues))
+  {
+    farF = b->GetPointer(0);
+  }
+  auto put = [&](vtkDataArray* a, double* d, float* f, int k, int c, double v) {
+    if (d)
+    {
+      d[k * ncomp + c] = v;
+    }
+    else if (f)
+    {
+      f[k * ncomp + c] = static_cast<float>(v);
+    }
+    else if (a)
+    {
+      a->SetComponent(k, c, scalars.Round ? std::floor(v + 0.5) : v);
+    }
+  };
+  const double* vals = scalars.Values;
+  for (int k = 0; k < count; ++k)
+  {
+    const Segment& seg = segments[k];
+    const FaceHit& hn = ray.Hits[seg.Hit];
+    const FaceHit& hf = ray.Hits[seg.Hit + 1];
+    const double t0 = hn.T, t1 = hf.T;
+    for (int c = 0; c < ncomp; ++c)
+    {
+      double sn, sf;
+      if (scalars.Cells)
+      {
+        sn = sf = vals[tetraCell[seg.Tetra] * ncomp + c];
+      }
+      else
+      {
+        sn = ((hn.W[0] * vals[hn.V[0] * ncomp + c] + hn.W[1] * vals[hn.V[1] * ncomp + c]) +
+               hn.W[2] * vals[hn.V[2] * ncomp + c]) /
+          hn.Sum;
+        sf = ((hf.W[0] * vals[hf.V[0] * ncomp + c] + hf.W[1] * vals[hf.V[1] * ncomp + c]) +
+               hf.W[2] * vals[hf.V[2] * ncomp + c]) /
+          hf.Sum;
+        // A clipped end: the field is linear along the ray.
+        const double n0 = sn;
+        if (seg.TIn > t0)
+        {
+          const double u = (seg.TIn - t0) / (t1 - t0);
+          sn += u * (sf - sn);
+        }
+        if (seg.TOut < t1)
+        {
+          const double u = (seg.TOut - t0) / (t1 - t0);
+          sf = n0 + u * (sf - n0);
+        }
+      }
+      put(nearValues, nearD, nearF, k, c, sn);
+      put(farValues, farD, farF, k, c, sf);
+    }
+  }
+}
+} // namespace vtkPiecewiseRayTraversal

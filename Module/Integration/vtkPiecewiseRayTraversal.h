@@ -1,0 +1,205 @@
+/**
+ * @file    vtkPiecewiseRayTraversal.h
+ * @brief   The segments of one ray through a prepared tetrahedral mesh.
+ *
+ * Private (not installed, not wrapped). Owns how the ray casters find the
+ * tetrahedra a ray crosses, in which order, and how the segments reach a
+ * vtkUnstructuredGridVolumeRayIntegrator; vtkPiecewiseRayCastImageFilter
+ * (through vtkPiecewiseImageCaster) and vtkPiecewiseRayCastFunction are its
+ * front ends. Two ways to the same segments, with the same predicates and so
+ * the same bits (watertightness: vtkPiecewiseExactPredicates.h):
+ *
+ * - Binned test and sort: Bins lists the tetrahedra per tile of pixels from
+ *   their projected boxes (vtkPiecewiseCameraRays::ProjectTetra);
+ *   AddSegment() intersects one ray with one tetrahedron and keeps the part
+ *   in [tMin, tMax]; RaySegments::Sort() orders them by entry, exit, then
+ *   tetrahedron. TracePixel() and TraceRay() are the per-ray forms (binned /
+ *   every tetrahedron).
+ * - Walk: StartWalk() and WalkSegments() go from tetrahedron to neighbour
+ *   (vtkPiecewiseTetraMesh's adjacency) through the faces the ray crosses,
+ *   starting where it enters the mesh through a boundary face or in the
+ *   tetrahedron that holds its start; front to back and only as far as asked.
+ *   Bins built with `starts` list only where walks may start.
+ *
+ * Fill() hands a batch of segments to the integrator's arrays, scalars
+ * interpolated with the barycentric weights of the crossed faces (so
+ * perspective-correct, and bit-identical on a face shared by two cells).
+ *
+ * All functions but Bins::Build() only read the mesh, the rays and the bins,
+ * and are thread-safe with per-thread RaySegments and Walk scratch.
+ */
+
+#ifndef vtkPiecewiseRayTraversal_h
+#define vtkPiecewiseRayTraversal_h
+
+#include "vtkPiecewiseExactPredicates.h"
+#include "vtkType.h"
+
+#include <cstddef>
+#include <vector>
+
+class vtkDataArray;
+class vtkDoubleArray;
+class vtkIdList;
+class vtkPiecewiseCameraRays;
+class vtkPiecewiseTetraMesh;
+
+namespace vtkPiecewiseRayTraversal
+{
+using FaceHit = vtkPiecewiseExactPredicates::FaceHit;
+using RayFrame = vtkPiecewiseExactPredicates::RayFrame;
+
+/// Pixels per side of a binning tile, as both front ends bin.
+constexpr int DefaultTileSize = 8;
+
+/// Tetrahedra binned by their pixel bounding box (1e-6 pixel margin) into
+/// square tiles of pixels.
+struct Bins
+{
+  int TileSize = DefaultTileSize;
+  int TilesX = 0, TilesY = 0;
+  std::vector<int> Ranges;          // i0, i1, j0, j1 per tetrahedron
+  std::vector<vtkIdType> TileStart; // tiles + 1 offsets into TileList
+  std::vector<vtkIdType> TileList;  // tetrahedra, increasing per tile
+  /**
+   * Bin the tetrahedra; with `starts`, only those where a walk may start:
+   * boundary tetrahedra and those that cross the camera-space plane
+   * z = startZ (where the rays start).
+   */
+  void Build(const vtkPiecewiseTetraMesh& mesh, const vtkPiecewiseCameraRays& view,
+    int tileSize, bool starts = false, double startZ = 0.0);
+  const vtkIdType* Begin(int tile) const { return this->TileList.data() + this->TileStart[tile]; }
+  const vtkIdType* End(int tile) const { return this->TileList.data() + this->TileStart[tile + 1]; }
+  bool Covers(vtkIdType t, int i, int j) const
+  {
+    const int* r = this->Ranges.data() + 4 * t;
+    return i >= r[0] && i <= r[1] && j >= r[2] && j <= r[3];
+  }
+};
+
+/// The part of one ray inside one tetrahedron.
+struct Segment
+{
+  double TIn; // clipped to [tMin, tMax]
+  double TOut;
+  vtkIdType Tetra;
+  std::size_t Hit; // its entry and exit faces: Hits[Hit], Hits[Hit + 1]
+  bool operator<(const Segment& o) const
+  {
+    if (this->TIn != o.TIn)
+    {
+      return this->TIn < o.TIn;
+    }
+    if (this->TOut != o.TOut)
+    {
+      return this->TOut < o.TOut;
+    }
+    return this->Tetra < o.Tetra;
+  }
+};
+
+/// The segments of one ray (scratch, reused from ray to ray).
+struct RaySegments
+{
+  std::vector<Segment> Segments;
+  std::vector<FaceHit> Hits;
+  void Clear()
+  {
+    this->Segments.clear();
+    this->Hits.clear();
+  }
+  void Sort();
+};
+
+/**
+ * Intersect the ray with tetrahedron `t` of `mesh` and append its part in
+ * [tMin, tMax] (non-empty) to `out`; true if appended.
+ */
+bool AddSegment(const vtkPiecewiseTetraMesh& mesh, const RayFrame& ray, vtkIdType t,
+  double tMin, double tMax, RaySegments& out);
+
+/// The sorted segments of pixel (i, j) of `view` in [tMin, tMax], from the
+/// tetrahedra binned in its tile.
+void TracePixel(const vtkPiecewiseTetraMesh& mesh, const vtkPiecewiseCameraRays& view,
+  const Bins& bins, int i, int j, double tMin, double tMax, RaySegments& out);
+
+/// The sorted segments of any ray (origin, direction in the dataset's
+/// frame; t in units of |d|) in [tMin, tMax], testing every tetrahedron.
+void TraceRay(const vtkPiecewiseTetraMesh& mesh, const double o[3], const double d[3],
+  double tMin, double tMax, RaySegments& out);
+
+/**
+ * A walk along one ray from tetrahedron to neighbour through the crossed
+ * faces: the same segments as TracePixel() (every tetrahedron crossed on
+ * the ray is on exactly one chain of neighbours that starts at a boundary
+ * face the ray enters through, or at the tetrahedron where the ray starts),
+ * produced front to back and only as far as asked.
+ */
+struct Walk
+{
+  struct Start
+  {
+    double T;
+    vtkIdType Tetra;
+    int Face;
+    bool operator<(const Start& o) const
+    {
+      return this->T != o.T ? this->T < o.T : this->Tetra < o.Tetra;
+    }
+  };
+  RayFrame Frame;
+  double TMin = 0.0, TMax = 0.0;
+  std::vector<Start> Starts;
+  std::size_t NextStart = 0;
+  vtkIdType Tetra = -1; // current tetrahedron, entered through Face
+  int Face = -1;
+  vtkIdType Steps = 0;
+  // The entry face's hit as the previous cell computed it (Shared == 3).
+  int Shared = 0;
+  FaceHit SharedHit;
+};
+
+/**
+ * Set up the walk of pixel (i, j): its chains start where the ray enters
+ * the mesh at t >= tStart, or in the tetrahedron that holds t = tStart
+ * (tStart on the plane z = startZ the start bins were built with);
+ * segments are clipped to [tMin, tMax], tMin >= tStart.
+ */
+void StartWalk(const vtkPiecewiseTetraMesh& mesh, const vtkPiecewiseCameraRays& view,
+  const Bins& startBins, int i, int j, double tStart, double tMin, double tMax, Walk& walk);
+
+/// Every point of `mesh` strictly in front of the camera-space plane
+/// z = startZ, so that no tetrahedron holds a ray's start: walks then start
+/// only at boundary faces.
+bool InFrontOf(const vtkPiecewiseTetraMesh& mesh, const vtkPiecewiseCameraRays& view,
+  double startZ);
+
+/// The next (up to) `count` segments of the walk, front to back, in `out`
+/// (cleared first); 0 at the end of the ray.
+int WalkSegments(const vtkPiecewiseTetraMesh& mesh, Walk& walk, int count, RaySegments& out);
+
+/// Where the scalars of Fill() come from.
+struct Scalars
+{
+  const double* Values = nullptr; // per point or per cell, NComp each
+  int NComp = 1;
+  bool Cells = false; // values per source cell instead of per point
+  bool Round = false; // integer output arrays: round to the nearest
+};
+
+/// All tuples of `array` as doubles (in parallel).
+void ToDoubles(vtkDataArray* array, std::vector<double>& values);
+
+/**
+ * Write segments [first, first + count) of `ray` into the integrator's
+ * arrays (each optional; resized to count): lengths, near and far scalars
+ * (interpolated on the faces, then linearly along the ray at a clipped
+ * end), source cell ids.
+ */
+void Fill(const vtkPiecewiseTetraMesh& mesh, const RaySegments& ray, std::size_t first,
+  int count, const Scalars& scalars, vtkDoubleArray* lengths, vtkDataArray* nearValues,
+  vtkDataArray* farValues, vtkIdList* cells);
+} // namespace vtkPiecewiseRayTraversal
+
+#endif
+// VTK-HeaderTest-Exclude: vtkPiecewiseRayTraversal.h

@@ -1,0 +1,810 @@
+// vtkPiecewiseSlabGeometry: the mapper's CPU geometry (see the header). It
+// owns the mesh preparation (UpdateMesh), the slabs and their vertex records
+// (UpdateSlabs, BuildSlabs, AppendSlab) and the frame's index buffer
+// (AssembleIndices); nothing here touches OpenGL.
+#include "vtkPiecewiseSlabGeometry.h"
+
+#include "vtkDataArray.h"
+#include "vtkDataSet.h"
+#include "vtkPiecewiseIntegratorDescription.h"
+#include "vtkPiecewiseTransferFunction.h"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <utility>
+
+namespace
+{
+// Local vertices of the face opposite each vertex of a tetrahedron.
+constexpr int FaceVertices[4][3] = { { 1, 2, 3 }, { 0, 2, 3 }, { 0, 1, 3 }, { 0, 1, 2 } };
+constexpr double MaximumStoredTau = vtkPiecewiseIntegratorDescription::MaximumStoredTau;
+
+/// The linear form f of the field with `values` at a cell's vertices, from
+/// its scaled face planes (-(n_k.x + d_k) the barycentric coordinate of
+/// vertex k): f(x) = f.xyz . (x - centroid) + f.w.
+template <typename T>
+void LinearForm(const double plane[4][4], const double values[4], T out[4])
+{
+  for (int k = 0; k < 4; ++k)
+  {
+    out[k] = static_cast<T>(-(values[0] * plane[0][k] + values[1] * plane[1][k] +
+      values[2] * plane[2][k] + values[3] * plane[3][k]));
+  }
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+double vtkPiecewiseSlabGeometry::IntervalOf(
+  const vtkPiecewiseTransferFunction* model, int j, float value[4], float slope[4])
+{
+  const int n = model->GetNumberOfBreakpoints();
+  const double x0 = model->GetBreakpoint(j >= 0 ? j : 0);
+  const vtkPiecewiseTransferFunction::Value v0 = model->ValueIn(j, x0);
+  const double start[4] = { v0.L[0], v0.L[1], v0.L[2], std::min(v0.Tau, MaximumStoredTau) };
+  double rate[4] = { 0.0, 0.0, 0.0, 0.0 };
+  if (j >= 0 && j + 1 < n) // the constant regions at both ends have slope 0
+  {
+    const double x1 = model->GetBreakpoint(j + 1);
+    const vtkPiecewiseTransferFunction::Value v1 = model->ValueIn(j, x1);
+    const double end[4] = { v1.L[0], v1.L[1], v1.L[2], std::min(v1.Tau, MaximumStoredTau) };
+    for (int k = 0; k < 4; ++k)
+    {
+      rate[k] = (end[k] - start[k]) / (x1 - x0);
+    }
+  }
+  for (int k = 0; k < 4; ++k)
+  {
+    value[k] = static_cast<float>(start[k]);
+    slope[k] = static_cast<float>(rate[k]);
+  }
+  return x0;
+}
+
+//------------------------------------------------------------------------------
+int vtkPiecewiseSlabGeometry::UpdateMesh(
+  vtkDataSet* input, vtkDataArray* scalars, int cellFlag, int layout, double colorScale)
+{
+  if (this->MeshInput == input && this->MeshTime == input->GetMTime() &&
+    this->MeshScalars == scalars && this->MeshScalarsTime == scalars->GetMTime() &&
+    this->MeshCellFlag == cellFlag && this->MeshLayout == layout &&
+    this->MeshColorScale == colorScale)
+  {
+    return MESH_UNCHANGED;
+  }
+  this->MeshColorScale = colorScale;
+  this->MeshLayout = layout;
+  // The scalars the slabs follow: the opacity's (field 1: the fourth
+  // component of RGBA, the second of two) and the colour's (field 0).
+  const int scalarComponent = layout == LAYOUT_RGBA ? 3 : (layout == LAYOUT_LA ? 1 : 0);
+  this->MeshInput = input;
+  this->MeshTime = input->GetMTime();
+  this->MeshScalars = scalars;
+  this->MeshScalarsTime = scalars->GetMTime();
+  this->MeshCellFlag = cellFlag;
+  this->Tets.clear();
+  this->LongestChord = 0.0;
+  this->SlabSignature.clear(); // rebuild the slabs
+  this->SkippedCells = 0;
+
+  double bounds[6];
+  input->GetBounds(bounds);
+  for (int k = 0; k < 3; ++k)
+  {
+    // Local coordinates relative to the centre keep float precision.
+    this->Shift[k] = 0.5 * (bounds[2 * k] + bounds[2 * k + 1]);
+  }
+  const vtkIdType numPoints = input->GetNumberOfPoints();
+  std::vector<double>& points = this->Points;
+  points.assign(3 * static_cast<size_t>(numPoints), 0.0);
+  for (vtkIdType i = 0; i < numPoints; ++i)
+  {
+    double p[3];
+    input->GetPoint(i, p);
+    for (int k = 0; k < 3; ++k)
+    {
+      points[3 * i + k] = p[k] - this->Shift[k];
+    }
+  }
+
+  std::vector<std::array<std::int64_t, 4>>& cells = this->Cells;
+  cells.clear();
+  // Every 3-D cell as the float filter splits it (vtkCell::Triangulate, the
+  // same tetrahedra), degenerate ones dropped there.
+  this->Tetrahedra.Update(input);
+  const vtkIdType numTetrahedra = this->Tetrahedra.GetNumberOfTetrahedra();
+  {
+    std::vector<bool> used(input->GetNumberOfCells(), false);
+    for (vtkIdType t = 0; t < numTetrahedra; ++t)
+    {
+      used[this->Tetrahedra.GetTetraCell()[t]] = true;
+    }
+    this->SkippedCells = std::count(used.begin(), used.end(), false);
+  }
+  for (vtkIdType t = 0; t < numTetrahedra; ++t)
+  {
+    const vtkIdType* ids = this->Tetrahedra.GetTetra() + 4 * t;
+    const vtkIdType c = this->Tetrahedra.GetTetraCell()[t];
+    std::array<std::int64_t, 4> pid;
+    const double* p[4];
+    double s[4], s0[4];
+    bool finite = true;
+    for (int v = 0; v < 4; ++v)
+    {
+      pid[v] = ids[v];
+      p[v] = points.data() + 3 * pid[v];
+      s[v] = scalars->GetComponent(cellFlag ? c : pid[v], scalarComponent);
+      s0[v] = layout == LAYOUT_LA ? scalars->GetComponent(cellFlag ? c : pid[v], 0) : s[v];
+      finite = finite && std::isfinite(s[v]) && std::isfinite(s0[v]);
+    }
+    double e[3][3], longest = 0.0;
+    for (int v = 0; v < 3; ++v)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        e[v][k] = p[v + 1][k] - p[0][k];
+      }
+    }
+    for (int a = 0; a < 4; ++a)
+    {
+      for (int b = a + 1; b < 4; ++b)
+      {
+        const double d[3] = { p[b][0] - p[a][0], p[b][1] - p[a][1], p[b][2] - p[a][2] };
+        longest = std::max(longest, std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]));
+      }
+    }
+    const double det = e[0][0] * (e[1][1] * e[2][2] - e[1][2] * e[2][1]) -
+      e[0][1] * (e[1][0] * e[2][2] - e[1][2] * e[2][0]) +
+      e[0][2] * (e[1][0] * e[2][1] - e[1][1] * e[2][0]);
+    // Degenerate (volume below 1e-12 longest edge cubed, as the float
+    // filter) or NaN scalars (transparent): not drawn.
+    if (!finite || !(std::abs(det) > 6e-12 * longest * longest * longest))
+    {
+      ++this->SkippedCells;
+      continue;
+    }
+    cells.push_back(pid);
+    Tet tet;
+    for (int v = 0; v < 4; ++v)
+    {
+      std::copy_n(p[v], 3, tet.P[v]);
+      tet.Id[v] = pid[v];
+      tet.S[1][v] = cellFlag ? s[0] : s[v];
+      tet.S[0][v] = cellFlag ? s0[0] : s0[v];
+    }
+    for (int k = 0; k < 3; ++k)
+    {
+      tet.Centroid[k] = 0.25 * (p[0][k] + p[1][k] + p[2][k] + p[3][k]);
+    }
+    float* data = tet.Data;
+    for (int k = 0; k < 3; ++k)
+    {
+      *data++ = static_cast<float>(tet.Centroid[k]);
+    }
+    *data++ = 0.0f;
+    for (int f = 0; f < 4; ++f)
+    {
+      int a = FaceVertices[f][0], b = FaceVertices[f][1], c2 = FaceVertices[f][2];
+      double u[3], w[3], n[3];
+      for (int k = 0; k < 3; ++k)
+      {
+        u[k] = p[b][k] - p[a][k];
+        w[k] = p[c2][k] - p[a][k];
+      }
+      n[0] = u[1] * w[2] - u[2] * w[1];
+      n[1] = u[2] * w[0] - u[0] * w[2];
+      n[2] = u[0] * w[1] - u[1] * w[0];
+      const double toOpposite = n[0] * (p[f][0] - p[a][0]) + n[1] * (p[f][1] - p[a][1]) +
+        n[2] * (p[f][2] - p[a][2]);
+      if (toOpposite > 0.0)
+      {
+        // Outward winding: counter-clockwise seen from outside.
+        std::swap(b, c2);
+        for (double& x : n)
+        {
+          x = -x;
+        }
+      }
+      // Scaled so that -(n.x + d) is the barycentric coordinate of vertex f
+      // (1 there, 0 on the face): the scalar is then interpolated with
+      // weights in [0, 1] rather than through a gradient, which loses all
+      // precision in float for slivers.
+      double d = 0.0, h = 0.0;
+      for (int k = 0; k < 3; ++k)
+      {
+        d -= n[k] * (p[a][k] - tet.Centroid[k]);
+        h -= n[k] * (p[f][k] - tet.Centroid[k]);
+      }
+      h -= d;
+      for (int k = 0; k < 3; ++k)
+      {
+        tet.Plane[f][k] = n[k] / h;
+        *data++ = static_cast<float>(tet.Plane[f][k]);
+      }
+      tet.Plane[f][3] = d / h;
+      *data++ = static_cast<float>(tet.Plane[f][3]);
+      tet.Face[f][0] = a;
+      tet.Face[f][1] = b;
+      tet.Face[f][2] = c2;
+    }
+    for (int f = 0; f < 2; ++f)
+    {
+      LinearForm(tet.Plane, tet.S[f], tet.Field[f]);
+    }
+    LinearForm(tet.Plane, tet.S[1], data);
+    data += 4;
+    // Direct colours, per channel (as the C++ core reads them: component
+    // times the scale); a colour field's are per slab.
+    for (int channel = 0; channel < 3; ++channel)
+    {
+      double colour[4] = { 0.0, 0.0, 0.0, 0.0 };
+      for (int v = 0; v < 4 && layout == LAYOUT_RGBA; ++v)
+      {
+        colour[v] = scalars->GetComponent(cellFlag ? c : pid[v], channel) * colorScale;
+      }
+      LinearForm(tet.Plane, colour, data);
+      data += 4;
+    }
+    double diagonal = 0.0;
+    for (int k = 0; k < 3; ++k)
+    {
+      const double a = std::min({ tet.P[0][k], tet.P[1][k], tet.P[2][k], tet.P[3][k] });
+      const double b = std::max({ tet.P[0][k], tet.P[1][k], tet.P[2][k], tet.P[3][k] });
+      diagonal += (b - a) * (b - a);
+    }
+    this->LongestChord = std::max(this->LongestChord, std::sqrt(diagonal));
+    this->Tets.push_back(tet);
+  }
+  return cells.empty() ? MESH_EMPTY : MESH_REBUILT;
+}
+
+//------------------------------------------------------------------------------
+void vtkPiecewiseSlabGeometry::AppendSlab(
+  const Tet& tet, const Piece& piece, const Piece* colorPiece)
+{
+  const vtkPiecewiseTransferFunction* model = piece.Model;
+  const int j = piece.Interval;
+  // The interval's linear expression, then the slab's scalar bounds.
+  float extra[12];
+  extra[8] = static_cast<float>(IntervalOf(model, j, extra, extra + 4));
+  // A whole cell has no iso-plane faces: unbounded, so that the shader's
+  // iso-plane test, ill-conditioned where the field is (nearly) constant,
+  // never applies to it.
+  extra[9] = static_cast<float>(piece.Whole ? -Unbounded : piece.A);
+  extra[10] = static_cast<float>(piece.Whole ? Unbounded : piece.B);
+  extra[11] = 0.0f;
+  if (tet.S[1][0] == tet.S[1][1] && tet.S[1][1] == tet.S[1][2] && tet.S[1][2] == tet.S[1][3])
+  {
+    // A constant cell (cell scalars among them): its exact value, which the
+    // pre-integration kernel integrates as vtkPiecewisePreIntegrator does.
+    const vtkPiecewiseTransferFunction::Value v = model->ValueIn(j, tet.S[1][0]);
+    for (int k = 0; k < 3; ++k)
+    {
+      extra[k] = static_cast<float>(v.L[k]);
+      extra[4 + k] = 0.0f;
+    }
+    extra[3] = static_cast<float>(std::min(v.Tau, MaximumStoredTau));
+    extra[7] = 0.0f;
+    extra[8] = static_cast<float>(tet.S[1][0]);
+    extra[11] = 1.0f;
+  }
+  // The cell's data; for a colour field (two dependent components) the
+  // colour interval's linear expression of L at the four vertices (extended
+  // beyond the piece: L is linear in the cell there), and that piece's bounds.
+  const int dataFloats = 4 * (CellVec4s + (this->MeshLayout != LAYOUT_SINGLE ? ColorVec4s : 0));
+  float data[4 * (CellVec4s + ColorVec4s)];
+  std::copy_n(tet.Data, dataFloats, data);
+  float tail[8] = { 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f };
+  if (colorPiece)
+  {
+    float value[4], slope[4];
+    const double x0 = IntervalOf(colorPiece->Model, colorPiece->Interval, value, slope);
+    for (int channel = 0; channel < 3; ++channel)
+    {
+      double colour[4];
+      for (int v = 0; v < 4; ++v)
+      {
+        colour[v] = value[channel] + (tet.S[0][v] - x0) * slope[channel];
+      }
+      LinearForm(tet.Plane, colour, data + 4 * (CellVec4s + channel));
+    }
+    LinearForm(tet.Plane, tet.S[0], tail);
+    tail[4] = static_cast<float>(colorPiece->Whole ? -Unbounded : colorPiece->A);
+    tail[5] = static_cast<float>(colorPiece->Whole ? Unbounded : colorPiece->B);
+  }
+
+  using Point = std::array<double, 3>;
+  // The slab's faces share its corners (bit-identical by construction):
+  // one vertex each, so llvmpipe shades each corner once.
+  std::vector<std::pair<Point, std::uint32_t>> shared;
+  auto vertex = [&](const Point& x) {
+    for (const auto& c : shared)
+    {
+      if (c.first == x)
+      {
+        return c.second;
+      }
+    }
+    const auto index = static_cast<std::uint32_t>(this->Vertices.size() / this->VertexFloats());
+    shared.emplace_back(x, index);
+    for (int k = 0; k < 3; ++k)
+    {
+      this->Vertices.push_back(static_cast<float>(x[k]));
+    }
+    this->Vertices.push_back(0.0f);
+    this->Vertices.insert(this->Vertices.end(), data, data + dataFloats);
+    this->Vertices.insert(this->Vertices.end(), extra, extra + 12);
+    if (this->MeshLayout == LAYOUT_LA)
+    {
+      this->Vertices.insert(this->Vertices.end(), tail, tail + 8);
+    }
+    return index;
+  };
+
+  // A corner of the slab: its position, the two fields there (field 1 the
+  // opacity's scalar, field 0 the colour's), and the cell vertices whose
+  // span it lies on (a vertex, an edge, or a face). Every corner not at a
+  // cell vertex is computed from its edge or face in point-id order, so the
+  // faces, the iso-polygons and the neighbouring cells share bit-identical
+  // vertices: GL rasterises their common edges without cracks or overlaps.
+  struct Corner
+  {
+    Point X;
+    double V[2];
+    int Span[3];
+    int N;
+  };
+  auto atVertex = [&tet](int v) {
+    return Corner{ { { tet.P[v][0], tet.P[v][1], tet.P[v][2] } }, { tet.S[0][v], tet.S[1][v] },
+      { v, -1, -1 }, 1 };
+  };
+  // On edge (v, w) where field f is at `level`.
+  auto onEdge = [&tet](int v, int w, int f, double level) {
+    if (tet.Id[w] < tet.Id[v])
+    {
+      std::swap(v, w);
+    }
+    const double t = (level - tet.S[f][v]) / (tet.S[f][w] - tet.S[f][v]);
+    Corner c{ { { tet.P[v][0] + t * (tet.P[w][0] - tet.P[v][0]),
+                tet.P[v][1] + t * (tet.P[w][1] - tet.P[v][1]),
+                tet.P[v][2] + t * (tet.P[w][2] - tet.P[v][2]) } },
+      { 0.0, 0.0 }, { v, w, -1 }, 2 };
+    c.V[f] = level;
+    c.V[1 - f] = tet.S[1 - f][v] + t * (tet.S[1 - f][w] - tet.S[1 - f][v]);
+    return c;
+  };
+  // On the face spanned by (u, v, w) where field 1 is at `level1` and
+  // field 0 at `level0`.
+  auto onFace = [&tet](int u, int v, int w, double level0, double level1) {
+    int q[3] = { u, v, w };
+    std::sort(q, q + 3, [&tet](int x, int y) { return tet.Id[x] < tet.Id[y]; });
+    const double m[2][2] = { { tet.S[1][q[1]] - tet.S[1][q[0]], tet.S[1][q[2]] - tet.S[1][q[0]] },
+      { tet.S[0][q[1]] - tet.S[0][q[0]], tet.S[0][q[2]] - tet.S[0][q[0]] } };
+    const double r[2] = { level1 - tet.S[1][q[0]], level0 - tet.S[0][q[0]] };
+    const double det = m[0][0] * m[1][1] - m[0][1] * m[1][0];
+    // Met only where the level lines cross inside the face; nearly parallel
+    // ones are ill-conditioned, so the point is kept on the face (the same
+    // in every slab and cell: no cracks either way).
+    double x = det != 0.0 ? (r[0] * m[1][1] - m[0][1] * r[1]) / det : 0.0;
+    double y = det != 0.0 ? (m[0][0] * r[1] - m[1][0] * r[0]) / det : 0.0;
+    x = std::min(std::max(x, 0.0), 1.0);
+    y = std::min(std::max(y, 0.0), 1.0 - x);
+    Corner c{ {}, { level0, level1 }, { q[0], q[1], q[2] }, 3 };
+    for (int k = 0; k < 3; ++k)
+    {
+      c.X[k] = tet.P[q[0]][k] + x * (tet.P[q[1]][k] - tet.P[q[0]][k]) +
+        y * (tet.P[q[2]][k] - tet.P[q[0]][k]);
+    }
+    return c;
+  };
+  // Sutherland-Hodgman: keep sign (V[f] - level) >= 0. A new corner lies on
+  // the span of its segment's two ends: an edge, or a face (the segment then
+  // runs along the other field's level line on it).
+  auto clip = [&](const std::vector<Corner>& in, int f, double level, double sign) {
+    std::vector<Corner> out;
+    for (size_t i = 0; i < in.size(); ++i)
+    {
+      const Corner& c0 = in[i];
+      const Corner& c1 = in[(i + 1) % in.size()];
+      const double d0 = sign * (c0.V[f] - level), d1 = sign * (c1.V[f] - level);
+      if (d0 >= 0.0)
+      {
+        out.push_back(c0);
+      }
+      if ((d0 >= 0.0) == (d1 >= 0.0))
+      {
+        continue;
+      }
+      int span[6], n = 0;
+      for (const Corner* c : { &c0, &c1 })
+      {
+        for (int k = 0; k < c->N; ++k)
+        {
+          if (std::find(span, span + n, c->Span[k]) == span + n)
+          {
+            span[n++] = c->Span[k];
+          }
+        }
+      }
+      if (n == 2)
+      {
+        out.push_back(onEdge(span[0], span[1], f, level));
+      }
+      else if (n == 3)
+      {
+        const double other = c0.V[1 - f];
+        out.push_back(f == 1 ? onFace(span[0], span[1], span[2], other, level)
+                             : onFace(span[0], span[1], span[2], level, other));
+      }
+      else
+      {
+        // Inside the cell: never met, the iso-polygons are clipped by the
+        // other field only, and along its level lines no bound is crossed.
+        const double t = d0 / (d0 - d1);
+        Corner c = c0;
+        for (int k = 0; k < 3; ++k)
+        {
+          c.X[k] = c0.X[k] + t * (c1.X[k] - c0.X[k]);
+        }
+        c.V[f] = level;
+        c.V[1 - f] = c0.V[1 - f] + t * (c1.V[1 - f] - c0.V[1 - f]);
+        out.push_back(c);
+      }
+    }
+    return out;
+  };
+  // The slab's bounds per field (none where the piece spans the cell).
+  struct Bound
+  {
+    int F;
+    double Level, Sign;
+  };
+  std::vector<Bound> bounds;
+  const Piece* pieces[2] = { colorPiece, &piece };
+  for (int f = 0; f < 2; ++f)
+  {
+    if (pieces[f] && !pieces[f]->Whole)
+    {
+      bounds.push_back({ f, pieces[f]->A, 1.0 });
+      bounds.push_back({ f, pieces[f]->B, -1.0 });
+    }
+  }
+  auto clipAll = [&](std::vector<Corner> polygon, int skip) {
+    for (const Bound& bound : bounds)
+    {
+      if (bound.F != skip && polygon.size() >= 3)
+      {
+        polygon = clip(polygon, bound.F, bound.Level, bound.Sign);
+      }
+    }
+    return polygon;
+  };
+  // A convex polygon, counter-clockwise seen from outside the slab: a fan.
+  const size_t firstTriangle = this->SlabTriangles.size();
+  auto polygon = [&](const std::vector<Corner>& corners) {
+    if (corners.size() < 3)
+    {
+      return;
+    }
+    std::vector<std::uint32_t> ids;
+    for (const Corner& c : corners)
+    {
+      ids.push_back(vertex(c.X));
+    }
+    for (size_t i = 1; i + 1 < ids.size(); ++i)
+    {
+      this->SlabTriangles.insert(this->SlabTriangles.end(), { ids[0], ids[i], ids[i + 1] });
+    }
+  };
+
+  // The tetrahedron's faces clipped to the bounds.
+  for (const auto& face : tet.Face)
+  {
+    polygon(clipAll({ atVertex(face[0]), atVertex(face[1]), atVertex(face[2]) }, -1));
+  }
+  // The iso-polygons that close it: the cell's section at each bound,
+  // clipped to the other field's bounds.
+  for (const Bound& bound : bounds)
+  {
+    const int f = bound.F;
+    const double level = bound.Level;
+    const double* g = tet.Field[f];
+    const double gg = std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
+    const double lo = *std::min_element(tet.S[f], tet.S[f] + 4);
+    const double hi = *std::max_element(tet.S[f], tet.S[f] + 4);
+    if (!(gg > 0.0) || !(level > lo && level < hi))
+    {
+      continue; // the slab reaches the cell's boundary on this side
+    }
+    // The section at the level: 3 or 4 points on the cell's edges.
+    std::vector<Corner> corners;
+    for (int v = 0; v < 4; ++v)
+    {
+      for (int w = v + 1; w < 4; ++w)
+      {
+        const double dv = tet.S[f][v] - level, dw = tet.S[f][w] - level;
+        if ((dv < 0.0 && dw > 0.0) || (dv > 0.0 && dw < 0.0))
+        {
+          corners.push_back(onEdge(v, w, f, level));
+        }
+      }
+      if (tet.S[f][v] == level)
+      {
+        corners.push_back(atVertex(v));
+      }
+    }
+    if (corners.size() < 3)
+    {
+      continue;
+    }
+    // Counter-clockwise about the outward normal: -g at a lower bound, +g
+    // at an upper one.
+    Point c = { { 0.0, 0.0, 0.0 } };
+    for (const Corner& q : corners)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        c[k] += q.X[k] / corners.size();
+      }
+    }
+    const double nrm[3] = { g[0] / gg, g[1] / gg, g[2] / gg };
+    const double u[3] = { corners[0].X[0] - c[0], corners[0].X[1] - c[1], corners[0].X[2] - c[2] };
+    const double w[3] = { nrm[1] * u[2] - nrm[2] * u[1], nrm[2] * u[0] - nrm[0] * u[2],
+      nrm[0] * u[1] - nrm[1] * u[0] };
+    std::vector<std::pair<double, size_t>> sorted;
+    for (size_t i = 0; i < corners.size(); ++i)
+    {
+      const Point& x = corners[i].X;
+      const double r[3] = { x[0] - c[0], x[1] - c[1], x[2] - c[2] };
+      sorted.emplace_back(std::atan2(r[0] * w[0] + r[1] * w[1] + r[2] * w[2],
+                            r[0] * u[0] + r[1] * u[1] + r[2] * u[2]),
+        i);
+    }
+    std::sort(sorted.begin(), sorted.end());
+    std::vector<Corner> ordered;
+    for (const auto& e : sorted)
+    {
+      ordered.push_back(corners[e.second]);
+    }
+    if (bound.Sign > 0.0)
+    {
+      std::reverse(ordered.begin(), ordered.end());
+    }
+    polygon(clipAll(ordered, f));
+  }
+  if (this->SlabTriangles.size() == firstTriangle)
+  {
+    return; // the pieces' bounds do not meet inside the cell
+  }
+  this->SlabFirst.push_back(static_cast<std::uint32_t>(firstTriangle));
+  this->SlabRange.push_back({ { piece.A, piece.B, colorPiece ? colorPiece->A : 0.0,
+    colorPiece ? colorPiece->B : 0.0 } });
+}
+
+//------------------------------------------------------------------------------
+void vtkPiecewiseSlabGeometry::BuildSlabs(
+  const vtkPiecewiseTransferFunction* model, bool split,
+  const vtkPiecewiseTransferFunction* colorModel)
+{
+  this->Vertices.clear();
+  this->SlabTriangles.clear();
+  this->SlabFirst.clear();
+  this->SlabRange.clear();
+  this->TetSlabs.assign(1, 0);
+  ++this->SlabVersion; // the vertex buffer is stale
+  // The pieces [a, b] of a cell's range of `values`, one per interval of
+  // `m` it meets.
+  auto piecesOf = [](const vtkPiecewiseTransferFunction* m, const double* values) {
+    const double lo = *std::min_element(values, values + 4);
+    const double hi = *std::max_element(values, values + 4);
+    const int n = m->GetNumberOfBreakpoints();
+    std::vector<double> cuts = { lo };
+    for (int j = m->Locate(lo) + 1; j < n && m->GetBreakpoint(j) < hi; ++j)
+    {
+      if (m->GetBreakpoint(j) > lo)
+      {
+        cuts.push_back(m->GetBreakpoint(j));
+      }
+    }
+    cuts.push_back(hi);
+    std::vector<Piece> pieces;
+    for (size_t i = 0; i + 1 < std::max<size_t>(2, cuts.size()); ++i)
+    {
+      const double a = cuts[i], b = cuts[std::min(i + 1, cuts.size() - 1)];
+      pieces.push_back({ m, m->Locate(0.5 * (a + b)), a, b, cuts.size() <= 2 });
+    }
+    return pieces;
+  };
+  // tau is linear on an interval and not negative: zero at both ends of a
+  // range inside it means the range is transparent.
+  auto clear = [](const Piece& q) {
+    return q.Model->ValueIn(q.Interval, q.A).Tau == 0.0 &&
+      q.Model->ValueIn(q.Interval, q.B).Tau == 0.0;
+  };
+  for (const Tet& tet : this->Tets)
+  {
+    const std::vector<Piece> pieces = piecesOf(model, tet.S[1]);
+    if (!std::all_of(pieces.begin(), pieces.end(), clear))
+    {
+      if (!split)
+      {
+        // The whole cell, unbounded: the kernel integrates across breakpoints.
+        this->AppendSlab(tet, { model, pieces[0].Interval, -Unbounded, Unbounded, true }, nullptr);
+      }
+      else
+      {
+        const std::vector<Piece> colors =
+          colorModel ? piecesOf(colorModel, tet.S[0]) : std::vector<Piece>();
+        for (const Piece& piece : pieces)
+        {
+          if (clear(piece))
+          {
+            continue;
+          }
+          if (colors.empty())
+          {
+            this->AppendSlab(tet, piece, nullptr);
+          }
+          for (const Piece& color : colors)
+          {
+            this->AppendSlab(tet, piece, &color);
+          }
+        }
+      }
+    }
+    this->TetSlabs.push_back(static_cast<std::uint32_t>(this->SlabFirst.size()));
+  }
+  this->SlabFirst.push_back(static_cast<std::uint32_t>(this->SlabTriangles.size()));
+  const int stride = this->VertexFloats();
+  this->TrianglePlanes.resize(this->SlabTriangles.size() / 3);
+  this->MeshScale = 0.0;
+  for (size_t t = 0; t < this->TrianglePlanes.size(); ++t)
+  {
+    double p[3][3];
+    for (int v = 0; v < 3; ++v)
+    {
+      const size_t first = static_cast<size_t>(this->SlabTriangles[3 * t + v]) * stride;
+      const float* x = &this->Vertices[first];
+      for (int k = 0; k < 3; ++k)
+      {
+        p[v][k] = x[k];
+        this->MeshScale = std::max(this->MeshScale, std::abs(p[v][k]));
+      }
+    }
+    const double e[2][3] = { { p[1][0] - p[0][0], p[1][1] - p[0][1], p[1][2] - p[0][2] },
+      { p[2][0] - p[0][0], p[2][1] - p[0][1], p[2][2] - p[0][2] } };
+    double n[3] = { e[0][1] * e[1][2] - e[0][2] * e[1][1], e[0][2] * e[1][0] - e[0][0] * e[1][2],
+      e[0][0] * e[1][1] - e[0][1] * e[1][0] };
+    const double norm = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    for (double& c : n)
+    {
+      c = norm > 0.0 ? c / norm : 0.0; // degenerate: always kept, GL drops it
+    }
+    const double d = n[0] * p[0][0] + n[1] * p[0][1] + n[2] * p[0][2];
+    this->TrianglePlanes[t] = { { n[0], n[1], n[2], d } };
+  }
+}
+
+//------------------------------------------------------------------------------
+bool vtkPiecewiseSlabGeometry::UpdateSlabs(const vtkPiecewiseTransferFunction* model, bool split,
+  const vtkPiecewiseTransferFunction* colorModel)
+{
+  // The slabs are rebuilt when the models (each interval's start, value and
+  // slope, as the slabs carry them) or the kernel's need to split change.
+  std::vector<float> signature = { split ? 1.0f : 0.0f };
+  for (const vtkPiecewiseTransferFunction* m : { model, colorModel })
+  {
+    for (int j = -1; m && j < m->GetNumberOfBreakpoints(); ++j)
+    {
+      float value[4], slope[4];
+      signature.push_back(static_cast<float>(IntervalOf(m, j, value, slope)));
+      signature.insert(signature.end(), value, value + 4);
+      signature.insert(signature.end(), slope, slope + 4);
+    }
+  }
+  if (signature == this->SlabSignature)
+  {
+    return false;
+  }
+  this->BuildSlabs(model, split, colorModel);
+  this->SlabSignature.swap(signature);
+  return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkPiecewiseSlabGeometry::AssembleIndices(const std::vector<std::uint32_t>& order,
+  const double eye[3], const double direction[3], bool parallel,
+  std::vector<std::uint32_t>& indices)
+{
+  // Faces turned towards the eye cover nothing GL keeps (front faces are
+  // culled): they are left out of the frame's index buffer, which halves
+  // llvmpipe's triangles, unless the eye is within cullMargin of their plane
+  // (well above the float rounding of the positions GL transforms, relative
+  // 6e-8, and well below any face that shows), where GL's own test decides.
+  const double eyeNorm = std::sqrt(eye[0] * eye[0] + eye[1] * eye[1] + eye[2] * eye[2]);
+  const double cullMargin = parallel ? 1e-6 : 1e-6 * (this->MeshScale + eyeNorm);
+  const size_t numTriangles = this->TrianglePlanes.size();
+  this->Keep.resize(numTriangles);
+  {
+    const double q[4] = { parallel ? -direction[0] : eye[0], parallel ? -direction[1] : eye[1],
+      parallel ? -direction[2] : eye[2], parallel ? 0.0 : -1.0 };
+    const std::array<double, 4>* n = this->TrianglePlanes.data();
+    std::uint8_t* keep = this->Keep.data();
+    for (size_t k = 0; k < numTriangles; ++k)
+    {
+      keep[k] = !(n[k][0] * q[0] + n[k][1] * q[1] + n[k][2] * q[2] + n[k][3] * q[3] > cullMargin);
+    }
+  }
+  const std::uint8_t* keep = this->Keep.data();
+  indices.resize(3 * numTriangles);
+  std::uint32_t* out = indices.data();
+  // Within a cell, slabs are separated by parallel iso-planes (of each
+  // field, for two dependent components). Along every ray from the eye a
+  // field is monotone from the eye's value sEye (the cell's linear field
+  // extended), so of two slabs on the same side of sEye the one farther
+  // from it in scalar is farther along the ray, and slabs on opposite sides
+  // share no ray: sort by the scalar distance from sEye to the slab's range
+  // (parallel: its position along the gradient's sense). With two fields a
+  // farther slab is at least as far in both, so the sum of the distances,
+  // each relative to the cell's range in that field, orders them.
+  const int fields = this->MeshLayout == LAYOUT_LA ? 2 : 1;
+  std::vector<std::pair<double, std::uint32_t>>& slabs = this->Slabs;
+  for (const std::uint32_t c : order)
+  {
+    const std::uint32_t first = this->TetSlabs[c], last = this->TetSlabs[c + 1];
+    slabs.clear();
+    if (last - first > 1)
+    {
+      const Tet& tet = this->Tets[c];
+      double sEye[2], sense[2], span[2];
+      for (int f = 0; f < 2; ++f)
+      {
+        const double* g = tet.Field[f];
+        const double* sf = tet.S[f];
+        sEye[f] = g[3];
+        sense[f] = g[0] * direction[0] + g[1] * direction[1] + g[2] * direction[2];
+        for (int k = 0; k < 3; ++k)
+        {
+          sEye[f] += g[k] * (eye[k] - tet.Centroid[k]);
+        }
+        span[f] = *std::max_element(sf, sf + 4) - *std::min_element(sf, sf + 4);
+        span[f] = fields > 1 && span[f] > 0.0 ? span[f] : 1.0;
+      }
+      for (std::uint32_t q = first; q < last; ++q)
+      {
+        double key = 0.0;
+        for (int f = 2 - fields; f < 2; ++f)
+        {
+          // Field 1's range first in SlabRange, then field 0's.
+          const double a = this->SlabRange[q][2 - 2 * f];
+          const double b = this->SlabRange[q][3 - 2 * f];
+          const double distance = parallel ? (sense[f] > 0.0 ? a : -b)
+                                           : std::max({ a - sEye[f], sEye[f] - b, 0.0 });
+          key += distance / span[f];
+        }
+        slabs.emplace_back(key, q);
+      }
+      std::sort(slabs.begin(), slabs.end(), std::greater<std::pair<double, std::uint32_t>>());
+    }
+    else if (last > first)
+    {
+      slabs.emplace_back(0.0, first);
+    }
+    for (const auto& slab : slabs)
+    {
+      const std::uint32_t* t = this->SlabTriangles.data();
+      const std::uint32_t t0 = this->SlabFirst[slab.second] / 3;
+      const std::uint32_t t1 = this->SlabFirst[slab.second + 1] / 3;
+      for (std::uint32_t k = t0; k < t1; ++k)
+      {
+        if (keep[k])
+        {
+          *out++ = t[3 * k];
+          *out++ = t[3 * k + 1];
+          *out++ = t[3 * k + 2];
+        }
+      }
+    }
+  }
+  indices.resize(out - indices.data());
+}
