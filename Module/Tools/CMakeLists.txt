@@ -38,24 +38,51 @@ else ()
   message(STATUS "Google Benchmark not found: piecewise-bench-integrators is not built")
 endif ()
 
+# piecewise-bench's steps, by job (piecewiseBench.cxx lists them): the command
+# line, the integrators, the runs, the CSV/EXR/stdout outputs and the chart.
+# It renders (the filter, the replays' ray-cast mapper, the chart), so it
+# initialises the OpenGL overrides itself.
+add_library(PiecewiseToolsBench STATIC
+  PiecewiseBenchChart.cxx PiecewiseBenchEntries.cxx PiecewiseBenchOptions.cxx
+  PiecewiseBenchOutputs.cxx PiecewiseBenchRuns.cxx)
+target_include_directories(PiecewiseToolsBench PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(PiecewiseToolsBench PUBLIC
+  PiecewiseToolsScene VTK::CommonCore VTK::RenderingVolume PRIVATE
+  Piecewise::Integration Piecewise::IOOpenEXR
+  VTK::ChartsCore VTK::CommonDataModel VTK::IOImage VTK::InteractionStyle
+  VTK::RenderingContext2D VTK::RenderingContextOpenGL2 VTK::RenderingCore VTK::RenderingOpenGL2
+  VTK::RenderingVolumeOpenGL2 VTK::ViewsContext2D)
+vtk_module_autoinit(TARGETS PiecewiseToolsBench MODULES
+  VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::RenderingContextOpenGL2
+  VTK::InteractionStyle)
+set_target_properties(PiecewiseToolsBench PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
 # piecewise-bench: speed against accuracy, CSV + chart + EXR images.
 add_executable(piecewise-bench piecewiseBench.cxx)
 target_link_libraries(piecewise-bench PRIVATE
-  Piecewise::Integration Piecewise::IOOpenEXR PiecewiseToolsScene
-  VTK::ChartsCore VTK::CommonCore VTK::CommonDataModel VTK::IOExodus VTK::IOImage VTK::IOLegacy
-  VTK::IOXML VTK::InteractionStyle VTK::RenderingContext2D VTK::RenderingContextOpenGL2
-  VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingVolume VTK::RenderingVolumeOpenGL2
-  VTK::ViewsContext2D)
-vtk_module_autoinit(TARGETS piecewise-bench MODULES
-  VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2 VTK::RenderingContextOpenGL2
-  VTK::InteractionStyle)
+  PiecewiseToolsBench PiecewiseToolsScene VTK::CommonCore VTK::RenderingCore)
 set_target_properties(piecewise-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
 install(TARGETS piecewise-bench RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
+
+# The stability atlas sweep (PiecewiseAtlas.h), shared by piecewise-atlas and
+# TestPiecewiseStabilityAtlas. It renders through VTK's mappers, so it
+# initialises the OpenGL overrides (the ray-cast mapper's display helper) itself.
+add_library(PiecewiseToolsAtlas STATIC
+  PiecewiseAtlasBodies.cxx PiecewiseAtlasChecks.cxx PiecewiseAtlasIntegrators.cxx
+  PiecewiseAtlasMeshChecks.cxx PiecewiseAtlasMeshRegimes.cxx PiecewiseAtlasRun.cxx
+  PiecewiseAtlasSandbox.cxx PiecewiseAtlasSegmentRegimes.cxx)
+target_include_directories(PiecewiseToolsAtlas PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(PiecewiseToolsAtlas PUBLIC VTK::CommonCore PRIVATE
+  Piecewise::Integration VTK::CommonDataModel VTK::CommonExecutionModel VTK::RenderingCore
+  VTK::RenderingOpenGL2 VTK::RenderingVolume VTK::RenderingVolumeOpenGL2)
+vtk_module_autoinit(TARGETS PiecewiseToolsAtlas MODULES
+  VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)
+set_target_properties(PiecewiseToolsAtlas PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # piecewise-atlas: the stability atlas (Documentation/stability.md + chart).
 add_executable(piecewise-atlas piecewiseAtlas.cxx)
 target_link_libraries(piecewise-atlas PRIVATE
-  Piecewise::Integration
+  Piecewise::Integration PiecewiseToolsAtlas
   VTK::ChartsCore VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::IOImage
   VTK::InteractionStyle VTK::RenderingContext2D VTK::RenderingContextOpenGL2 VTK::RenderingCore
   VTK::RenderingFreeType VTK::RenderingOpenGL2 VTK::RenderingVolume VTK::RenderingVolumeOpenGL2

@@ -7,10 +7,16 @@
  * transfer functions of vtkPiecewiseSceneSource::ConfigureProperty stretched
  * over the array's range with unit distance diagonal/10, and a 30-degree
  * camera looking at the centre from (1.2, 0.7, 0.9) diagonals away.
+ *
+ * Also the observer of VTK's error and warning events the tools and tests
+ * share (MessageCounter). It is header-only, so that the stability atlas
+ * (library PiecewiseToolsAtlas, which does not link this one) uses the same
+ * class as the tests.
  */
 #ifndef PiecewiseScene_h
 #define PiecewiseScene_h
 
+#include "vtkCommand.h"
 #include "vtkDataObject.h"
 #include "vtkSmartPointer.h"
 
@@ -48,6 +54,33 @@ bool DefaultView(const Scene& scene, vtkVolumeProperty* property, vtkCamera* cam
 std::string Lower(std::string s);
 bool EndsWith(const std::string& s, const std::string& suffix);
 std::string FirstLine(const std::string& text);
+
+/**
+ * Counts the events it observes and keeps the first one's message: errors
+ * and warnings are observed rather than printed (ctest fails a test whose
+ * output has "ERROR: "). Observe one kind per counter with AddObserver, or
+ * both of an object with Watch.
+ */
+class MessageCounter : public vtkCommand
+{
+public:
+  static MessageCounter* New() { return new MessageCounter; }
+  void Execute(vtkObject*, unsigned long, void* data) override
+  {
+    if (this->Count++ == 0 && data)
+    {
+      this->First = static_cast<const char*>(data);
+    }
+  }
+  /// Observe `object`'s ErrorEvents and WarningEvents.
+  void Watch(vtkObject* object)
+  {
+    object->AddObserver(vtkCommand::ErrorEvent, this);
+    object->AddObserver(vtkCommand::WarningEvent, this);
+  }
+  int Count = 0;
+  std::string First;
+};
 } // namespace PiecewiseScene
 
 #endif

@@ -1,7 +1,8 @@
 // piecewise-atlas: the stability atlas of every ray integrator.
 //
-// Runs the sweep of PiecewiseAtlasSweep.h (the one TestPiecewiseStabilityAtlas
-// asserts) with the chart's optical-depth sweeps sampled more finely, and writes
+// Runs the sweep of the PiecewiseToolsAtlas library (PiecewiseAtlas.h, the one
+// TestPiecewiseStabilityAtlas asserts) with the chart's optical-depth sweeps
+// sampled more finely, and writes
 //   DIR/stability.md         regime x integrator table (max relative error or
 //                            the failure), findings, messages seen
 //   DIR/stability-chart.png  relative error of alpha and colour against tau*l,
@@ -13,7 +14,7 @@
 // xvfb-run where there is no display). Exit codes: 0 success (also when some
 // Piecewise expectation failed: the atlas reports it), 2 usage error, 1 when
 // the output cannot be written.
-#include "PiecewiseAtlasSweep.h"
+#include "PiecewiseAtlas.h"
 #include "PiecewiseChartFile.h"
 
 #include "vtkAxis.h"
@@ -34,10 +35,13 @@
 #include "vtkTextProperty.h"
 #include "vtkVector.h"
 
+#include <algorithm>
 #include <cerrno>
+#include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <iomanip>
 #include <iostream>
 #include <initializer_list>
 #include <map>
@@ -84,10 +88,7 @@ std::string Escape(const std::string& s)
 bool WriteChart(const std::string& file, const PiecewiseAtlas::Atlas& atlas, std::string& note)
 {
   vtkNew<vtkContextView> view;
-  view->GetRenderWindow()->SetOffScreenRendering(1);
-  view->GetRenderWindow()->SetMultiSamples(0);
-  view->GetRenderWindow()->SetSize(1500, 1900);
-  view->GetRenderer()->SetBackground(1.0, 1.0, 1.0);
+  PiecewiseTools::SetUpChartView(view, 1500, 1900);
   vtkNew<vtkChartMatrix> matrix;
   view->GetScene()->AddItem(matrix);
   matrix->SetSize(vtkVector2i(2, 4));
@@ -240,7 +241,8 @@ bool WriteMarkdown(const std::string& file, const PiecewiseAtlas::Atlas& atlas,
   md << "Every ray integrator meets every regime below: the seven Piecewise integrators "
         "(`vtkPiecewise…Integrator`; Quadrature with 4 midpoint samples, Adaptive with "
         "tolerance 1/1024) and VTK 9.1's four (`vtkUnstructuredGrid…`). The same sweep "
-        "(Module/Tools/PiecewiseAtlasSweep.h) is `TestPiecewiseStabilityAtlas`, which "
+        "(the PiecewiseToolsAtlas library, Module/Tools/PiecewiseAtlas*.cxx) is "
+        "`TestPiecewiseStabilityAtlas`, which "
         "**asserts** the Piecewise outcomes and only reports VTK's. Ground truth is "
         "`vtkPiecewiseReferenceIntegrator` (adaptive Gauss–Legendre in long double).\n\n"
      << "- **Per-segment regimes** call `Initialize()` once with every scalar tuple the "

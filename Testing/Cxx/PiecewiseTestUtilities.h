@@ -1,11 +1,12 @@
 // Shared helpers of the C++ tests: a failure counter with messages and a
 // counter of VTK events (errors and warnings are observed rather than
-// printed, since ctest fails a test whose output has "ERROR: ").
+// printed, since ctest fails a test whose output has "ERROR: "; the class is
+// PiecewiseScene::MessageCounter, the one the tools and the atlas use).
 #ifndef PiecewiseTestUtilities_h
 #define PiecewiseTestUtilities_h
 
+#include "PiecewiseScene.h"
 #include "vtkCamera.h"
-#include "vtkCommand.h"
 #include "vtkPiecewiseAdaptiveIntegrator.h"
 #include "vtkPiecewiseHomogeneousIntegrator.h"
 #include "vtkPiecewiseLinearIntegrator.h"
@@ -24,6 +25,7 @@
 
 #include <cstdlib>
 #include <iostream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -66,6 +68,14 @@ inline bool Check(bool ok, const std::string& what)
     ++Failures();
   }
   return ok;
+}
+
+/// `x` as the stream prints it, for failure messages.
+inline std::string Num(double x)
+{
+  std::ostringstream os;
+  os << x;
+  return os.str();
 }
 
 /// The test's exit code.
@@ -113,7 +123,8 @@ inline std::vector<vtkSmartPointer<vtkUnstructuredGridVolumeRayIntegrator>> AllI
 }
 
 /// The float RGBA values of `data` rendered by vtkPiecewiseRayCastImageFilter
-/// (size x size, `camera`, `property`, `integrator`); empty on failure.
+/// (size x size, `camera`, `property`, `integrator`; a null `integrator` is
+/// the filter's default, vtkPiecewiseLinearIntegrator); empty on failure.
 inline std::vector<float> FloatImage(vtkDataSet* data, vtkVolumeProperty* property,
   vtkCamera* camera, vtkUnstructuredGridVolumeRayIntegrator* integrator, int size)
 {
@@ -129,14 +140,9 @@ inline std::vector<float> FloatImage(vtkDataSet* data, vtkVolumeProperty* proper
               : std::vector<float>();
 }
 
-/// Counts the events it observes (vtkCommand::ErrorEvent, WarningEvent, ...).
-class EventCounter : public vtkCommand
-{
-public:
-  static EventCounter* New() { return new EventCounter; }
-  void Execute(vtkObject*, unsigned long, void*) override { ++this->Count; }
-  int Count = 0;
-};
+/// Counts the events it observes (vtkCommand::ErrorEvent, WarningEvent, ...)
+/// and keeps the first message.
+using EventCounter = PiecewiseScene::MessageCounter;
 } // namespace PiecewiseTest
 
 #endif

@@ -5,6 +5,7 @@
 // files, writer errors, a 3-D input, and a render window saved through
 // vtkWindowToImageFilter.
 
+#include "PiecewiseTestUtilities.h"
 #include "vtkOpenEXRReader.h"
 #include "vtkOpenEXRWriter.h"
 
@@ -44,14 +45,7 @@
 
 namespace
 {
-int Failures = 0;
-
-void Fail(const std::string& message)
-{
-  std::cout << "FAILED: " << message << std::endl;
-  ++Failures;
-}
-
+// PiecewiseTest::Check with a message composed by streaming.
 #define EXPECT(condition, message)                                                                 \
   do                                                                                               \
   {                                                                                                \
@@ -59,44 +53,37 @@ void Fail(const std::string& message)
     {                                                                                              \
       std::ostringstream expectStream;                                                             \
       expectStream << message;                                                                     \
-      Fail(expectStream.str());                                                                    \
+      PiecewiseTest::Check(false, expectStream.str());                                             \
     }                                                                                              \
   } while (false)
 
 //------------------------------------------------------------------------------
-// Counts error and warning events, so that expected errors are not printed
+// A new reader or writer whose errors and warnings are counted apart (the
+// first message of each kept), so that expected errors are not printed
 // (ctest fails on "ERROR: ").
-class EventCounter : public vtkCommand
+template <class T>
+struct Observed
 {
-public:
-  static EventCounter* New() { return new EventCounter; }
-  void Execute(vtkObject*, unsigned long event, void* data) override
+  vtkNew<T> Object;
+  vtkNew<PiecewiseTest::EventCounter> Errors, Warnings;
+  Observed()
   {
-    if (event == vtkCommand::ErrorEvent)
-    {
-      ++this->Errors;
-      this->LastError = data ? static_cast<const char*>(data) : "";
-    }
-    else if (event == vtkCommand::WarningEvent)
-    {
-      ++this->Warnings;
-    }
+    this->Object->AddObserver(vtkCommand::ErrorEvent, this->Errors);
+    this->Object->AddObserver(vtkCommand::WarningEvent, this->Warnings);
   }
-  void Watch(vtkObject* object)
+  Observed(const Observed&) = delete;
+  void operator=(const Observed&) = delete;
+  T* operator->() { return this->Object; }
+  operator T*() { return this->Object; }
+  /// True without errors; else a failure: `what`, then the first error.
+  bool NoErrors(const std::string& what)
   {
-    object->AddObserver(vtkCommand::ErrorEvent, this);
-    object->AddObserver(vtkCommand::WarningEvent, this);
+    EXPECT(this->Errors->Count == 0, what << this->Errors->First);
+    return this->Errors->Count == 0;
   }
-  void Reset()
-  {
-    this->Errors = 0;
-    this->Warnings = 0;
-    this->LastError.clear();
-  }
-  int Errors = 0;
-  int Warnings = 0;
-  std::string LastError;
 };
+using Reader = Observed<vtkOpenEXRReader>;
+using Writer = Observed<vtkOpenEXRWriter>;
 
 //------------------------------------------------------------------------------
 // Temporary files, unique per process (ctest runs tests in parallel).
@@ -219,20 +206,48 @@ vtkFloatArray* GetFloatArray(vtkImageData* image, const char* name)
   return vtkFloatArray::SafeDownCast(image->GetPointData()->GetArray(name));
 }
 
-bool Write(vtkImageData* image, const std::string& path, bool half, vtkOpenEXRWriter* writer)
+// Writes `image` (null: no input) to `path` (empty: no file name).
+void RunWriter(Writer& writer, vtkImageData* image, const std::string& path)
 {
-  vtkNew<EventCounter> events;
-  events->Watch(writer);
-  writer->SetInputData(image);
-  writer->SetFileName(path.c_str());
+  if (image)
+  {
+    writer->SetInputData(image);
+  }
+  if (!path.empty())
+  {
+    writer->SetFileName(path.c_str());
+  }
+  writer->Write();
+}
+
+// A write that must succeed (half: as half floats).
+bool Write(vtkImageData* image, const std::string& path, bool half, Writer& writer)
+{
   if (half)
   {
     writer->SetDataTypeToHalf();
   }
-  writer->Write();
-  EXPECT(events->Errors == 0, "writing " << path << " reported: " << events->LastError);
+  RunWriter(writer, image, path);
   EXPECT(writer->GetErrorCode() == vtkErrorCode::NoError, "writer error code for " << path);
-  return events->Errors == 0;
+  return writer.NoErrors("writing " + path + " reported: ");
+}
+
+// A write that must fail with an error (`what`: no error): the error code.
+unsigned long WriteFails(
+  Writer& writer, vtkImageData* image, const std::string& path, const std::string& what)
+{
+  RunWriter(writer, image, path);
+  EXPECT(writer.Errors->Count > 0, what << ": no error");
+  return writer->GetErrorCode();
+}
+
+// Reads `path` (Update) with `reader`: errors are a failure named `what`.
+vtkImageData* Read(Reader& reader, const std::string& path, const std::string& what)
+{
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  reader.NoErrors(what);
+  return reader->GetOutput();
 }
 
 //------------------------------------------------------------------------------
@@ -243,15 +258,13 @@ void TestRoundTrip(bool half)
   const int h = 23;
   vtkSmartPointer<vtkImageData> image = MakeImage(w, h, 1, half);
   const std::string path = TemporaryPath(std::string(label) + ".exr");
-  vtkNew<vtkOpenEXRWriter> writer;
+  Writer writer;
   if (!Write(image, path, half, writer))
   {
     return;
   }
 
-  vtkNew<vtkOpenEXRReader> reader;
-  vtkNew<EventCounter> events;
-  events->Watch(reader);
+  Reader reader;
   EXPECT(reader->CanReadFile(path.c_str()) == 3, label << ": CanReadFile of a written file");
   reader->SetFileName(path.c_str());
   reader->UpdateInformation();
@@ -260,9 +273,7 @@ void TestRoundTrip(bool half)
   EXPECT(whole[0] == 0 && whole[1] == w - 1 && whole[2] == 0 && whole[3] == h - 1 &&
       whole[4] == 0 && whole[5] == 0,
     label << ": whole extent after UpdateInformation");
-  reader->Update();
-  EXPECT(events->Errors == 0, label << ": reading reported: " << events->LastError);
-  vtkImageData* output = reader->GetOutput();
+  vtkImageData* output = Read(reader, path, label + std::string(": reading reported: "));
   int dims[3];
   output->GetDimensions(dims);
   EXPECT(dims[0] == w && dims[1] == h && dims[2] == 1,
@@ -310,7 +321,7 @@ void TestRoundTrip(bool half)
       const double actual = c < 4 ? rgba->GetTypedComponent(i, c) : error->GetValue(i);
       if (!(std::fabs(actual - expected) <= tolerance * std::fabs(expected) + 6e-8) && bad++ < 5)
       {
-        Fail("half: point " + std::to_string(i) + " component " + std::to_string(c) + ": " +
+        PiecewiseTest::Check(false, "half: point " + std::to_string(i) + " component " + std::to_string(c) + ": " +
           std::to_string(actual) + " instead of " + std::to_string(expected));
       }
     }
@@ -359,24 +370,19 @@ void TestChannelNaming()
   image->GetPointData()->AddArray(labels);
 
   const std::string path = TemporaryPath("naming.exr");
-  vtkNew<vtkOpenEXRWriter> writer;
+  Writer writer;
   if (!Write(image, path, false, writer))
   {
     return;
   }
-  vtkNew<vtkOpenEXRReader> reader;
-  vtkNew<EventCounter> events;
-  events->Watch(reader);
-  reader->SetFileName(path.c_str());
-  reader->Update();
-  EXPECT(events->Errors == 0, "naming: " << events->LastError);
+  Reader reader;
+  vtkImageData* output = Read(reader, path, "naming: ");
   std::string channels;
   for (int c = 0; c < reader->GetNumberOfChannels(); ++c)
   {
     channels += std::string(c ? " " : "") + reader->GetChannelName(c);
   }
   EXPECT(channels == "B G R Y vec.0 vec.1", "naming: channels \"" << channels << "\"");
-  vtkImageData* output = reader->GetOutput();
   vtkFloatArray* rgba = GetFloatArray(output, "RGBA");
   vtkFloatArray* vec0 = GetFloatArray(output, "vec.0");
   vtkFloatArray* vec1 = GetFloatArray(output, "vec.1");
@@ -414,7 +420,7 @@ void TestAttributes()
   camera->SetViewAngle(35.5);
   camera->ParallelProjectionOn();
   camera->SetParallelScale(3.25);
-  vtkNew<vtkOpenEXRWriter> writer;
+  Writer writer;
   writer->SetIntegratorName("vtkPiecewiseLinearIntegrator");
   writer->SetCamera(camera);
   writer->AddStringAttribute("piecewise:scene", "first");
@@ -426,12 +432,10 @@ void TestAttributes()
     return;
   }
 
-  vtkNew<vtkOpenEXRReader> reader;
-  vtkNew<EventCounter> events;
-  events->Watch(reader);
+  Reader reader;
   reader->SetFileName(path.c_str());
   reader->UpdateInformation();
-  EXPECT(events->Errors == 0, "attributes: reading reported: " << events->LastError);
+  reader.NoErrors("attributes: reading reported: ");
   EXPECT(std::string(reader->GetIntegratorName()) == "vtkPiecewiseLinearIntegrator",
     "integrator name: \"" << reader->GetIntegratorName() << "\"");
   EXPECT(std::string(reader->GetStringAttribute("piecewise:scene")) == "tetrahedra",
@@ -465,7 +469,7 @@ void TestAttributes()
 
   // A file without them: empty strings, no camera.
   const std::string plain = TemporaryPath("plain.exr");
-  vtkNew<vtkOpenEXRWriter> plainWriter;
+  Writer plainWriter;
   if (Write(image, plain, false, plainWriter))
   {
     reader->SetFileName(plain.c_str());
@@ -600,13 +604,8 @@ void TestHandMadeFile()
   const int h = 2;
   const std::string path = TemporaryPath("handmade.exr");
   WriteAll(path, HandMadeFile(5, 7, w, h));
-  vtkNew<vtkOpenEXRReader> reader;
-  vtkNew<EventCounter> events;
-  events->Watch(reader);
-  reader->SetFileName(path.c_str());
-  reader->Update();
-  EXPECT(events->Errors == 0, "hand-made file: " << events->LastError);
-  vtkImageData* output = reader->GetOutput();
+  Reader reader;
+  vtkImageData* output = Read(reader, path, "hand-made file: ");
   int extent[6];
   output->GetExtent(extent);
   EXPECT(extent[0] == 0 && extent[1] == w - 1 && extent[2] == 0 && extent[3] == h - 1 &&
@@ -647,9 +646,7 @@ void TestHandMadeFile()
 //------------------------------------------------------------------------------
 void ExpectUnreadable(const std::string& path, const char* what, bool exrMagic)
 {
-  vtkNew<vtkOpenEXRReader> reader;
-  vtkNew<EventCounter> events;
-  events->Watch(reader);
+  Reader reader;
   if (!exrMagic)
   {
     EXPECT(reader->CanReadFile(path.c_str()) == 0, what << ": CanReadFile is not 0");
@@ -664,7 +661,7 @@ void ExpectUnreadable(const std::string& path, const char* what, bool exrMagic)
       what << ": whole extent not empty");
   }
   reader->Update();
-  EXPECT(events->Errors > 0, what << ": no error reported");
+  EXPECT(reader.Errors->Count > 0, what << ": no error reported");
   EXPECT(reader->GetErrorCode() != vtkErrorCode::NoError, what << ": no error code");
   EXPECT(reader->GetOutput()->GetNumberOfPoints() == 0,
     what << ": " << reader->GetOutput()->GetNumberOfPoints() << " points");
@@ -693,7 +690,7 @@ void TestJunk()
   // Truncated copies (first half) of a written file and of the hand-made one.
   vtkSmartPointer<vtkImageData> image = MakeImage(37, 23, 1, false);
   const std::string valid = TemporaryPath("valid.exr");
-  vtkNew<vtkOpenEXRWriter> writer;
+  Writer writer;
   if (Write(image, valid, false, writer))
   {
     const std::string bytes = ReadAll(valid);
@@ -710,14 +707,12 @@ void TestJunk()
     }
     const std::string damagedPath = TemporaryPath("damaged.exr");
     WriteAll(damagedPath, damaged);
-    vtkNew<vtkOpenEXRReader> reader;
-    vtkNew<EventCounter> events;
-    events->Watch(reader);
+    Reader reader;
     reader->SetFileName(damagedPath.c_str());
     reader->Update();
     const vtkIdType points = reader->GetOutput()->GetNumberOfPoints();
-    EXPECT(events->Errors > 0 ? points == 0 : points == 37 * 23,
-      "damaged file: " << events->Errors << " errors and " << points << " points");
+    EXPECT(reader.Errors->Count > 0 ? points == 0 : points == 37 * 23,
+      "damaged file: " << reader.Errors->Count << " errors and " << points << " points");
   }
   const std::string handMade = HandMadeFile(0, 0, 16, 16);
   const std::string truncatedHandMade = TemporaryPath("truncated-handmade.exr");
@@ -725,11 +720,9 @@ void TestJunk()
   ExpectUnreadable(truncatedHandMade, "truncated uncompressed file", true);
 
   // No file name at all.
-  vtkNew<vtkOpenEXRReader> reader;
-  vtkNew<EventCounter> events;
-  events->Watch(reader);
+  Reader reader;
   reader->Update();
-  EXPECT(events->Errors > 0, "reader without a file name: no error");
+  EXPECT(reader.Errors->Count > 0, "reader without a file name: no error");
   EXPECT(reader->GetOutput()->GetNumberOfPoints() == 0, "reader without a file name: points");
   EXPECT(reader->CanReadFile(nullptr) == 0, "CanReadFile(nullptr)");
   EXPECT(std::string(reader->GetFileExtensions()) == ".exr", "GetFileExtensions");
@@ -741,51 +734,31 @@ void TestWriterErrors()
 {
   vtkSmartPointer<vtkImageData> image = MakeImage(4, 4, 1, false);
   {
-    vtkNew<vtkOpenEXRWriter> writer;
-    vtkNew<EventCounter> events;
-    events->Watch(writer);
-    writer->SetInputData(image);
-    writer->Write();
-    EXPECT(events->Errors > 0, "writer without a file name: no error");
-    EXPECT(writer->GetErrorCode() == vtkErrorCode::NoFileNameError,
-      "writer without a file name: error code " << writer->GetErrorCode());
+    Writer writer;
+    const unsigned long code = WriteFails(writer, image, "", "writer without a file name");
+    EXPECT(code == vtkErrorCode::NoFileNameError, "writer without a file name: error code " << code);
   }
   {
-    vtkNew<vtkOpenEXRWriter> writer;
-    vtkNew<EventCounter> events;
-    events->Watch(writer);
+    Writer writer;
     const std::string path = TemporaryPath("no-input.exr");
-    writer->SetFileName(path.c_str());
-    writer->Write();
-    EXPECT(events->Errors > 0, "writer without input: no error");
+    WriteFails(writer, nullptr, path, "writer without input");
     EXPECT(!FileExists(path), "writer without input: a file was created");
   }
   {
     // A directory that does not exist (root may write anywhere else).
-    const std::string dir = TemporaryPath("no-such-directory");
-    const std::string path = dir + "/image.exr";
-    vtkNew<vtkOpenEXRWriter> writer;
-    vtkNew<EventCounter> events;
-    events->Watch(writer);
-    writer->SetInputData(image);
-    writer->SetFileName(path.c_str());
-    writer->Write();
-    EXPECT(events->Errors > 0, "writer into a missing directory: no error");
-    EXPECT(writer->GetErrorCode() == vtkErrorCode::CannotOpenFileError,
-      "writer into a missing directory: error code " << writer->GetErrorCode());
+    const std::string path = TemporaryPath("no-such-directory") + "/image.exr";
+    Writer writer;
+    const unsigned long code = WriteFails(writer, image, path, "writer into a missing directory");
+    EXPECT(code == vtkErrorCode::CannotOpenFileError,
+      "writer into a missing directory: error code " << code);
     EXPECT(!FileExists(path), "writer into a missing directory: a file exists");
   }
   {
     // An attribute clashing with a standard one fails before the file exists.
     const std::string path = TemporaryPath("clash.exr");
-    vtkNew<vtkOpenEXRWriter> writer;
-    vtkNew<EventCounter> events;
-    events->Watch(writer);
-    writer->SetInputData(image);
-    writer->SetFileName(path.c_str());
+    Writer writer;
     writer->AddStringAttribute("channels", "not a channel list");
-    writer->Write();
-    EXPECT(events->Errors > 0, "attribute named channels: no error");
+    WriteFails(writer, image, path, "attribute named channels");
     EXPECT(!FileExists(path), "attribute named channels: a file was left");
   }
   {
@@ -793,13 +766,8 @@ void TestWriterErrors()
     vtkNew<vtkImageData> bare;
     bare->SetExtent(0, 3, 0, 3, 0, 0);
     const std::string path = TemporaryPath("bare.exr");
-    vtkNew<vtkOpenEXRWriter> writer;
-    vtkNew<EventCounter> events;
-    events->Watch(writer);
-    writer->SetInputData(bare);
-    writer->SetFileName(path.c_str());
-    writer->Write();
-    EXPECT(events->Errors > 0, "image without arrays: no error");
+    Writer writer;
+    WriteFails(writer, bare, path, "image without arrays");
     EXPECT(!FileExists(path), "image without arrays: a file was created");
   }
 }
@@ -810,20 +778,15 @@ void TestVolumeInput()
 {
   vtkSmartPointer<vtkImageData> volume = MakeImage(6, 5, 3, false);
   const std::string path = TemporaryPath("volume.exr");
-  vtkNew<vtkOpenEXRWriter> writer;
-  vtkNew<EventCounter> events;
-  events->Watch(writer);
-  writer->SetInputData(volume);
-  writer->SetFileName(path.c_str());
+  Writer writer;
+  RunWriter(writer, volume, path);
   writer->Write();
-  writer->Write();
-  EXPECT(events->Errors == 0, "3-D input: " << events->LastError);
-  EXPECT(events->Warnings == 1, "3-D input: " << events->Warnings << " warnings instead of 1");
+  writer.NoErrors("3-D input: ");
+  EXPECT(writer.Warnings->Count == 1,
+    "3-D input: " << writer.Warnings->Count << " warnings instead of 1");
 
-  vtkNew<vtkOpenEXRReader> reader;
-  reader->SetFileName(path.c_str());
-  reader->Update();
-  vtkImageData* output = reader->GetOutput();
+  Reader reader;
+  vtkImageData* output = Read(reader, path, "3-D input: reading reported: ");
   int dims[3];
   output->GetDimensions(dims);
   EXPECT(dims[0] == 6 && dims[1] == 5 && dims[2] == 1, "3-D input: slice dimensions");
@@ -853,18 +816,13 @@ void TestRenderWindow()
   grab->SetInputBufferTypeToRGBA();
   grab->ReadFrontBufferOff();
   const std::string path = TemporaryPath("window.exr");
-  vtkNew<vtkOpenEXRWriter> writer;
-  vtkNew<EventCounter> events;
-  events->Watch(writer);
+  Writer writer;
   writer->SetInputConnection(grab->GetOutputPort());
-  writer->SetFileName(path.c_str());
-  writer->Write();
-  EXPECT(events->Errors == 0, "render window: writing reported: " << events->LastError);
+  RunWriter(writer, nullptr, path);
+  writer.NoErrors("render window: writing reported: ");
 
-  vtkNew<vtkOpenEXRReader> reader;
-  reader->SetFileName(path.c_str());
-  reader->Update();
-  vtkImageData* output = reader->GetOutput();
+  Reader reader;
+  vtkImageData* output = Read(reader, path, "render window: reading reported: ");
   int dims[3];
   output->GetDimensions(dims);
   EXPECT(dims[0] == 32 && dims[1] == 32, "render window: " << dims[0] << " x " << dims[1]);
@@ -904,10 +862,5 @@ int TestOpenEXRReaderWriter(int, char*[])
   RemoveTemporaryFiles();
   TestRenderWindow();
   RemoveTemporaryFiles();
-  if (Failures > 0)
-  {
-    std::cout << Failures << " check(s) failed." << std::endl;
-    return EXIT_FAILURE;
-  }
-  return EXIT_SUCCESS;
+  return PiecewiseTest::Result();
 }

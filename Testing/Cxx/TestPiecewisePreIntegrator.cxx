@@ -36,15 +36,21 @@ struct Segment
   double Length, Front, Back;
 };
 
-// One segment alone, from a transparent ray.
-void Run(vtkUnstructuredGridVolumeRayIntegrator* integrator, const Segment& s, double rgba[4])
+// One segment behind the ray so far, `color`.
+void Integrate(vtkUnstructuredGridVolumeRayIntegrator* integrator, const Segment& s, float color[4])
 {
   vtkNew<vtkDoubleArray> lengths, nearS, farS;
   lengths->InsertNextValue(s.Length);
   nearS->InsertNextValue(s.Front);
   farS->InsertNextValue(s.Back);
-  float color[4] = { 0.0f, 0.0f, 0.0f, 0.0f };
   integrator->Integrate(lengths, nearS, farS, color);
+}
+
+// One segment alone, from a transparent ray.
+void Run(vtkUnstructuredGridVolumeRayIntegrator* integrator, const Segment& s, double rgba[4])
+{
+  float color[4] = { 0.0f, 0.0f, 0.0f, 0.0f };
+  Integrate(integrator, s, color);
   for (int c = 0; c < 4; ++c)
   {
     rgba[c] = color[c];
@@ -578,12 +584,8 @@ int TestPiecewisePreIntegrator(int, char*[])
     Check(!pre->IsValid(), "an empty opacity function makes the integrator invalid");
     Check(errors == 1, "one error reported for the empty opacity function");
     Check(pre->GetTableMemory() == 0, "an invalid integrator holds no table");
-    vtkNew<vtkDoubleArray> lengths, nearS, farS;
-    lengths->InsertNextValue(1.0);
-    nearS->InsertNextValue(0.5);
-    farS->InsertNextValue(0.75);
     float c[4] = { 0.1f, 0.2f, 0.3f, 0.4f };
-    pre->Integrate(lengths, nearS, farS, c);
+    Integrate(pre, { 1.0, 0.5, 0.75 }, c);
     Check(c[0] == 0.1f && c[1] == 0.2f && c[2] == 0.3f && c[3] == 0.4f,
       "an invalid integrator leaves the colour unchanged");
   }

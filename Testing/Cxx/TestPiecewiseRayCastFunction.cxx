@@ -12,25 +12,21 @@
 // With --benchmark [--data-dir DIR]: ms per frame (median of 5 after a
 // warm-up) of both functions on the generated scene and on DIR/post.vtk, and
 // their mean 8-bit difference to the float filter.
+#include "PiecewiseAtlasRegimes.h" // ConstantScene, ConstantProperty
 #include "PiecewiseScene.h"
 #include "PiecewiseTestUtilities.h"
 #include "vtkActor.h"
 #include "vtkCamera.h"
 #include "vtkDataSetTriangleFilter.h"
 #include "vtkCellArray.h"
-#include "vtkColorTransferFunction.h"
-#include "vtkCommand.h"
 #include "vtkDataSetReader.h"
 #include "vtkDoubleArray.h"
 #include "vtkFloatArray.h"
-#include "vtkImageData.h"
 #include "vtkMath.h"
 #include "vtkMatrix4x4.h"
 #include "vtkNew.h"
-#include "vtkPiecewiseFunction.h"
 #include "vtkPiecewiseLinearIntegrator.h"
 #include "vtkPiecewiseRayCastFunction.h"
-#include "vtkPiecewiseRayCastImageFilter.h"
 #include "vtkPiecewiseSceneSource.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
@@ -56,7 +52,6 @@
 #include <ctime>
 #include <fstream>
 #include <iostream>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -65,47 +60,30 @@ namespace
 using PiecewiseTest::Check;
 using EventCounter = PiecewiseTest::EventCounter;
 
-std::string Num(double x)
-{
-  std::ostringstream os;
-  os << x;
-  return os.str();
-}
+using PiecewiseTest::Num;
 
-constexpr double Tau = 0.8; // constant opacity 0.8 per unit distance 1
+// White emission, constant opacity Tau per unit distance on the generated
+// cube with a constant field: alpha = 1 - exp(-Tau * chord).
+constexpr double Tau = PiecewiseAtlas::ConstantTau;
 
-// White emission, constant opacity: alpha = 1 - exp(-Tau * length).
-vtkSmartPointer<vtkVolumeProperty> ConstantProperty()
+// The generated scene at a resolution, with the property it is meant for.
+struct GeneratedScene
 {
-  vtkNew<vtkColorTransferFunction> color;
-  color->AddRGBPoint(0.0, 1.0, 1.0, 1.0);
-  color->AddRGBPoint(1.0, 1.0, 1.0, 1.0);
-  vtkNew<vtkPiecewiseFunction> opacity;
-  opacity->AddPoint(0.0, Tau);
-  opacity->AddPoint(1.0, Tau);
-  auto property = vtkSmartPointer<vtkVolumeProperty>::New();
-  property->SetColor(color);
-  property->SetScalarOpacity(opacity);
-  property->SetScalarOpacityUnitDistance(1.0);
-  property->SetInterpolationTypeToLinear();
-  return property;
-}
+  vtkNew<vtkPiecewiseSceneSource> Source;
+  vtkNew<vtkVolumeProperty> Property;
+  vtkDataSet* Data;
+  explicit GeneratedScene(int resolution, bool cellScalars = false)
+  {
+    this->Source->SetResolution(resolution);
+    this->Source->SetCellScalars(cellScalars);
+    this->Source->Update();
+    this->Data = this->Source->GetOutput();
+    vtkPiecewiseSceneSource::ConfigureProperty(this->Property);
+  }
+};
 
-// The generated cube [-1, 1]^3 at resolution n with the constant field 0.5.
-vtkSmartPointer<vtkUnstructuredGrid> ConstantScene(int n)
-{
-  vtkNew<vtkPiecewiseSceneSource> scene;
-  scene->SetResolution(n);
-  scene->Update();
-  auto grid = vtkSmartPointer<vtkUnstructuredGrid>::New();
-  grid->DeepCopy(scene->GetOutput());
-  vtkNew<vtkDoubleArray> field;
-  field->SetName("Field");
-  field->SetNumberOfTuples(grid->GetNumberOfPoints());
-  field->FillValue(0.5);
-  grid->GetPointData()->SetScalars(field);
-  return grid;
-}
+// The view of tests 1 and 3 (the baseline images' view).
+using PiecewiseTest::BaselineView;
 
 // One window (one X connection, one context) for every render of the test.
 vtkRenderWindow* SharedWindow()
@@ -135,12 +113,10 @@ struct Scene
     this->Mapper->SetRayIntegrator(this->Integrator);
     this->Mapper->AutoAdjustSampleDistancesOff();
     this->Mapper->SetImageSampleDistance(1.0f);
-    this->Mapper->AddObserver(vtkCommand::ErrorEvent, this->Events);
-    this->Mapper->AddObserver(vtkCommand::WarningEvent, this->Events);
+    this->Events->Watch(this->Mapper);
     // (VTK's Bunyk function hands NaN scalars over on some rays: the
     // integrator warns; counted, asserted only for the Piecewise function.)
-    this->Integrator->AddObserver(vtkCommand::ErrorEvent, this->Events);
-    this->Integrator->AddObserver(vtkCommand::WarningEvent, this->Events);
+    this->Events->Watch(this->Integrator);
     this->Volume->SetMapper(this->Mapper);
     this->Volume->SetProperty(property);
     this->Renderer->AddVolume(this->Volume);
@@ -148,13 +124,19 @@ struct Scene
     this->Window->SetSize(w, h);
     this->Window->AddRenderer(this->Renderer);
   }
+  // The generated scene through `f`, n x n, in the baseline images' view.
+  Scene(GeneratedScene& generated, int n, vtkUnstructuredGridVolumeRayCastFunction* f)
+    : Scene(generated.Data, generated.Property, n, n)
+  {
+    this->Use(f);
+    BaselineView(this->Renderer);
+  }
   ~Scene() { this->Window->RemoveRenderer(this->Renderer); }
   Scene(const Scene&) = delete;
   void operator=(const Scene&) = delete;
   void Use(vtkUnstructuredGridVolumeRayCastFunction* f)
   {
-    f->AddObserver(vtkCommand::ErrorEvent, this->Events);
-    f->AddObserver(vtkCommand::WarningEvent, this->Events);
+    this->Events->Watch(f);
     this->Mapper->SetRayCastFunction(f);
   }
   vtkCamera* Camera() { return this->Renderer->GetActiveCamera(); }
@@ -170,36 +152,30 @@ struct Scene
   }
 };
 
-// The generated scene at a resolution, with the property it is meant for.
-struct GeneratedScene
+// VTK's Bunyk function, or Piecewise's.
+vtkSmartPointer<vtkUnstructuredGridVolumeRayCastFunction> NewFunction(bool bunyk)
 {
-  vtkNew<vtkPiecewiseSceneSource> Source;
-  vtkNew<vtkVolumeProperty> Property;
-  explicit GeneratedScene(int resolution, bool cellScalars = false)
+  if (bunyk)
   {
-    this->Source->SetResolution(resolution);
-    this->Source->SetCellScalars(cellScalars);
-    this->Source->Update();
-    vtkPiecewiseSceneSource::ConfigureProperty(this->Property);
+    return vtkSmartPointer<vtkUnstructuredGridBunykRayCastFunction>::New();
   }
-  vtkDataSet* Data() { return this->Source->GetOutput(); }
+  return vtkSmartPointer<vtkPiecewiseRayCastFunction>::New();
+}
+
+// The constant-opacity cube at resolution 4 (grid lines every 0.5).
+struct ConstantCube
+{
+  vtkSmartPointer<vtkUnstructuredGrid> Data = PiecewiseAtlas::ConstantScene(4);
+  vtkNew<vtkVolumeProperty> Property;
+  ConstantCube() { PiecewiseAtlas::ConstantProperty(this->Property); }
 };
 
-// The float filter's image for the same data, property and camera.
+// The float filter's image (its default integrator, Piecewise's Linear) for
+// the same data, property and camera, n x n.
 std::vector<float> FilterImage(vtkDataSet* data, vtkVolumeProperty* property, vtkCamera* camera,
-  int w, int h)
+  int n)
 {
-  vtkNew<vtkPiecewiseRayCastImageFilter> filter;
-  filter->SetInputData(data);
-  filter->SetVolumeProperty(property);
-  filter->SetCamera(camera);
-  filter->SetImageSize(w, h);
-  vtkNew<vtkPiecewiseLinearIntegrator> integrator;
-  filter->SetRayIntegrator(integrator);
-  filter->Update();
-  vtkFloatArray* rgba =
-    vtkFloatArray::SafeDownCast(filter->GetOutput()->GetPointData()->GetScalars());
-  return std::vector<float>(rgba->GetPointer(0), rgba->GetPointer(0) + rgba->GetNumberOfValues());
+  return PiecewiseTest::FloatImage(data, property, camera, nullptr, n);
 }
 
 // Mean absolute difference of the RGB channels (premultiplied, over black),
@@ -221,27 +197,13 @@ double MeanRGBDifference(const std::vector<float>& window, const std::vector<flo
   return sum / (3.0 * window.size() / 4);
 }
 
-// The view of tests 1 and 3.
-void DefaultView(vtkRenderer* renderer)
-{
-  renderer->ResetCamera();
-  renderer->GetActiveCamera()->Azimuth(30);
-  renderer->GetActiveCamera()->Elevation(20);
-  renderer->GetActiveCamera()->Zoom(1.5);
-  renderer->ResetCameraClippingRange();
-}
-
 //------------------------------------------------------------------------------
 // 1. Baseline image of the generated scene.
 int TestBaseline(int argc, char* argv[])
 {
   GeneratedScene generated(10);
-  vtkDataSet* data = generated.Data();
-  vtkVolumeProperty* property = generated.Property;
-  Scene scene(data, property, 200, 200);
   vtkNew<vtkPiecewiseRayCastFunction> function;
-  scene.Use(function);
-  DefaultView(scene.Renderer);
+  Scene scene(generated, 200, function);
   vtkNew<vtkRenderWindowInteractor> interactor;
   interactor->SetRenderWindow(scene.Window);
   scene.Window->Render();
@@ -259,8 +221,7 @@ int TestBaseline(int argc, char* argv[])
 // 2. Rays through grid lines: every interior pixel shows the chord 2.
 void TestWatertight()
 {
-  auto grid = ConstantScene(4); // grid lines every 0.5
-  auto property = ConstantProperty();
+  ConstantCube cube; // grid lines every 0.5
   // 161 pixels, parallel scale 1.25: the mapper's pixel k is cast at
   // (k - 80) / 64 exactly, on a grid line every 32 pixels.
   const int n = 161;
@@ -273,17 +234,8 @@ void TestWatertight()
   const Axis axes[] = { { { 0, 0, 5 }, { 0, 1, 0 } }, { { 5, 0, 0 }, { 0, 0, 1 } } };
   for (int bunyk = 0; bunyk < 2; ++bunyk)
   {
-    Scene scene(grid, property, n, n);
-    vtkSmartPointer<vtkUnstructuredGridVolumeRayCastFunction> function;
-    if (bunyk)
-    {
-      function = vtkSmartPointer<vtkUnstructuredGridBunykRayCastFunction>::New();
-    }
-    else
-    {
-      function = vtkSmartPointer<vtkPiecewiseRayCastFunction>::New();
-    }
-    scene.Use(function);
+    Scene scene(cube.Data, cube.Property, n, n);
+    scene.Use(NewFunction(bunyk));
     vtkCamera* camera = scene.Camera();
     camera->ParallelProjectionOn();
     camera->SetParallelScale(1.25);
@@ -338,26 +290,13 @@ void TestWatertight()
 void TestAgainstFilter()
 {
   GeneratedScene generated(10);
-  vtkDataSet* data = generated.Data();
-  vtkVolumeProperty* property = generated.Property;
   const int n = 200;
   for (int bunyk = 0; bunyk < 2; ++bunyk)
   {
-    Scene scene(data, property, n, n);
-    vtkSmartPointer<vtkUnstructuredGridVolumeRayCastFunction> function;
-    if (bunyk)
-    {
-      function = vtkSmartPointer<vtkUnstructuredGridBunykRayCastFunction>::New();
-    }
-    else
-    {
-      function = vtkSmartPointer<vtkPiecewiseRayCastFunction>::New();
-    }
-    scene.Use(function);
-    DefaultView(scene.Renderer);
+    Scene scene(generated, n, NewFunction(bunyk));
     const std::vector<float> img = scene.Render();
-    const std::vector<float> ref = FilterImage(data, property, scene.Camera(), n, n);
-    const double mean = MeanRGBDifference(img, ref);
+    const double mean =
+      MeanRGBDifference(img, FilterImage(generated.Data, generated.Property, scene.Camera(), n));
     double lit = 0.0;
     for (size_t k = 0; k < img.size(); k += 4)
     {
@@ -381,15 +320,11 @@ void TestAgainstFilter()
 void TestExplicitProjection()
 {
   GeneratedScene generated(10);
-  vtkDataSet* data = generated.Data();
-  vtkVolumeProperty* property = generated.Property;
   const int n = 160;
   for (int parallel = 0; parallel < 2; ++parallel)
   {
-    Scene scene(data, property, n, n);
     vtkNew<vtkPiecewiseRayCastFunction> function;
-    scene.Use(function);
-    DefaultView(scene.Renderer);
+    Scene scene(generated, n, function);
     scene.Camera()->SetParallelProjection(parallel);
     scene.Renderer->ResetCamera();
     const std::vector<float> plain = scene.Render();
@@ -413,16 +348,12 @@ void TestExplicitProjection()
 void TestCellScalars()
 {
   GeneratedScene generated(6, true);
-  vtkDataSet* data = generated.Data();
-  vtkVolumeProperty* property = generated.Property;
   const int n = 120;
-  Scene scene(data, property, n, n);
   vtkNew<vtkPiecewiseRayCastFunction> function;
-  scene.Use(function);
-  DefaultView(scene.Renderer);
+  Scene scene(generated, n, function);
   const std::vector<float> img = scene.Render();
   const double mean =
-    MeanRGBDifference(img, FilterImage(data, property, scene.Camera(), n, n));
+    MeanRGBDifference(img, FilterImage(generated.Data, generated.Property, scene.Camera(), n));
   std::cout << "Piecewise with cell scalars vs float filter: mean |RGB| " << mean * 255.0
             << "/255\n";
   Check(mean <= 1.0 / 255.0, "cell scalars: within 1/255 mean of the filter, " + Num(mean * 255.0));
@@ -473,7 +404,7 @@ void TestHexahedra()
   Scene scene(grid, property, n, n);
   vtkNew<vtkPiecewiseRayCastFunction> function;
   scene.Use(function);
-  DefaultView(scene.Renderer);
+  BaselineView(scene.Renderer);
   const std::vector<float> first = scene.Render();
   const vtkIdType splits = function->GetNumberOfTetrahedralizations();
   const vtkIdType tetra = function->GetNumberOfTetrahedra();
@@ -495,7 +426,7 @@ void TestHexahedra()
   scene.Render();
   Check(function->GetNumberOfTetrahedralizations() == 2, "a modified input is split again");
   const double mean =
-    MeanRGBDifference(second, FilterImage(grid, property, scene.Camera(), n, n));
+    MeanRGBDifference(second, FilterImage(grid, property, scene.Camera(), n));
   std::cout << "Piecewise on hexahedra vs float filter: mean |RGB| " << mean * 255.0 << "/255\n";
   Check(mean <= 1.0 / 255.0, "hexahedra: within 1/255 mean of the filter, " + Num(mean * 255.0));
 }
@@ -526,22 +457,12 @@ vtkSmartPointer<vtkActor> Plane(double x0, double x1, double y0, double y1, doub
 
 void TestIntermixed()
 {
-  auto grid = ConstantScene(4);
-  auto property = ConstantProperty();
+  ConstantCube cube;
   const int n = 160;
   for (int bunyk = 0; bunyk < 2; ++bunyk)
   {
-    Scene scene(grid, property, n, n);
-    vtkSmartPointer<vtkUnstructuredGridVolumeRayCastFunction> function;
-    if (bunyk)
-    {
-      function = vtkSmartPointer<vtkUnstructuredGridBunykRayCastFunction>::New();
-    }
-    else
-    {
-      function = vtkSmartPointer<vtkPiecewiseRayCastFunction>::New();
-    }
-    scene.Use(function);
+    Scene scene(cube.Data, cube.Property, n, n);
+    scene.Use(NewFunction(bunyk));
     vtkCamera* camera = scene.Camera();
     camera->SetPosition(0, 0, 5);
     camera->SetFocalPoint(0, 0, 0);
@@ -637,16 +558,7 @@ void Benchmark(vtkDataSet* data, vtkVolumeProperty* property, const std::string&
   for (int bunyk = 0; bunyk < 2; ++bunyk)
   {
     Scene scene(data, property, n, n);
-    vtkSmartPointer<vtkUnstructuredGridVolumeRayCastFunction> function;
-    if (bunyk)
-    {
-      function = vtkSmartPointer<vtkUnstructuredGridBunykRayCastFunction>::New();
-    }
-    else
-    {
-      function = vtkSmartPointer<vtkPiecewiseRayCastFunction>::New();
-    }
-    scene.Use(function);
+    scene.Use(NewFunction(bunyk));
     view(scene.Renderer, data);
     std::vector<float> img = scene.Render(); // warm-up: set-up, tetrahedra, tables
     std::vector<double> ms, cpu;
@@ -662,7 +574,7 @@ void Benchmark(vtkDataSet* data, vtkVolumeProperty* property, const std::string&
     }
     std::sort(ms.begin(), ms.end());
     std::sort(cpu.begin(), cpu.end());
-    const double mean = MeanRGBDifference(img, FilterImage(data, property, scene.Camera(), n, n));
+    const double mean = MeanRGBDifference(img, FilterImage(data, property, scene.Camera(), n));
     std::cout << "benchmark " << name << " " << n << "x" << n << " "
               << (bunyk ? "Bunyk    " : "Piecewise") << ": " << ms[2] << " ms per frame (min "
               << ms[0] << ", max " << ms[4] << "; CPU " << cpu[2]
@@ -674,7 +586,7 @@ void Benchmark(vtkDataSet* data, vtkVolumeProperty* property, const std::string&
 
 void SceneView(vtkRenderer* renderer, vtkDataSet*)
 {
-  DefaultView(renderer);
+  BaselineView(renderer);
 }
 
 // The real scenes' camera (PiecewiseScene::DefaultView), set by RunBenchmarks.
@@ -691,9 +603,7 @@ void RealView(vtkRenderer* renderer, vtkDataSet*)
 void RunBenchmarks(const std::string& dir)
 {
   GeneratedScene generated(16);
-  vtkDataSet* data = generated.Data();
-  vtkVolumeProperty* property = generated.Property;
-  Benchmark(data, property, "scene(16)", SceneView);
+  Benchmark(generated.Data, generated.Property, "scene(16)", SceneView);
 
   // Real scenes, tetrahedralised so that Bunyk's function can render them too.
   const std::pair<const char*, const char*> files[] = { { "post.vtk", "Pressure" },

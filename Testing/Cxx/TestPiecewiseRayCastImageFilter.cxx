@@ -2,18 +2,16 @@
 // segments computed independently, watertightness on rays through edges and
 // vertices, a camera inside the mesh, a non-convex mesh, cell scalars, array
 // selection, bad input, determinism across runs and thread counts.
+#include "PiecewiseAtlasRegimes.h" // ConstantScene, ConstantProperty
 #include "PiecewiseTestUtilities.h"
 #include "vtkCamera.h"
 #include "vtkCellArray.h"
-#include "vtkCellData.h"
-#include "vtkColorTransferFunction.h"
 #include "vtkCommand.h"
 #include "vtkDoubleArray.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkMatrix4x4.h"
 #include "vtkNew.h"
-#include "vtkPiecewiseFunction.h"
 #include "vtkPiecewiseLinearIntegrator.h"
 #include "vtkPiecewiseRayCastImageFilter.h"
 #include "vtkPiecewiseSceneSource.h"
@@ -33,7 +31,6 @@
 #include <ctime>
 #include <iostream>
 #include <random>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -51,47 +48,23 @@ void Check(bool ok, const std::string& what)
 // Counts errors instead of printing them.
 using ErrorCounter = PiecewiseTest::EventCounter;
 
-constexpr double Tau = 0.8; // constant opacity 0.8, unit distance 1, extinction
+// White emission, constant opacity Tau per unit distance (extinction) on the
+// generated cube with a constant field: alpha = 1 - exp(-Tau * chord).
+using PiecewiseAtlas::ConstantScene;
+constexpr double Tau = PiecewiseAtlas::ConstantTau;
 
-// White emission, constant opacity: alpha = 1 - exp(-Tau * length).
-vtkSmartPointer<vtkVolumeProperty> ConstantProperty()
+// The filter rendering `data` through `camera` at w x h with that property.
+vtkSmartPointer<vtkPiecewiseRayCastImageFilter> ConstantFilter(
+  vtkDataSet* data, vtkCamera* camera, int w, int h)
 {
-  vtkNew<vtkColorTransferFunction> color;
-  color->AddRGBPoint(0.0, 1.0, 1.0, 1.0);
-  color->AddRGBPoint(1.0, 1.0, 1.0, 1.0);
-  vtkNew<vtkPiecewiseFunction> opacity;
-  opacity->AddPoint(0.0, 0.8);
-  opacity->AddPoint(1.0, 0.8);
-  auto property = vtkSmartPointer<vtkVolumeProperty>::New();
-  property->SetColor(color);
-  property->SetScalarOpacity(opacity);
-  property->SetScalarOpacityUnitDistance(1.0);
-  property->SetInterpolationTypeToLinear();
-  return property;
-}
-
-// The scene, resolution n, with its field replaced by the constant 0.5.
-vtkSmartPointer<vtkUnstructuredGrid> ConstantScene(int n, bool cells = false)
-{
-  vtkNew<vtkPiecewiseSceneSource> scene;
-  scene->SetResolution(n);
-  scene->SetCellScalars(cells);
-  scene->Update();
-  auto grid = vtkSmartPointer<vtkUnstructuredGrid>::New();
-  grid->DeepCopy(scene->GetOutput());
-  vtkNew<vtkDoubleArray> field;
-  field->SetName("Field");
-  field->SetNumberOfTuples(cells ? grid->GetNumberOfCells() : grid->GetNumberOfPoints());
-  field->FillValue(0.5);
-  if (cells)
-  {
-    grid->GetCellData()->SetScalars(field);
-  }
-  else
-  {
-    grid->GetPointData()->SetScalars(field);
-  }
-  return grid;
+  vtkNew<vtkVolumeProperty> property;
+  PiecewiseAtlas::ConstantProperty(property);
+  auto filter = vtkSmartPointer<vtkPiecewiseRayCastImageFilter>::New();
+  filter->SetInputData(data);
+  filter->SetCamera(camera);
+  filter->SetVolumeProperty(property);
+  filter->SetImageSize(w, h);
+  return filter;
 }
 
 // The same mesh with its points renumbered at random (fixed seed).
@@ -135,12 +108,7 @@ vtkSmartPointer<vtkUnstructuredGrid> Shuffled(vtkUnstructuredGrid* grid)
   return out;
 }
 
-std::string Num(double x)
-{
-  std::ostringstream os;
-  os << x;
-  return os.str();
-}
+using PiecewiseTest::Num;
 
 std::vector<float> Render(vtkPiecewiseRayCastImageFilter* filter)
 {
@@ -513,16 +481,11 @@ double WorstAgainstChords(vtkPiecewiseRayCastImageFilter* filter, vtkCamera* cam
 void TestWatertight()
 {
   auto grid = ConstantScene(4); // grid lines every 0.5
-  auto property = ConstantProperty();
   vtkNew<vtkCamera> camera;
-  vtkNew<vtkPiecewiseRayCastImageFilter> filter;
-  filter->SetInputData(grid);
-  filter->SetCamera(camera);
-  filter->SetVolumeProperty(property);
   // 21 pixels, scale 21/16: centres at (i - 10) / 8, exactly on every grid
   // line (i = 2, 6, ..., 18) and between them.
   const int n = 21;
-  filter->SetImageSize(n, n);
+  auto filter = ConstantFilter(grid, camera, n, n);
   camera->ParallelProjectionOn();
   camera->SetParallelScale(21.0 / 16.0);
   const std::vector<std::vector<double>> cube = { { -1, -1, -1, 1, 1, 1 } };
@@ -576,14 +539,8 @@ void TestWatertight()
 // 3. Perspective camera inside the mesh, also exactly at a mesh vertex.
 void TestInside()
 {
-  auto grid = ConstantScene(4);
-  auto property = ConstantProperty();
   vtkNew<vtkCamera> camera;
-  vtkNew<vtkPiecewiseRayCastImageFilter> filter;
-  filter->SetInputData(grid);
-  filter->SetCamera(camera);
-  filter->SetVolumeProperty(property);
-  filter->SetImageSize(24, 18);
+  auto filter = ConstantFilter(ConstantScene(4), camera, 24, 18);
   camera->SetViewAngle(70);
   const std::vector<std::vector<double>> cube = { { -1, -1, -1, 1, 1, 1 } };
   const double eyes[2][3] = { { 0.13, -0.21, 0.37 }, { 0.5, 0.0, -0.5 } };
@@ -642,11 +599,7 @@ void TestTwoCubes()
   camera->SetFocalPoint(0.5, 0.2, 0);
   camera->SetViewUp(0, 0, 1);
   camera->SetViewAngle(30);
-  vtkNew<vtkPiecewiseRayCastImageFilter> filter;
-  filter->SetInputData(grid);
-  filter->SetCamera(camera);
-  filter->SetVolumeProperty(ConstantProperty());
-  filter->SetImageSize(40, 30);
+  auto filter = ConstantFilter(grid, camera, 40, 30);
   const std::vector<std::vector<double>> boxes = { { -1, -1, -1, 1, 1, 1 },
     { 2, -0.5, -1, 4, 1.5, 1 } };
   const double worst = WorstAgainstChords(filter, camera, boxes);
@@ -687,11 +640,7 @@ void TestCellTypes()
   camera->SetPosition(2.2, 3.1, 4.5);
   camera->SetFocalPoint(0.1, 0, 0);
   camera->SetViewAngle(40);
-  vtkNew<vtkPiecewiseRayCastImageFilter> filter;
-  filter->SetInputData(grid);
-  filter->SetCamera(camera);
-  filter->SetVolumeProperty(ConstantProperty());
-  filter->SetImageSize(30, 30);
+  auto filter = ConstantFilter(grid, camera, 30, 30);
   const double worst =
     WorstAgainstChords(filter, camera, std::vector<std::vector<double>>{ { -1, -1, -1, 1, 1, 1 } });
   Check(worst <= 1e-5, "hexahedron split into tetrahedra: chords, worst " + Num(worst));
@@ -747,7 +696,9 @@ void TestInputs()
   grid->GetPointData()->AddArray(constant);
   filter->SetInputData(grid);
   filter->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Constant");
-  filter->SetVolumeProperty(ConstantProperty());
+  vtkNew<vtkVolumeProperty> constantProperty;
+  PiecewiseAtlas::ConstantProperty(constantProperty);
+  filter->SetVolumeProperty(constantProperty);
   const double worst =
     WorstAgainstChords(filter, camera, std::vector<std::vector<double>>{ { -1, -1, -1, 1, 1, 1 } });
   Check(worst <= 1e-5, "SetInputArrayToProcess selects the array, worst " + Num(worst));

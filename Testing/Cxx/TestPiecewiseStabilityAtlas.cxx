@@ -1,6 +1,6 @@
 // The stability atlas as a test: every integrator through every regime of
-// Module/Tools/PiecewiseAtlasSweep.h (the sweep piecewise-atlas charts in
-// Documentation/stability.md).
+// the PiecewiseToolsAtlas library (Module/Tools/PiecewiseAtlas.h, the sweep
+// piecewise-atlas charts in Documentation/stability.md).
 //
 // Asserted, for each Piecewise integrator and regime: no crash; no NaN,
 // infinite or negative output and alpha in [0, 1]; the error events and
@@ -24,13 +24,12 @@
 // 1/255 of the reference (8-bit rounding) with the Piecewise function; VTK's
 // Linear integrator in VTK's front ends is reported.
 //
-// Errors and warnings are observed as events (the sweep's MessageCounter:
-// PiecewiseTest::EventCounter plus the first message, since the tool shares
-// it and cannot include the test utilities), so nothing
-// is printed that ctest would take for a failure.
+// Errors and warnings are observed as events (the sweep's MessageCounter,
+// which is PiecewiseTest::EventCounter: PiecewiseScene.h), so nothing is
+// printed that ctest would take for a failure.
 #include "PiecewiseTestUtilities.h"
 
-#include "../../Module/Tools/PiecewiseAtlasSweep.h"
+#include "PiecewiseAtlas.h"
 
 #include <cstdlib>
 #include <iostream>
