@@ -1,6 +1,6 @@
 // The atlas's checks on the mesh regimes: the analytic answer (the chord
-// of a pixel's ray through boxes of constant opacity, PixelRay as
-// vtkPiecewiseRayCastImageFilter casts it), the failures every asserted mesh
+// of a pixel's ray through boxes of constant opacity: PixelRay and Chord,
+// in PiecewiseAtlasMeshRegimes.cxx), the failures every asserted mesh
 // outcome is checked for, and the cells of the two mesh tables: through
 // vtkPiecewiseRayCastImageFilter (EvaluateMesh) and through VTK's mappers
 // (EvaluateMapper).
@@ -17,89 +17,16 @@ namespace PiecewiseAtlas
 {
 namespace
 {
-/// The ray of pixel (i, j), as vtkPiecewiseRayCastImageFilter defines it.
-void PixelRay(const MeshCase& m, int i, int j, double o[3], double d[3])
-{
-  auto sub = [](const double* a, const double* b, double* r) {
-    for (int c = 0; c < 3; ++c)
-    {
-      r[c] = a[c] - b[c];
-    }
-  };
-  auto cross = [](const double* a, const double* b, double* r) {
-    r[0] = a[1] * b[2] - a[2] * b[1];
-    r[1] = a[2] * b[0] - a[0] * b[2];
-    r[2] = a[0] * b[1] - a[1] * b[0];
-  };
-  auto normalize = [](double* a) {
-    const double n = std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
-    for (int c = 0; c < 3; ++c)
-    {
-      a[c] /= n;
-    }
-  };
-  double dop[3], right[3], up2[3];
-  sub(m.Focal, m.Position, dop);
-  normalize(dop);
-  // VTK orthogonalises the view up against the direction of projection.
-  cross(dop, m.Up, right);
-  normalize(right);
-  cross(right, dop, up2);
-  const double xn = 2.0 * (i + 0.5) / m.Size - 1.0, yn = 2.0 * (j + 0.5) / m.Size - 1.0;
-  if (m.Parallel)
-  {
-    for (int c = 0; c < 3; ++c)
-    {
-      o[c] = m.Position[c] + xn * m.Scale * right[c] + yn * m.Scale * up2[c];
-      d[c] = dop[c];
-    }
-  }
-  else
-  {
-    const double t = std::tan(m.Angle * M_PI / 360.0);
-    for (int c = 0; c < 3; ++c)
-    {
-      o[c] = m.Position[c];
-      d[c] = dop[c] + t * (xn * right[c] + yn * up2[c]);
-    }
-    normalize(d);
-  }
-}
-
-/// The length of the ray o + t d, t >= 0, inside box b (slab test).
-double Chord(const double o[3], const double d[3], const Box& b)
-{
-  double t0 = 0.0, t1 = 1e300;
-  for (int c = 0; c < 3; ++c)
-  {
-    if (d[c] == 0.0)
-    {
-      if (o[c] < b.Lo[c] || o[c] > b.Hi[c])
-      {
-        return 0.0;
-      }
-      continue;
-    }
-    double a = (b.Lo[c] - o[c]) / d[c], e = (b.Hi[c] - o[c]) / d[c];
-    if (a > e)
-    {
-      std::swap(a, e);
-    }
-    t0 = std::max(t0, a);
-    t1 = std::min(t1, e);
-  }
-  return std::max(0.0, t1 - t0);
-}
-
 /// alpha = 1 - exp(-Tau * chord) of pixel p's ray through the case's boxes.
 double AnalyticAlpha(const MeshCase& m, int p, double& chord)
 {
   double o3[3], d3[3];
-  PixelRay(m, p % m.Size, p / m.Size, o3, d3);
+  PixelRay(m.Position, m.Focal, m.Up, m.Parallel, m.Parallel ? m.Scale : m.Angle, m.Size, m.Size,
+    p % m.Size, p / m.Size, o3, d3);
   chord = 0.0;
   for (const Box& b : m.Boxes)
   {
-    chord += Chord(o3, d3, b);
+    chord += Chord(o3, d3, b.Lo, b.Hi);
   }
   return -std::expm1(-m.Tau * chord);
 }

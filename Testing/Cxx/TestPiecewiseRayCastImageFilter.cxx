@@ -2,7 +2,7 @@
 // segments computed independently, watertightness on rays through edges and
 // vertices, a camera inside the mesh, a non-convex mesh, cell scalars, array
 // selection, bad input, determinism across runs and thread counts.
-#include "PiecewiseAtlasRegimes.h" // ConstantScene, ConstantProperty
+#include "PiecewiseAtlasRegimes.h" // ConstantScene, ConstantProperty, PixelRay, Chord
 #include "PiecewiseTestUtilities.h"
 #include "vtkCamera.h"
 #include "vtkCellArray.h"
@@ -155,62 +155,11 @@ void Normalize(double a[3])
 // The ray of pixel (i, j), from the camera's parameters (not its matrices).
 void PixelRay(vtkCamera* camera, int w, int h, int i, int j, double o[3], double d[3])
 {
-  double pos[3], fp[3], up[3], dop[3], right[3], up2[3];
-  camera->GetPosition(pos);
-  camera->GetFocalPoint(fp);
-  camera->GetViewUp(up);
-  Sub(fp, pos, dop);
-  Normalize(dop);
-  Cross(dop, up, right);
-  Normalize(right);
-  Cross(right, dop, up2);
-  const double aspect = double(w) / h;
-  const double xn = 2.0 * (i + 0.5) / w - 1.0, yn = 2.0 * (j + 0.5) / h - 1.0;
-  if (camera->GetParallelProjection())
-  {
-    const double s = camera->GetParallelScale();
-    for (int c = 0; c < 3; ++c)
-    {
-      o[c] = pos[c] + xn * s * aspect * right[c] + yn * s * up2[c];
-      d[c] = dop[c];
-    }
-  }
-  else
-  {
-    const double t = std::tan(camera->GetViewAngle() * M_PI / 360.0);
-    for (int c = 0; c < 3; ++c)
-    {
-      o[c] = pos[c];
-      d[c] = dop[c] + t * (xn * aspect * right[c] + yn * up2[c]);
-    }
-    Normalize(d);
-  }
+  const bool parallel = camera->GetParallelProjection() != 0;
+  PiecewiseAtlas::PixelRay(camera->GetPosition(), camera->GetFocalPoint(), camera->GetViewUp(),
+    parallel, parallel ? camera->GetParallelScale() : camera->GetViewAngle(), w, h, i, j, o, d);
 }
-
-// Length of the part t >= 0 of the ray inside the box [lo, hi] (slabs).
-double Chord(const double o[3], const double d[3], const double lo[3], const double hi[3])
-{
-  double t0 = 0.0, t1 = 1e300;
-  for (int c = 0; c < 3; ++c)
-  {
-    if (d[c] == 0.0)
-    {
-      if (o[c] < lo[c] || o[c] > hi[c])
-      {
-        return 0.0;
-      }
-      continue;
-    }
-    double a = (lo[c] - o[c]) / d[c], b = (hi[c] - o[c]) / d[c];
-    if (a > b)
-    {
-      std::swap(a, b);
-    }
-    t0 = std::max(t0, a);
-    t1 = std::min(t1, b);
-  }
-  return std::max(0.0, t1 - t0);
-}
+using PiecewiseAtlas::Chord;
 
 // Independent reference for a small grid of tetrahedra with one-component
 // point scalars: Cyrus-Beck clipping of the ray by the four face planes,
