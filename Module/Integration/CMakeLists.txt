@@ -29,9 +29,10 @@ set(private_headers
   vtkPiecewiseImageCaster.h
   vtkPiecewiseRayIntegratorImpl.h
   vtkPiecewiseRayTraversal.h
-  vtkPiecewiseTetraMesh.h)
-# Not installed: the ray casting behind the filter and the ray-cast function, and
-# the second file of vtkPiecewisePreIntegrator.
+  vtkPiecewiseTetraMesh.h
+  vtkPiecewiseTransferFunctionSource.h)
+# Not installed: the ray casting behind the filter and the ray-cast function,
+# and second files of vtkPiecewisePreIntegrator and vtkPiecewiseTransferFunction.
 set(private_sources
   vtkPiecewiseCameraRays.cxx
   vtkPiecewiseExactPredicates.cxx
@@ -39,7 +40,9 @@ set(private_sources
   # vtkPiecewisePreIntegrator's table choice under a TableTolerance.
   vtkPiecewisePreIntegratorChooser.cxx
   vtkPiecewiseRayTraversal.cxx
-  vtkPiecewiseTetraMesh.cxx)
+  vtkPiecewiseTetraMesh.cxx
+  # vtkPiecewiseTransferFunction's readers of VTK's functions.
+  vtkPiecewiseTransferFunctionSource.cxx)
 
 vtk_module_add_module(Piecewise::Integration
   CLASSES ${classes}
