@@ -247,43 +247,6 @@ bool AddSegment(const vtkPiecewiseTetraMesh& mesh, const RayFrame& ray, vtkIdTyp
 }
 
 //------------------------------------------------------------------------------
-void TracePixel(const vtkPiecewiseTetraMesh& mesh, const vtkPiecewiseCameraRays& view,
-  const Bins& bins, int i, int j, double tMin, double tMax, RaySegments& out)
-{
-  out.Clear();
-  const vtkIdType* begin = nullptr;
-  const vtkIdType* end = nullptr;
-  RayFrame frame;
-  if (!BinnedRay(view, bins, i, j, begin, end, frame))
-  {
-    return;
-  }
-  for (const vtkIdType* it = begin; it != end; ++it)
-  {
-    if (bins.Covers(*it, i, j))
-    {
-      AddSegment(mesh, frame, *it, tMin, tMax, out);
-    }
-  }
-  out.Sort();
-}
-
-//------------------------------------------------------------------------------
-void TraceRay(const vtkPiecewiseTetraMesh& mesh, const double o[3], const double d[3],
-  double tMin, double tMax, RaySegments& out)
-{
-  out.Clear();
-  RayFrame frame;
-  frame.Set(o, d);
-  const vtkIdType nt = mesh.GetNumberOfTetrahedra();
-  for (vtkIdType t = 0; t < nt; ++t)
-  {
-    AddSegment(mesh, frame, t, tMin, tMax, out);
-  }
-  out.Sort();
-}
-
-//------------------------------------------------------------------------------
 bool InFrontOf(const vtkPiecewiseTetraMesh& mesh, const vtkPiecewiseCameraRays& view,
   double startZ)
 {

@@ -13,8 +13,7 @@
  *   their projected boxes (vtkPiecewiseCameraRays::ProjectTetra);
  *   AddSegment() intersects one ray with one tetrahedron and keeps the part
  *   in [tMin, tMax]; RaySegments::Sort() orders them by entry, exit, then
- *   tetrahedron. TracePixel() and TraceRay() are the per-ray forms (binned /
- *   every tetrahedron).
+ *   tetrahedron (vtkPiecewiseImageCaster runs it per tile).
  * - Walk: StartWalk() and WalkSegments() go from tetrahedron to neighbour
  *   (vtkPiecewiseTetraMesh's adjacency) through the faces the ray crosses,
  *   starting where it enters the mesh through a boundary face or in the
@@ -118,19 +117,9 @@ struct RaySegments
 bool AddSegment(const vtkPiecewiseTetraMesh& mesh, const RayFrame& ray, vtkIdType t,
   double tMin, double tMax, RaySegments& out);
 
-/// The sorted segments of pixel (i, j) of `view` in [tMin, tMax], from the
-/// tetrahedra binned in its tile.
-void TracePixel(const vtkPiecewiseTetraMesh& mesh, const vtkPiecewiseCameraRays& view,
-  const Bins& bins, int i, int j, double tMin, double tMax, RaySegments& out);
-
-/// The sorted segments of any ray (origin, direction in the dataset's
-/// frame; t in units of |d|) in [tMin, tMax], testing every tetrahedron.
-void TraceRay(const vtkPiecewiseTetraMesh& mesh, const double o[3], const double d[3],
-  double tMin, double tMax, RaySegments& out);
-
 /**
  * A walk along one ray from tetrahedron to neighbour through the crossed
- * faces: the same segments as TracePixel() (every tetrahedron crossed on
+ * faces: the same segments as the binned test and sort (every tetrahedron crossed on
  * the ray is on exactly one chain of neighbours that starts at a boundary
  * face the ray enters through, or at the tetrahedron where the ray starts),
  * produced front to back and only as far as asked.

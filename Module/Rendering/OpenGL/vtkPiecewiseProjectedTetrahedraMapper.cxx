@@ -298,14 +298,7 @@ bool vtkPiecewiseProjectedTetrahedraMapper::DescribeIntegrator(
   {
     return false; // the integrator reported why; it would add nothing to any ray
   }
-  // The layouts drawn: one component; four dependent ones (RGB direct,
-  // opacity from the fourth); two dependent ones (colour from the first
-  // through the colour function, opacity from the second).
-  state.Layout = described.DataLayout == vtkPiecewiseRayIntegrator::DEPENDENT_RGBA
-    ? vtkPiecewiseSlabGeometry::LAYOUT_RGBA
-    : (described.DataLayout == vtkPiecewiseRayIntegrator::DEPENDENT_LA
-          ? vtkPiecewiseSlabGeometry::LAYOUT_LA
-          : vtkPiecewiseSlabGeometry::LAYOUT_SINGLE);
+  state.Layout = described.DataLayout; // the slab geometry's layouts are the integrator's
   return true;
 }
 
@@ -390,9 +383,9 @@ bool vtkPiecewiseProjectedTetrahedraMapper::ChooseSlabModel(
   // Direct colours (four components) and steps are not the model's.
   double lmax = std::max(fullModel->GetMaximumLuminance(),
     fullColorModel ? fullColorModel->GetMaximumLuminance() : 0.0);
-  for (float v : internals->StepColors)
+  for (size_t k = 0; stepColors && k < internals->StepColors.size(); ++k)
   {
-    lmax = stepColors ? std::max(lmax, double(v)) : lmax;
+    lmax = std::max(lmax, double(internals->StepColors[k]));
   }
   for (int c = 0; state.Layout == vtkPiecewiseSlabGeometry::LAYOUT_RGBA && c < 3; ++c)
   {

@@ -40,7 +40,8 @@
 #ifndef vtkPiecewiseSlabGeometry_h
 #define vtkPiecewiseSlabGeometry_h
 
-#include "vtkPiecewiseTetraMesh.h" // For the tetrahedra of the input
+#include "vtkPiecewiseRayIntegrator.h" // For the data layouts
+#include "vtkPiecewiseTetraMesh.h"     // For the tetrahedra of the input
 #include "vtkType.h"                     // For vtkMTimeType
 
 #include <array>   // For the per-cell records
@@ -55,15 +56,16 @@ class vtkPiecewiseTransferFunction;
 class vtkPiecewiseSlabGeometry
 {
 public:
-  /// The scalars' layouts drawn, as the C++ core reads them: one component;
-  /// four dependent ones (RGB direct, opacity from the fourth); two
-  /// dependent ones (colour from the first through the colour function,
+  /// The scalars' layouts drawn, the integrator's (vtkPiecewiseRayIntegrator::
+  /// Layout, from its description) but independent components: one
+  /// component; four dependent ones (RGB direct, opacity from the fourth);
+  /// two dependent ones (colour from the first through the colour function,
   /// opacity from the second).
   enum Layout
   {
-    LAYOUT_SINGLE = 0,
-    LAYOUT_RGBA = 1,
-    LAYOUT_LA = 2
+    LAYOUT_SINGLE = vtkPiecewiseRayIntegrator::SINGLE,
+    LAYOUT_RGBA = vtkPiecewiseRayIntegrator::DEPENDENT_RGBA,
+    LAYOUT_LA = vtkPiecewiseRayIntegrator::DEPENDENT_LA
   };
   /// Cell data in vec4s (centroid, 4 planes, the scalar's linear form), and
   /// the colours' linear forms of dependent components.
