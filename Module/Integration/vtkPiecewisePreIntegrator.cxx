@@ -67,10 +67,14 @@ vtkPiecewisePreIntegrator::vtkPiecewisePreIntegrator()
   , MaximumLength(0.0)
   , TableTolerance(0.0)
   , MaximumExactShare(0.05)
+  , MeasurementBudget(1 << 27)
   , TableError(0.0)
+  , MeasurementWork(0.0)
+  , MeasurementLimited(false)
   , ExactShare(0.0)
   , NumberOfExactCells(0)
   , ChosenTolerance(0.0)
+  , ChosenBudget(0.0)
   , ProbeData(nullptr)
   , ProbeTime(0)
   , InitializeScalars(nullptr)
@@ -107,6 +111,8 @@ void vtkPiecewisePreIntegrator::ReleaseTables()
   this->TableError = 0.0;
   this->ExactShare = 0.0;
   this->NumberOfExactCells = 0;
+  this->MeasurementWork = 0.0;
+  this->MeasurementLimited = false;
   this->ProbeData = nullptr;
 }
 
@@ -165,6 +171,21 @@ bool vtkPiecewisePreIntegrator::InitializeKernel(vtkVolume* volume, bool modelCh
 }
 
 //------------------------------------------------------------------------------
+void vtkPiecewisePreIntegrator::ScalarAxisRange(double& smin, double& smax) const
+{
+  // The breakpoint range, outside which the model is constant.
+  const vtkPiecewiseTransferFunction& model = this->Functions[0];
+  smin = model.GetMinimumScalar();
+  smax = model.GetMaximumScalar();
+  if (!(smax > smin))
+  {
+    const double half = std::max(0.5, 1e-6 * std::abs(smin));
+    smin -= half;
+    smax += half;
+  }
+}
+
+//------------------------------------------------------------------------------
 bool vtkPiecewisePreIntegrator::BuildTables()
 {
   this->HasTables = false;
@@ -188,14 +209,8 @@ bool vtkPiecewisePreIntegrator::BuildTables()
     return false;
   }
 
-  // Scalar axis: the breakpoint range, outside which the model is constant.
-  double smin = model.GetMinimumScalar(), smax = model.GetMaximumScalar();
-  if (!(smax > smin))
-  {
-    const double half = std::max(0.5, 1e-6 * std::abs(smin));
-    smin -= half;
-    smax += half;
-  }
+  double smin, smax;
+  this->ScalarAxisRange(smin, smax);
   this->TableMinimumScalar = smin;
   this->TableMaximumScalar = smax;
   this->ScalarScale = (n - 1) / (smax - smin);
@@ -476,7 +491,8 @@ void vtkPiecewisePreIntegrator::LookUpOrExact(
 {
   int i, j;
   double fx, fy;
-  this->LocateCell(sf, sb, i, j, fx, fy); // once: the flag and the lookup share the cell
+  this->LocateCell(sf, sb, i, j, fx,
+    fy); // once: the flag and the lookup share the cell
   if (!this->ExactCells.empty() &&
     this->ExactCells[static_cast<size_t>(i) * (this->TableScalarResolution - 1) + j])
   {
@@ -621,9 +637,12 @@ void vtkPiecewisePreIntegrator::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "TableTolerance: " << this->TableTolerance
      << (this->TableTolerance > 0.0 ? "" : " (resolutions as set)") << "\n";
   os << indent << "MaximumExactShare: " << this->MaximumExactShare << "\n";
+  os << indent << "MeasurementBudget: " << this->MeasurementBudget << "\n";
   if (this->ChosenTolerance > 0.0 && this->HasTables)
   {
     os << indent << "TableError: " << this->TableError << "\n";
+    os << indent << "MeasurementWork: " << this->MeasurementWork
+       << (this->MeasurementLimited ? " (limited by the budget)" : "") << "\n";
     os << indent << "ExactCells: " << this->NumberOfExactCells << " (share of the scene's segments "
        << this->ExactShare << ")\n";
   }

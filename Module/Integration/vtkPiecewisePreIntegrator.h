@@ -165,7 +165,7 @@ public:
    * which one fails more, until at most MaximumExactShare of the scene's
    * segments (random chords of up to 1024 of the mapper input's cells, else
    * uniform over the table) fall in exact cells, up to ScalarResolution x
-   * LengthResolution.
+   * LengthResolution, within the MeasurementBudget.
    * The chosen tables are reported by GetTableScalarResolution(),
    * GetTableLengthResolution(), GetTableMemory(), GetTableError() and
    * GetExactShare().
@@ -185,6 +185,48 @@ public:
   vtkGetMacro(MaximumExactShare, double);
   ///@}
 
+  ///@{
+  /**
+   * Under a TableTolerance: the most exact piece integrations (one kernel
+   * call each) the measurement of the cells may spend over all the
+   * resolutions it tries, counted as the upper bound
+   * 2 K sum over measured cells of (samples of row i) (samples of column j)
+   * (1 + breakpoints in intervals i..j). Measuring every breakpoint of a
+   * dense transfer function in every cell would otherwise cost without
+   * bound (a 625-breakpoint function took 8 s at 16^2 x 4, a 256-node map
+   * 55 s up to 256^2 x 32). Within the budget, a cell whose row or column
+   * interval holds more breakpoints than can be afforded is not measured
+   * but integrated exactly (the bound holds: only measured cells are looked
+   * up), and a finer resolution is taken only if the remaining budget
+   * measures it whole. Default 2^27: at most 2 to 19 s on this project's
+   * two-core machine (15 to 140 ns a unit: the low end when many pieces are
+   * constant or transparent and failing cells stop early, the high end when
+   * every piece takes the linear kernel's full path, a smooth 256-node map).
+   * Documentation/adaptive.md has the figures.
+   */
+  vtkSetClampMacro(MeasurementBudget, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(MeasurementBudget, double);
+  ///@}
+
+  /**
+   * Under a TableTolerance: the measurement's work (piece integrations, the
+   * upper bound described at SetMeasurementBudget) over all the
+   * resolutions tried, at most MeasurementBudget. 0 otherwise.
+   */
+  double GetMeasurementWork() const
+  {
+    return this->MeasurementWork;
+  }
+
+  /**
+   * Under a TableTolerance: true when the budget left cells unmeasured (and
+   * so exact) or stopped the resolutions from doubling.
+   */
+  bool GetMeasurementLimited() const
+  {
+    return this->MeasurementLimited;
+  }
+
   /**
    * Under a TableTolerance: the largest measured relative error of the cells
    * that are looked up (at most TableTolerance / 2). 0 otherwise.
@@ -197,7 +239,8 @@ public:
    */
   double GetExactShare() const { return this->ExactShare; }
 
-  /// Number of scalar-grid cells integrated exactly (0 without a TableTolerance).
+  /// Number of scalar-grid cells integrated exactly (0 without a
+  /// TableTolerance).
   vtkIdType GetNumberOfExactCells() const { return this->NumberOfExactCells; }
 
   ///@{
@@ -221,13 +264,13 @@ public:
   /**
    * Read-only view of the built tables, for GPU mappers (valid after
    * Initialize(); empty, and resolutions 0, when no table is built): the mean
-   * attenuation T at [i * N + j] and C / alpha at [((i * N + j) * K + k) * 3 + c],
-   * i front, j back, k length, with N = GetTableScalarResolution() and
-   * K = GetTableLengthResolution(); the length axis is
-   * z = (ln l - GetTableLogMinimumLength()) * GetTableLogLengthScale().
-   * Under a TableTolerance, GetExactCells() flags (non-zero) the cells
-   * [i, i+1] x [j, j+1] at [i * (N - 1) + j] that the CPU path integrates
-   * exactly; it is empty otherwise.
+   * attenuation T at [i * N + j] and C / alpha at [((i * N + j) * K + k) * 3 +
+   * c], i front, j back, k length, with N = GetTableScalarResolution() and K =
+   * GetTableLengthResolution(); the length axis is z = (ln l -
+   * GetTableLogMinimumLength()) * GetTableLogLengthScale(). Under a
+   * TableTolerance, GetExactCells() flags (non-zero) the cells [i, i+1] x [j,
+   * j+1] at [i * (N - 1) + j] that the CPU path integrates exactly; it is empty
+   * otherwise.
    */
   const std::vector<float>& GetMeanTauTable() const { return this->MeanTau; }
   const std::vector<float>& GetColorPerOpacityTable() const { return this->ColorPerOpacity; }
@@ -246,14 +289,16 @@ public:
    */
   size_t GetTableMemory() const;
 
-  /// As the base class; also releases the tables when the integrator ends up invalid.
+  /// As the base class; also releases the tables when the integrator ends up
+  /// invalid.
   void Initialize(vtkVolume* volume, vtkDataArray* scalars) override;
 
   void Integrate(vtkDoubleArray* intersectionLengths, vtkDataArray* nearIntersections,
     vtkDataArray* farIntersections, float color[4]) override;
 
 protected:
-  /// First length sample relative to the maximum length (the log axis spans 1e4).
+  /// First length sample relative to the maximum length (the log axis spans
+  /// 1e4).
   static constexpr double MinimumLengthRatio = 1e-4;
 
   vtkPiecewisePreIntegrator();
@@ -264,6 +309,9 @@ protected:
   /// The automatic maximum length (see SetMaximumLength), > 0.
   double ComputeMaximumLength(vtkVolume* volume);
 
+  /// The scalar axis of the tables: the model's breakpoint range (a single
+  /// breakpoint widened to +-0.5 around it).
+  void ScalarAxisRange(double& smin, double& smax) const;
   /// Fill the tables for the current model and table parameters.
   bool BuildTables();
   void ReleaseTables();
@@ -284,10 +332,14 @@ protected:
   /// The exact kernel over the model's pieces, composited under acc.
   void IntegrateExactly(double length, double sf, double sb, double acc[4]) const;
 
-  /// Under a TableTolerance: choose and build the tables (see SetTableTolerance).
+  /// Under a TableTolerance: choose and build the tables (see
+  /// SetTableTolerance).
   bool ChooseTables(vtkVolume* volume, double maximumLength, bool modelChanged);
-  /// Flag the cells that fail the tolerance; returns the cells' errors.
-  void MeasureCells(double tolerance, std::vector<float>& nodeError, std::vector<float>& midError);
+  /// Flag the cells that fail the tolerance and those not measured (a row
+  /// or column interval with more than `inner` breakpoints inside: error
+  /// HUGE_VAL); returns the cells' errors.
+  void MeasureCells(
+    double tolerance, int inner, std::vector<float>& nodeError, std::vector<float>& midError);
   /// (front scalar, back scalar, length) of the scene's probe segments.
   void SceneProbes(vtkVolume* volume, double maximumLength, std::vector<double>& probes);
 
@@ -296,14 +348,18 @@ protected:
   double MaximumLength;
   double TableTolerance;
   double MaximumExactShare;
+  double MeasurementBudget;
 
   // Results of the tolerance-driven choice.
   double TableError;
+  double MeasurementWork;
+  bool MeasurementLimited;
   double ExactShare;
   vtkIdType NumberOfExactCells;
   std::vector<unsigned char> ExactCells; // [i * (N - 1) + j], non-zero: exact
   // What the choice was made for (rebuilt only when one changes).
   double ChosenTolerance;
+  double ChosenBudget;
   vtkObject* ProbeData;
   vtkMTimeType ProbeTime;
   vtkDataArray* InitializeScalars; // valid during Initialize() only

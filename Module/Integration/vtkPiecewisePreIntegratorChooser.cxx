@@ -17,6 +17,7 @@
 
 #include <algorithm>
 #include <array>
+#include <climits>
 #include <cmath>
 #include <random>
 
@@ -116,9 +117,68 @@ void vtkPiecewisePreIntegrator::SceneProbes(
   }
 }
 
+namespace
+{
+// The ends of interval c of m on the table's scalar axis [smin, smax].
+double GridScalar(double smin, double smax, int m, int c)
+{
+  return c == m ? smax : smin + (smax - smin) * c / m;
+}
+
+// The breakpoints strictly inside each of the m intervals of [smin, smax]:
+// indices first[c] .. first[c] + count[c] - 1.
+void InnerBreakpoints(const vtkPiecewiseTransferFunction& model, double smin, double smax, int m,
+  std::vector<int>& first, std::vector<int>& count)
+{
+  first.assign(m, 0);
+  count.assign(m, 0);
+  const int nb = model.GetNumberOfBreakpoints();
+  int b = 0;
+  for (int c = 0; c < m; ++c)
+  {
+    const double a = GridScalar(smin, smax, m, c), z = GridScalar(smin, smax, m, c + 1);
+    while (b < nb && model.GetBreakpoint(b) <= a)
+    {
+      ++b;
+    }
+    int q = b;
+    while (q < nb && model.GetBreakpoint(q) < z)
+    {
+      ++q;
+    }
+    first[c] = b;
+    count[c] = q - b;
+  }
+}
+
+// The measurement's work in exact piece integrations when only the
+// intervals with at most `inner` breakpoints inside are sampled (their 3
+// grid samples and those breakpoints): an upper bound (early exits cut it),
+// sum over measured cells (i, j) of samples_i samples_j 2 nk (1 + the
+// breakpoints in intervals min(i, j)..max(i, j), which a segment between
+// them crosses at most). O(m) with prefix sums P: for i <= j the pieces are
+// 1 + P[j + 1] - P[i], so the sum over i <= j is
+// sum_j a_j ((1 + P[j + 1]) sum_{i<=j} a_i - sum_{i<=j} a_i P[i]).
+double MeasurementWorkOf(const std::vector<int>& count, int nk, int inner)
+{
+  double prefix = 0.0, sumA = 0.0, sumAP = 0.0, upper = 0.0, diagonal = 0.0;
+  for (int c : count)
+  {
+    const double a = c <= inner ? 3.0 + c : 0.0;
+    sumA += a;
+    sumAP += a * prefix;
+    const double next = prefix + c;
+    upper += a * ((1.0 + next) * sumA - sumAP);
+    diagonal += a * a * (1.0 + c);
+    prefix = next;
+  }
+  return 2.0 * nk * (2.0 * upper - diagonal);
+}
+} // namespace
+
 //------------------------------------------------------------------------------
 void vtkPiecewisePreIntegrator::MeasureCells(
-  double tolerance, std::vector<float>& nodeError, std::vector<float>& midError)
+  double tolerance, int inner, std::vector<float>& nodeError, std::vector<float>& midError)
 {
   const vtkPiecewiseTransferFunction& model = this->Functions[0];
   const int n = this->TableScalarResolution, nk = this->TableLengthResolution, m = n - 1;
@@ -128,19 +188,20 @@ void vtkPiecewisePreIntegrator::MeasureCells(
   // Sample scalars of each grid interval: its ends, its midpoint and the
   // breakpoints inside it, where a kink or a narrow feature of the transfer
   // function puts the interpolation error that the midpoint does not see.
+  // An interval with more breakpoints than the budget affords gets none:
+  // its cells are not measured.
   std::vector<std::vector<double>> axis(m);
-  int b = 0;
-  const int nb = model.GetNumberOfBreakpoints();
+  std::vector<int> first, count;
+  InnerBreakpoints(model, smin, smax, m, first, count);
   for (int c = 0; c < m; ++c)
   {
-    const double a = smin + (smax - smin) * c / m;
-    const double z = c + 1 == m ? smax : smin + (smax - smin) * (c + 1) / m;
-    axis[c] = { a, 0.5 * (a + z), z };
-    while (b < nb && model.GetBreakpoint(b) <= a)
+    if (count[c] > inner)
     {
-      ++b;
+      continue;
     }
-    for (int q = b; q < nb && model.GetBreakpoint(q) < z; ++q)
+    const double a = GridScalar(smin, smax, m, c), z = GridScalar(smin, smax, m, c + 1);
+    axis[c] = { a, 0.5 * (a + z), z };
+    for (int q = first[c]; q < first[c] + count[c]; ++q)
     {
       axis[c].push_back(model.GetBreakpoint(q));
     }
@@ -185,6 +246,11 @@ void vtkPiecewisePreIntegrator::MeasureCells(
     {
       const std::vector<double>& xs = axis[cell / m];
       const std::vector<double>& ys = axis[cell % m];
+      if (xs.empty() || ys.empty())
+      {
+        nodeError[cell] = midError[cell] = HUGE_VALF; // not measured: exact
+        continue;
+      }
       double eNode = 0.0, eMid = 0.0;
       for (size_t p = 0; p < xs.size() && eNode <= limit; ++p)
       {
@@ -241,8 +307,8 @@ bool vtkPiecewisePreIntegrator::ChooseTables(
     time = std::max(time, this->InitializeScalars->GetMTime());
   }
   if (!modelChanged && this->HasTables && this->ChosenTolerance == this->TableTolerance &&
-    this->TableMaximumLength == maximumLength && this->ProbeData == data &&
-    this->ProbeTime == time)
+    this->ChosenBudget == this->MeasurementBudget && this->TableMaximumLength == maximumLength &&
+    this->ProbeData == data && this->ProbeTime == time)
   {
     return true;
   }
@@ -253,8 +319,36 @@ bool vtkPiecewisePreIntegrator::ChooseTables(
   const int maxN = std::max(16, this->ScalarResolution), maxK = std::max(4, this->LengthResolution);
   int n = std::min(16, maxN), nk = std::min(4, maxK);
   std::vector<float> nodeError, midError;
+  // The measurement's work at a resolution with the intervals holding more
+  // than `inner` breakpoints left unmeasured (INT_MAX: every interval).
+  double axisMin, axisMax;
+  this->ScalarAxisRange(axisMin, axisMax);
+  std::vector<int> first, inside;
+  auto work = [&](int sn, int snk, int inner) {
+    InnerBreakpoints(this->Functions[0], axisMin, axisMax, sn - 1, first, inside);
+    return MeasurementWorkOf(inside, snk, inner);
+  };
+  this->MeasurementWork = 0.0;
+  this->MeasurementLimited = false;
+
+  // The first resolution measures the intervals with at most as many
+  // breakpoints as the budget affords (the others' cells are exact).
+  int inner = INT_MAX;
+  if (work(n, nk, inner) > this->MeasurementBudget)
+  {
+    this->MeasurementLimited = true;
+    int lo = -1, hi = *std::max_element(inside.begin(),
+                   inside.end()); // lo fits, hi does not
+    while (hi - lo > 1)
+    {
+      const int mid = lo + (hi - lo) / 2;
+      (work(n, nk, mid) <= this->MeasurementBudget ? lo : hi) = mid;
+    }
+    inner = lo;
+  }
   for (;;)
   {
+    this->MeasurementWork += work(n, nk, inner);
     this->TableScalarResolution = n;
     this->TableLengthResolution = nk;
     this->TableMaximumLength = maximumLength;
@@ -262,7 +356,7 @@ bool vtkPiecewisePreIntegrator::ChooseTables(
     {
       return false;
     }
-    this->MeasureCells(tolerance, nodeError, midError);
+    this->MeasureCells(tolerance, inner, nodeError, midError);
     // Share of the probes on exact cells, by cause: failing at a length
     // sample (the scalar grid is too coarse) or only between them.
     const double smin = this->TableMinimumScalar, smax = this->TableMaximumScalar;
@@ -286,21 +380,39 @@ bool vtkPiecewisePreIntegrator::ChooseTables(
     }
     const double share = count ? static_cast<double>(byScalar + byLength) / count : 0.0;
     this->ExactShare = share;
-    const bool canN = n < maxN, canK = nk < maxK;
-    if (share <= this->MaximumExactShare || !(canN || canK))
+    if (share <= this->MaximumExactShare || inner != INT_MAX)
     {
-      break;
+      break; // good enough, or a first resolution the budget already cut
     }
-    if (canN && (byScalar >= byLength || !canK))
+    // Double the axis whose failures hold more of the probes; if the
+    // remaining budget cannot measure that resolution whole (one with cells
+    // left unmeasured would throw away cells this one serves), the other.
+    const bool scalarFirst = byScalar >= byLength;
+    const int candidates[2][2] = { { std::min(2 * n, maxN), nk }, { n, std::min(2 * nk, maxK) } };
+    bool climbed = false;
+    for (int c = 0; c < 2 && !climbed; ++c)
     {
-      n = std::min(2 * n, maxN);
+      const int* next = candidates[scalarFirst ? c : 1 - c];
+      if (next[0] == n && next[1] == nk)
+      {
+        continue; // that axis is at its cap
+      }
+      if (work(next[0], next[1], INT_MAX) > this->MeasurementBudget - this->MeasurementWork)
+      {
+        this->MeasurementLimited = true;
+        continue;
+      }
+      n = next[0];
+      nk = next[1];
+      climbed = true;
     }
-    else
+    if (!climbed)
     {
-      nk = std::min(2 * nk, maxK);
+      break; // both axes capped or unaffordable: this resolution's tables stand
     }
   }
   this->ChosenTolerance = tolerance;
+  this->ChosenBudget = this->MeasurementBudget;
   this->ProbeData = data;
   this->ProbeTime = time;
   return true;

@@ -104,7 +104,9 @@ void CheckScene(const char* name, vtkDataSet* data, vtkVolumeProperty* property,
               << "^2 x " << pre->GetTableLengthResolution() << " (" << pre->GetTableMemory()
               << " bytes), " << pre->GetNumberOfExactCells() << " exact cells (share "
               << pre->GetExactShare() << "), measured " << pre->GetTableError()
-              << ", max pixel error " << fworst << "\n";
+              << ", measurement work " << pre->GetMeasurementWork()
+              << (pre->GetMeasurementLimited() ? " (limited)" : "") << ", max pixel error "
+              << fworst << "\n";
     Check(fworst <= tol, std::string(name) + ": Pre within TableTolerance " + std::to_string(tol));
     Check(pre->GetTableError() <= 0.5 * tol, std::string(name) + ": Pre's looked-up cells within half the tolerance");
     if (adaptive->GetNumberOfSimplifiedBreakpoints() <

@@ -2,7 +2,8 @@
 // vtkPiecewiseLinearIntegrator: accuracy over random segments and its fall
 // with the scalar resolution, thin and long segments, outside the range,
 // table memory, progress events and rebuilds, the automatic maximum length,
-// the multi-component fallback and an empty opacity function.
+// the multi-component fallback, an empty opacity function, and the table
+// choice from a tolerance within its measurement budget.
 #include "PiecewiseTestUtilities.h"
 #include "vtkCallbackCommand.h"
 #include "vtkColorTransferFunction.h"
@@ -10,6 +11,7 @@
 #include "vtkDoubleArray.h"
 #include "vtkNew.h"
 #include "vtkPiecewiseFunction.h"
+#include "vtkPiecewiseIntegratorDescription.h"
 #include "vtkPiecewiseLinearIntegrator.h"
 #include "vtkPiecewisePreIntegrator.h"
 #include "vtkPoints.h"
@@ -329,7 +331,8 @@ int TestPiecewisePreIntegrator(int, char*[])
     }
   }
 
-  // 8. The error falls with the scalar resolution; a changed resolution rebuilds.
+  // 8. The error falls with the scalar resolution; a changed resolution
+  // rebuilds.
   pre->SetScalarResolution(64);
   pre->Initialize(volume, scalars);
   Check(events.Progress == 256 + 64 && events.Start == 2, "a new resolution rebuilds");
@@ -472,22 +475,57 @@ int TestPiecewisePreIntegrator(int, char*[])
   // TableTolerance, the margin the pixel bound takes. Cells that fail are
   // integrated exactly.
   {
-    double lmaxLum = 0.0;
-    for (int i = 0; i <= 100; ++i)
-    {
-      double rgb[3];
-      color->GetColor(i / 100.0, rgb);
-      lmaxLum = std::max({ lmaxLum, rgb[0], rgb[1], rgb[2] });
-    }
-    auto relative = [&](const double a[4], const double b[4]) {
-      const double da = std::abs(a[3] - b[3]);
-      double e = da;
-      for (int c = 0; c < 3; ++c)
+    // The largest relative error (P.1) of `chosen` against `reference` at
+    // 4 x 4 interior points of every cell, random lengths, separately over
+    // the looked-up and the exact cells.
+    auto sampleCells = [&](vtkPiecewisePreIntegrator* chosen,
+                           vtkPiecewiseLinearIntegrator* reference,
+                           vtkColorTransferFunction* colors, double& worst, double& worstExact) {
+      double lmaxLum = 0.0;
+      for (int i = 0; i <= 1000; ++i)
       {
-        e = std::max(e, std::abs(a[c] - b[c]) + lmaxLum * da);
+        double rgb[3], r[2];
+        colors->GetRange(r);
+        colors->GetColor(r[0] + (r[1] - r[0]) * i / 1000.0, rgb);
+        lmaxLum = std::max({ lmaxLum, rgb[0], rgb[1], rgb[2] });
       }
-      // float output: 1e-7 relative rounding of either result.
-      return e <= 1e-7 * std::max(a[3], b[3]) ? 0.0 : (b[3] > 0.0 ? e / b[3] : HUGE_VAL);
+      auto relative = [&](const double a[4], const double b[4]) {
+        const double da = std::abs(a[3] - b[3]);
+        double e = da;
+        for (int c = 0; c < 3; ++c)
+        {
+          e = std::max(e, std::abs(a[c] - b[c]) + lmaxLum * da);
+        }
+        // float output: 1e-7 relative rounding of either result.
+        return e <= 1e-7 * std::max(a[3], b[3]) ? 0.0 : (b[3] > 0.0 ? e / b[3] : HUGE_VAL);
+      };
+      const int n = chosen->GetTableScalarResolution();
+      const std::vector<unsigned char>& exactCells = chosen->GetExactCells();
+      double range[2];
+      chosen->GetTableScalarRange(range);
+      const double l0 = chosen->GetEffectiveMaximumLength() * 1e-6;
+      const double l1 = chosen->GetEffectiveMaximumLength();
+      worst = worstExact = 0.0;
+      for (int i = 0; i + 1 < n; ++i)
+      {
+        for (int j = 0; j + 1 < n; ++j)
+        {
+          for (int p = 0; p < 16; ++p)
+          {
+            const double x =
+              range[0] + (range[1] - range[0]) * (i + 0.125 + 0.25 * (p % 4)) / (n - 1);
+            const double y =
+              range[0] + (range[1] - range[0]) * (j + 0.125 + 0.25 * (p / 4)) / (n - 1);
+            const double length = l0 * std::pow(l1 / l0, uniform(rng));
+            double a[4], b[4];
+            Run(chosen, { length, x, y }, a);
+            Run(reference, { length, x, y }, b);
+            const double e = relative(a, b);
+            double& into = exactCells[static_cast<size_t>(i) * (n - 1) + j] ? worstExact : worst;
+            into = std::max(into, e);
+          }
+        }
+      }
     };
     size_t previousMemory = 0;
     for (double tol : { 1.0 / 512, 1.0 / 64 })
@@ -508,56 +546,41 @@ int TestPiecewisePreIntegrator(int, char*[])
       std::cout << "TableTolerance " << tol << ": " << n << "^2 x " << nk << ", "
                 << chosen->GetTableMemory() << " bytes, " << chosen->GetNumberOfExactCells()
                 << " exact cells, share " << chosen->GetExactShare() << ", measured "
-                << chosen->GetTableError() << ", chosen in " << chooseSeconds << " s\n";
+                << chosen->GetTableError() << ", measurement work " << chosen->GetMeasurementWork()
+                << (chosen->GetMeasurementLimited() ? " (limited)" : "") << ", chosen in "
+                << chooseSeconds << " s\n";
       Check(chosen->IsValid() && n >= 16 && n <= 256 && nk >= 4 && nk <= 32,
-        "resolutions chosen within 16..ScalarResolution and 4..LengthResolution");
+            "resolutions chosen within 16..ScalarResolution and "
+            "4..LengthResolution");
       Check(exactCells.size() == static_cast<size_t>(n - 1) * (n - 1),
-        "one exact-cell flag per grid cell");
+            "one exact-cell flag per grid cell");
       Check(chosen->GetTableMemory() ==
-          4u * static_cast<size_t>(n) * n * (1u + 3u * nk) + exactCells.size(),
-        "memory reported with the flags");
-      Check(chosen->GetTableError() <= 0.5 * tol, "the looked-up cells' measured error is within half the tolerance");
+              4u * static_cast<size_t>(n) * n * (1u + 3u * nk) + exactCells.size(),
+            "memory reported with the flags");
+      Check(chosen->GetTableError() <= 0.5 * tol,
+            "the looked-up cells' measured error is within half the tolerance");
       Check(chosen->GetNumberOfExactCells() > 0,
-        "the opacity-1 node (infinite tau) leaves cells no lookup can serve within a relative tolerance");
-      Check(chosen->GetExactShare() <= 0.05 || (n == 256 && nk == 32),
-        "the chooser refines until at most 5 % of the probes are exact, or reaches the cap");
+            "the opacity-1 node (infinite tau) leaves cells no lookup can "
+            "serve within a relative tolerance");
+      Check(chosen->GetExactShare() <= 0.05 || (n == 256 && nk == 32) ||
+              chosen->GetMeasurementLimited(),
+            "the chooser refines until at most 5 % of the probes are exact, or "
+            "reaches the cap or "
+            "the budget");
+      Check(chosen->GetMeasurementWork() > 0.0 &&
+              chosen->GetMeasurementWork() <= chosen->GetMeasurementBudget(),
+            "the measurement stays within its budget");
       Check(previousMemory == 0 || chosen->GetTableMemory() <= previousMemory,
-        "a looser tolerance does not need more memory");
+            "a looser tolerance does not need more memory");
       previousMemory = chosen->GetTableMemory();
       const int builds = log.End;
       chosen->Initialize(volume, scalars);
       Check(log.End == builds, "a second Initialize keeps the chosen tables");
 
-      double range[2];
-      chosen->GetTableScalarRange(range);
-      const double l0 = chosen->GetEffectiveMaximumLength() * 1e-6;
-      const double l1 = chosen->GetEffectiveMaximumLength();
-      double worst = 0.0, worstExact = 0.0;
-      for (int i = 0; i + 1 < n; ++i)
-      {
-        for (int j = 0; j + 1 < n; ++j)
-        {
-          for (int p = 0; p < 16; ++p)
-          {
-            const double x = range[0] + (range[1] - range[0]) * (i + 0.125 + 0.25 * (p % 4)) / (n - 1);
-            const double y = range[0] + (range[1] - range[0]) * (j + 0.125 + 0.25 * (p / 4)) / (n - 1);
-            const double length = l0 * std::pow(l1 / l0, uniform(rng));
-            double a[4], b[4];
-            Run(chosen, { length, x, y }, a);
-            Run(exact, { length, x, y }, b);
-            const double e = relative(a, b);
-            if (exactCells[static_cast<size_t>(i) * (n - 1) + j])
-            {
-              worstExact = std::max(worstExact, e);
-            }
-            else
-            {
-              worst = std::max(worst, e);
-            }
-          }
-        }
-      }
-      std::cout << "  dense sampling: looked-up cells " << worst << ", exact cells " << worstExact << "\n";
+      double worst, worstExact;
+      sampleCells(chosen, exact, color, worst, worstExact);
+      std::cout << "  dense sampling: looked-up cells " << worst << ", exact cells " << worstExact
+                << "\n";
       Check(worst <= tol, "a dense sampling of the looked-up cells stays within the tolerance");
       Check(worstExact == 0.0, "exact cells are integrated exactly");
     }
@@ -567,8 +590,86 @@ int TestPiecewisePreIntegrator(int, char*[])
     back->SetTableTolerance(0.0);
     back->Initialize(volume, scalars);
     Check(back->GetTableScalarResolution() == 256 && back->GetTableLengthResolution() == 32 &&
-        back->GetExactCells().empty() && back->GetNumberOfExactCells() == 0,
-      "TableTolerance 0 returns to the set resolutions, every cell looked up");
+            back->GetExactCells().empty() && back->GetNumberOfExactCells() == 0,
+          "TableTolerance 0 returns to the set resolutions, every cell looked "
+          "up");
+
+    // A transfer function dense over a third of its range (550 colour
+    // nodes of a random walk there, 50 of a smooth curve over the rest,
+    // opacity at every third) under a small measurement budget (unlimited,
+    // its measurement would cost 5.5e9 at 64^2 x 8): the work stays within it,
+    // the cells it cannot afford are exact, and the looked-up ones still
+    // meet the tolerance. With no budget, no cell is measured and every
+    // segment is exact.
+    vtkNew<vtkColorTransferFunction> denseColor;
+    vtkNew<vtkPiecewiseFunction> denseOpacity;
+    double walk[4] = { 0.5, 0.5, 0.5, 0.5 };
+    for (int i = 0; i < 600; ++i)
+    {
+      const double x = i < 550 ? 0.3 * i / 550.0 : 0.3 + 0.7 * (i - 550) / 49.0;
+      for (int c = 0; c < 4; ++c)
+      {
+        walk[c] = i < 550 ? std::min(1.0, std::max(0.0, walk[c] + 0.2 * (uniform(rng) - 0.5)))
+                          : 0.5 + 0.4 * std::sin(3.0 * x + c);
+      }
+      denseColor->AddRGBPoint(x, walk[0], walk[1], walk[2]);
+      if (i % 3 == 0)
+      {
+        denseOpacity->AddPoint(x, walk[3]);
+      }
+    }
+    vtkNew<vtkVolumeProperty> denseProperty;
+    denseProperty->SetColor(denseColor);
+    denseProperty->SetScalarOpacity(denseOpacity);
+    denseProperty->SetScalarOpacityUnitDistance(1.0);
+    vtkNew<vtkVolume> denseVolume;
+    denseVolume->SetProperty(denseProperty);
+    vtkNew<vtkPiecewiseLinearIntegrator> denseExact;
+    denseExact->Initialize(denseVolume, scalars);
+    for (double budget : { 0.0, std::ldexp(1.0, 22) })
+    {
+      vtkNew<vtkPiecewisePreIntegrator> dense;
+      dense->SetScalarResolution(64);
+      dense->SetLengthResolution(8);
+      dense->SetTableTolerance(1.0 / 64);
+      dense->SetMeasurementBudget(budget);
+      const auto d0 = std::chrono::steady_clock::now();
+      dense->Initialize(denseVolume, scalars);
+      const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - d0).count();
+      const int n = dense->GetTableScalarResolution();
+      double worst, worstExact;
+      sampleCells(dense, denseExact, denseColor, worst, worstExact);
+      std::cout << "dense function ("
+                << dense->GetTransferFunctionModel(0)->GetNumberOfBreakpoints()
+                << " breakpoints), budget " << budget << ": " << n << "^2 x "
+                << dense->GetTableLengthResolution() << ", " << dense->GetNumberOfExactCells()
+                << " exact cells, share " << dense->GetExactShare() << ", work "
+                << dense->GetMeasurementWork() << ", " << seconds
+                << " s; dense sampling: looked-up " << worst << ", exact " << worstExact << "\n";
+      Check(dense->IsValid() && dense->GetMeasurementLimited(),
+            "a dense function under a small budget: the measurement is limited");
+      Check(dense->GetMeasurementWork() <= budget,
+            "the dense function's measurement within its budget");
+      Check(worst <= 1.0 / 64 && worstExact == 0.0,
+            "under a limited measurement the looked-up cells meet the "
+            "tolerance, the others are exact");
+      if (budget == 0.0)
+      {
+        Check(n == 16 && dense->GetNumberOfExactCells() == 15 * 15 && dense->GetExactShare() == 1.0,
+              "no budget: nothing measured, every cell exact at the first "
+              "resolution");
+        vtkPiecewiseIntegratorDescription description;
+        dense->Describe(description);
+        Check(description.Kernel == vtkPiecewiseRayIntegrator::KERNEL_LINEAR,
+              "no budget: the description names the exact kernel");
+      }
+      else
+      {
+        Check(dense->GetNumberOfExactCells() < static_cast<vtkIdType>(n - 1) * (n - 1),
+              "a budget of 2^22 measures some cells of the dense function");
+      }
+    }
   }
 
   // 12. An empty opacity function: invalid, the colour is left alone.

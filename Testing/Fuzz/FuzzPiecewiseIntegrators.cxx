@@ -106,10 +106,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
   }
 
   // Every integrator of the registry, at its defaults but two: full
-  // pre-integration with tables chosen from a tolerance (small caps keep a
-  // run short; the chooser, its measurement and the exact cells are what is
-  // exercised), and no reference (an adaptive quadrature to 1e-12 per piece
-  // takes seconds on the fuzzer's wildest functions).
+  // pre-integration with tables chosen from a tolerance (small caps and
+  // budget keep a run short; the chooser, its measurement and the exact cells
+  // are what is exercised), and no reference (an adaptive quadrature to 1e-12
+  // per piece takes seconds on the fuzzer's wildest functions).
   std::vector<vtkSmartPointer<vtkPiecewiseRayIntegrator>> integrators;
   for (int i = 0; i < vtkPiecewiseRayIntegrator::GetNumberOfIntegratorNames(); ++i)
   {
@@ -125,6 +125,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
       pre->SetLengthResolution(8);
       const int t = in.Byte();
       pre->SetTableTolerance(t % 4 == 0 ? 0.0 : std::ldexp(1.0, -(1 + t % 20)));
+      // A small measurement budget (2^10 .. 2^20 piece integrations): the
+      // limited paths are explored and a dense function costs a run at most
+      // a fraction of a second.
+      pre->SetMeasurementBudget(std::ldexp(1.0, 10 + in.Byte() % 11));
       integrators.push_back(pre);
       continue;
     }
