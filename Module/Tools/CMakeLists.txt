@@ -13,6 +13,7 @@ const char* const PiecewiseColorMapPresetsJSON = R\"json(@piecewise_presets_text
 
 # Scene files, default views and colour maps, shared by the tools and the tests.
 add_library(PiecewiseToolsScene STATIC PiecewiseScene.cxx PiecewiseColorMaps.cxx
+  PiecewiseConstantScene.cxx
   "${CMAKE_CURRENT_BINARY_DIR}/PiecewiseColorMapPresets.cxx")
 target_include_directories(PiecewiseToolsScene PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(PiecewiseToolsScene PUBLIC
@@ -73,7 +74,7 @@ add_library(PiecewiseToolsAtlas STATIC
   PiecewiseAtlasSandbox.cxx PiecewiseAtlasSegmentRegimes.cxx)
 target_include_directories(PiecewiseToolsAtlas PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(PiecewiseToolsAtlas PUBLIC VTK::CommonCore PRIVATE
-  Piecewise::Integration VTK::CommonDataModel VTK::CommonExecutionModel VTK::RenderingCore
+  PiecewiseToolsScene Piecewise::Integration VTK::CommonDataModel VTK::CommonExecutionModel VTK::RenderingCore
   VTK::RenderingOpenGL2 VTK::RenderingVolume VTK::RenderingVolumeOpenGL2)
 vtk_module_autoinit(TARGETS PiecewiseToolsAtlas MODULES
   VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)

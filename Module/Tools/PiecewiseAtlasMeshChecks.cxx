@@ -5,6 +5,7 @@
 // vtkPiecewiseRayCastImageFilter (EvaluateMesh) and through VTK's mappers
 // (EvaluateMapper).
 #include "PiecewiseAtlasChecks.h"
+#include "PiecewiseConstantScene.h"
 
 #include "vtkUnstructuredGrid.h"
 
@@ -21,12 +22,12 @@ namespace
 double AnalyticAlpha(const MeshCase& m, int p, double& chord)
 {
   double o3[3], d3[3];
-  PixelRay(m.Position, m.Focal, m.Up, m.Parallel, m.Parallel ? m.Scale : m.Angle, m.Size, m.Size,
+  PiecewiseScene::PixelRay(m.Position, m.Focal, m.Up, m.Parallel, m.Parallel ? m.Scale : m.Angle, m.Size, m.Size,
     p % m.Size, p / m.Size, o3, d3);
   chord = 0.0;
   for (const Box& b : m.Boxes)
   {
-    chord += Chord(o3, d3, b.Lo, b.Hi);
+    chord += PiecewiseScene::Chord(o3, d3, b.Lo, b.Hi);
   }
   return -std::expm1(-m.Tau * chord);
 }

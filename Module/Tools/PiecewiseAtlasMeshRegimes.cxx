@@ -7,6 +7,7 @@
 // mesh whose image must be the same, an all-zero image, filter errors); and
 // the columns of the mapper table (FrontEnds).
 #include "PiecewiseAtlasRegimes.h"
+#include "PiecewiseConstantScene.h"
 
 #include "vtkCellData.h"
 #include "vtkColorTransferFunction.h"
@@ -26,54 +27,6 @@
 
 namespace PiecewiseAtlas
 {
-namespace
-{
-/// A copy of the generated scene at resolution n (its field as point or cell
-/// scalars).
-vtkSmartPointer<vtkUnstructuredGrid> SceneGrid(int n, bool cells)
-{
-  vtkNew<vtkPiecewiseSceneSource> scene;
-  scene->SetResolution(n);
-  scene->SetCellScalars(cells);
-  scene->Update();
-  auto grid = vtkSmartPointer<vtkUnstructuredGrid>::New();
-  grid->DeepCopy(scene->GetOutput());
-  return grid;
-}
-} // namespace
-
-vtkSmartPointer<vtkUnstructuredGrid> ConstantScene(int n, bool cells)
-{
-  auto grid = SceneGrid(n, cells);
-  vtkNew<vtkDoubleArray> field;
-  field->SetName("Field");
-  field->SetNumberOfTuples(cells ? grid->GetNumberOfCells() : grid->GetNumberOfPoints());
-  field->FillValue(0.5);
-  if (cells)
-  {
-    grid->GetCellData()->SetScalars(field);
-  }
-  else
-  {
-    grid->GetPointData()->SetScalars(field);
-  }
-  return grid;
-}
-
-void ConstantProperty(vtkVolumeProperty* p)
-{
-  vtkNew<vtkColorTransferFunction> color;
-  color->AddRGBPoint(0.0, 1.0, 1.0, 1.0);
-  color->AddRGBPoint(1.0, 1.0, 1.0, 1.0);
-  vtkNew<vtkPiecewiseFunction> opacity;
-  opacity->AddPoint(0.0, ConstantTau);
-  opacity->AddPoint(1.0, ConstantTau);
-  p->SetColor(color);
-  p->SetScalarOpacity(opacity);
-  p->SetScalarOpacityUnitDistance(1.0);
-  p->SetInterpolationTypeToLinear();
-}
-
 namespace
 {
 /// A mesh on grid's points and point data whose cells `cell` makes from each
@@ -180,10 +133,10 @@ MeshCase ConstantCase(const std::string& name, const std::string& defined,
   const vtkSmartPointer<vtkUnstructuredGrid>& data, const std::vector<Box>& boxes)
 {
   MeshCase m = Variant(MeshCase(), name, defined, data);
-  m.Property = ConstantProperty;
+  m.Property = PiecewiseScene::ConstantProperty;
   m.ConstantPieces = true;
   m.Boxes = boxes;
-  m.Tau = ConstantTau;
+  m.Tau = PiecewiseScene::ConstantTau;
   return m;
 }
 
@@ -204,7 +157,7 @@ std::vector<MeshCase> MeshCases()
     // 7 x 7 pixels, scale 0.875: pixel centres at multiples of 0.25 in x and
     // y, half of them on grid lines (edges; vertices where both are).
     MeshCase m = ConstantCase("rays through vertices and edges (4³ grid, rays along grid lines)",
-      "α = 1 − e^(−τ·chord) exactly; bound", ConstantScene(4), { cube });
+      "α = 1 − e^(−τ·chord) exactly; bound", PiecewiseScene::ConstantScene(4), { cube });
     SetCamera(m, true, { 0, 0, 5 }, { 0, 0, 0 }, { 0, 1, 0 }, 0.875);
     m.Size = 7;
     cases.push_back(m);
@@ -233,7 +186,7 @@ std::vector<MeshCase> MeshCases()
   }
   {
     MeshCase m = ConstantCase("camera inside the mesh (eye in a cell, perspective)",
-      "from the eye: α exact; bound", ConstantScene(4), { cube });
+      "from the eye: α exact; bound", PiecewiseScene::ConstantScene(4), { cube });
     SetCamera(m, false, { 0.1, 0.2, 0.05 }, { 1.0, 0.6, 0.3 }, { 0, 0, 1 }, 1.0);
     m.Angle = 70;
     m.Size = 12;
@@ -247,14 +200,14 @@ std::vector<MeshCase> MeshCases()
     // The cube without its quarter x > 0, y > 0: three boxes.
     MeshCase m = ConstantCase("non-convex (L-shaped) mesh, rays in, out and in again",
       "α = 1 − e^(−τ·Σ chords); bound",
-      Filtered(ConstantScene(4), [](const double* c) { return !(c[0] > 0 && c[1] > 0); }),
+      Filtered(PiecewiseScene::ConstantScene(4), [](const double* c) { return !(c[0] > 0 && c[1] > 0); }),
       { { { -1, -1, -1 }, { 0, 0, 1 } }, { { 0, -1, -1 }, { 1, 0, 1 } },
         { { -1, 0, -1 }, { 0, 1, 1 } } });
     SetCamera(m, true, { 3, -3, 0.7 }, { 0, 0, 0 }, { 0, 0, 1 }, 1.5);
     cases.push_back(m);
   }
   {
-    auto base = ConstantScene(2);
+    auto base = PiecewiseScene::ConstantScene(2);
     auto grid = vtkSmartPointer<vtkUnstructuredGrid>::New();
     grid->DeepCopy(base);
     // Points of the 2^3 grid: index i + 3 j + 9 k at (-1 + i, -1 + j, -1 + k).
@@ -279,7 +232,7 @@ std::vector<MeshCase> MeshCases()
     MeshCase m;
     m.Name = "inverted (negative orientation) tetrahedra, every other cell";
     m.Defined = "= the consistently oriented mesh";
-    auto base = SceneGrid(3, false);
+    auto base = PiecewiseScene::GeneratedScene(3, false);
     m.Data =
       Recelled(base, [](vtkUnstructuredGrid* out, vtkIdType c, vtkIdType, const vtkIdType* ids) {
         vtkIdType flipped[4] = { ids[1], ids[0], ids[2], ids[3] };
@@ -324,25 +277,25 @@ std::vector<MeshCase> MeshCases()
     MeshCase m = Variant(MeshCase(), "empty input (no points, no cells)",
       "all-zero image, no message", vtkSmartPointer<vtkUnstructuredGrid>::New());
     m.Data->SetPoints(vtkSmartPointer<vtkPoints>::New());
-    m.Property = ConstantProperty;
+    m.Property = PiecewiseScene::ConstantProperty;
     SetCamera(m, true, { 0, 0, 5 }, { 0, 0, 0 }, { 0, 1, 0 }, 1.0);
     m.Size = 8;
     m.ExpectZero = true;
     cases.push_back(m);
     MeshCase n =
-      Variant(m, "no scalars", "all-zero image + 1 filter error", ConstantScene(2));
+      Variant(m, "no scalars", "all-zero image + 1 filter error", PiecewiseScene::ConstantScene(2));
     n.Data->GetPointData()->Initialize();
     n.ExpectFilterErrors = 1;
     cases.push_back(n);
   }
   {
     MeshCase m = Variant(MeshCase(), "cell scalars only (scene field at the centroids)",
-      "constant pieces: every Piecewise kernel within 1e-6", SceneGrid(3, true));
+      "constant pieces: every Piecewise kernel within 1e-6", PiecewiseScene::GeneratedScene(3, true));
     SceneView(m);
     m.ConstantPieces = true;
     cases.push_back(m);
     MeshCase p = Variant(m, "point scalars (scene field, default transfer functions)",
-      "bound vs reference", SceneGrid(3, false));
+      "bound vs reference", PiecewiseScene::GeneratedScene(3, false));
     p.ConstantPieces = false;
     cases.push_back(p);
   }
@@ -359,80 +312,4 @@ std::vector<FrontEnd> FrontEnds()
     { "ZSweep, VTK Linear", ZSWEEP, true },
   };
 }
-//------------------------------------------------------------------------------
-void PixelRay(const double position[3], const double focal[3], const double up[3],
-  bool parallel, double scaleOrAngle, int w, int h, int i, int j, double o[3], double d[3])
-{
-  auto sub = [](const double* a, const double* b, double* r) {
-    for (int c = 0; c < 3; ++c)
-    {
-      r[c] = a[c] - b[c];
-    }
-  };
-  auto cross = [](const double* a, const double* b, double* r) {
-    r[0] = a[1] * b[2] - a[2] * b[1];
-    r[1] = a[2] * b[0] - a[0] * b[2];
-    r[2] = a[0] * b[1] - a[1] * b[0];
-  };
-  auto normalize = [](double* a) {
-    const double n = std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
-    for (int c = 0; c < 3; ++c)
-    {
-      a[c] /= n;
-    }
-  };
-  double dop[3], right[3], up2[3];
-  sub(focal, position, dop);
-  normalize(dop);
-  // VTK orthogonalises the view up against the direction of projection.
-  cross(dop, up, right);
-  normalize(right);
-  cross(right, dop, up2);
-  const double aspect = double(w) / h;
-  const double xn = 2.0 * (i + 0.5) / w - 1.0, yn = 2.0 * (j + 0.5) / h - 1.0;
-  if (parallel)
-  {
-    for (int c = 0; c < 3; ++c)
-    {
-      o[c] = position[c] + xn * scaleOrAngle * aspect * right[c] + yn * scaleOrAngle * up2[c];
-      d[c] = dop[c];
-    }
-  }
-  else
-  {
-    const double t = std::tan(scaleOrAngle * M_PI / 360.0);
-    for (int c = 0; c < 3; ++c)
-    {
-      o[c] = position[c];
-      d[c] = dop[c] + t * (xn * aspect * right[c] + yn * up2[c]);
-    }
-    normalize(d);
-  }
-}
-
-//------------------------------------------------------------------------------
-double Chord(const double o[3], const double d[3], const double lo[3], const double hi[3])
-{
-  double t0 = 0.0, t1 = 1e300;
-  for (int c = 0; c < 3; ++c)
-  {
-    if (d[c] == 0.0)
-    {
-      if (o[c] < lo[c] || o[c] > hi[c])
-      {
-        return 0.0;
-      }
-      continue;
-    }
-    double a = (lo[c] - o[c]) / d[c], e = (hi[c] - o[c]) / d[c];
-    if (a > e)
-    {
-      std::swap(a, e);
-    }
-    t0 = std::max(t0, a);
-    t1 = std::min(t1, e);
-  }
-  return std::max(0.0, t1 - t0);
-}
-
 } // namespace PiecewiseAtlas

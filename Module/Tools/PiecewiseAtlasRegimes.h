@@ -1,9 +1,6 @@
 // Internal to PiecewiseToolsAtlas: what a regime is. The tables themselves
 // are in PiecewiseAtlasSegmentRegimes.cxx (per-segment regimes and the chart's
 // sweeps) and PiecewiseAtlasMeshRegimes.cxx (meshes and VTK's front ends).
-// Outside the library only the constant-opacity scene (ConstantScene,
-// ConstantProperty) and its analytic chords (PixelRay, Chord) are used: by
-// the ray-cast tests.
 #ifndef PiecewiseAtlasRegimes_h
 #define PiecewiseAtlasRegimes_h
 
@@ -104,25 +101,6 @@ struct Box
 {
   double Lo[3], Hi[3];
 };
-
-/// The constant-opacity scene of the analytic chords (the mesh regimes' and
-/// TestPiecewiseRayCastImageFilter's, TestPiecewiseRayCastFunction's): white
-/// emission and opacity ConstantTau per unit distance 1 (ConstantProperty) on
-/// the generated cube [-1, 1]^3 at resolution n with its field replaced by
-/// the constant 0.5, point or cell scalars (ConstantScene). A ray's alpha is
-/// 1 - exp(-ConstantTau * chord) (vtkPiecewiseRayIntegrator::EXTINCTION).
-constexpr double ConstantTau = 0.8;
-vtkSmartPointer<vtkUnstructuredGrid> ConstantScene(int n, bool cells = false);
-void ConstantProperty(vtkVolumeProperty* p);
-
-/// The ray of pixel (i, j) of a w x h image as vtkPiecewiseRayCastImageFilter
-/// casts it, from the camera's parameters (not its matrices): a parallel
-/// camera of the given parallel scale, else a perspective one of the given
-/// view angle (degrees); d is unit.
-void PixelRay(const double position[3], const double focal[3], const double up[3],
-  bool parallel, double scaleOrAngle, int w, int h, int i, int j, double o[3], double d[3]);
-/// The length of the part t >= 0 of the ray o + t d inside the box [lo, hi].
-double Chord(const double o[3], const double d[3], const double lo[3], const double hi[3]);
 
 /// A mesh regime: a small image of a mesh through the filter and the mappers.
 struct MeshCase

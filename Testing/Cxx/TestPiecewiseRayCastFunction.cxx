@@ -12,7 +12,7 @@
 // With --benchmark [--data-dir DIR]: ms per frame (median of 5 after a
 // warm-up) of both functions on the generated scene and on DIR/post.vtk, and
 // their mean 8-bit difference to the float filter.
-#include "PiecewiseAtlasRegimes.h" // ConstantScene, ConstantProperty
+#include "PiecewiseConstantScene.h"
 #include "PiecewiseScene.h"
 #include "PiecewiseTestUtilities.h"
 #include "vtkActor.h"
@@ -64,7 +64,7 @@ using PiecewiseTest::Num;
 
 // White emission, constant opacity Tau per unit distance on the generated
 // cube with a constant field: alpha = 1 - exp(-Tau * chord).
-constexpr double Tau = PiecewiseAtlas::ConstantTau;
+constexpr double Tau = PiecewiseScene::ConstantTau;
 
 // The generated scene at a resolution, with the property it is meant for.
 struct GeneratedScene
@@ -165,9 +165,9 @@ vtkSmartPointer<vtkUnstructuredGridVolumeRayCastFunction> NewFunction(bool bunyk
 // The constant-opacity cube at resolution 4 (grid lines every 0.5).
 struct ConstantCube
 {
-  vtkSmartPointer<vtkUnstructuredGrid> Data = PiecewiseAtlas::ConstantScene(4);
+  vtkSmartPointer<vtkUnstructuredGrid> Data = PiecewiseScene::ConstantScene(4);
   vtkNew<vtkVolumeProperty> Property;
-  ConstantCube() { PiecewiseAtlas::ConstantProperty(this->Property); }
+  ConstantCube() { PiecewiseScene::ConstantProperty(this->Property); }
 };
 
 // The float filter's image (its default integrator, Piecewise's Linear) for

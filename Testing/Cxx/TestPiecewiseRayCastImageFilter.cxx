@@ -2,7 +2,7 @@
 // segments computed independently, watertightness on rays through edges and
 // vertices, a camera inside the mesh, a non-convex mesh, cell scalars, array
 // selection, bad input, determinism across runs and thread counts.
-#include "PiecewiseAtlasRegimes.h" // ConstantScene, ConstantProperty, PixelRay, Chord
+#include "PiecewiseConstantScene.h"
 #include "PiecewiseTestUtilities.h"
 #include "vtkCamera.h"
 #include "vtkCellArray.h"
@@ -50,15 +50,15 @@ using ErrorCounter = PiecewiseTest::EventCounter;
 
 // White emission, constant opacity Tau per unit distance (extinction) on the
 // generated cube with a constant field: alpha = 1 - exp(-Tau * chord).
-using PiecewiseAtlas::ConstantScene;
-constexpr double Tau = PiecewiseAtlas::ConstantTau;
+using PiecewiseScene::ConstantScene;
+constexpr double Tau = PiecewiseScene::ConstantTau;
 
 // The filter rendering `data` through `camera` at w x h with that property.
 vtkSmartPointer<vtkPiecewiseRayCastImageFilter> ConstantFilter(
   vtkDataSet* data, vtkCamera* camera, int w, int h)
 {
   vtkNew<vtkVolumeProperty> property;
-  PiecewiseAtlas::ConstantProperty(property);
+  PiecewiseScene::ConstantProperty(property);
   auto filter = vtkSmartPointer<vtkPiecewiseRayCastImageFilter>::New();
   filter->SetInputData(data);
   filter->SetCamera(camera);
@@ -156,10 +156,10 @@ void Normalize(double a[3])
 void PixelRay(vtkCamera* camera, int w, int h, int i, int j, double o[3], double d[3])
 {
   const bool parallel = camera->GetParallelProjection() != 0;
-  PiecewiseAtlas::PixelRay(camera->GetPosition(), camera->GetFocalPoint(), camera->GetViewUp(),
+  PiecewiseScene::PixelRay(camera->GetPosition(), camera->GetFocalPoint(), camera->GetViewUp(),
     parallel, parallel ? camera->GetParallelScale() : camera->GetViewAngle(), w, h, i, j, o, d);
 }
-using PiecewiseAtlas::Chord;
+using PiecewiseScene::Chord;
 
 // Independent reference for a small grid of tetrahedra with one-component
 // point scalars: Cyrus-Beck clipping of the ray by the four face planes,
@@ -646,7 +646,7 @@ void TestInputs()
   filter->SetInputData(grid);
   filter->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, "Constant");
   vtkNew<vtkVolumeProperty> constantProperty;
-  PiecewiseAtlas::ConstantProperty(constantProperty);
+  PiecewiseScene::ConstantProperty(constantProperty);
   filter->SetVolumeProperty(constantProperty);
   const double worst =
     WorstAgainstChords(filter, camera, std::vector<std::vector<double>>{ { -1, -1, -1, 1, 1, 1 } });
