@@ -18,7 +18,9 @@
 namespace vtkPiecewiseRayTraversal
 {
 using vtkPiecewiseExactPredicates::CrossedFace;
+using vtkPiecewiseExactPredicates::EdgeIndex;
 using vtkPiecewiseExactPredicates::Enters;
+using vtkPiecewiseExactPredicates::Faces;
 using vtkPiecewiseExactPredicates::IntersectTetra;
 using vtkPiecewiseExactPredicates::OrientedEdge;
 using vtkPiecewiseExactPredicates::ToFrame;
@@ -145,6 +147,87 @@ int Step(
 } // namespace
 
 //------------------------------------------------------------------------------
+// The boundary faces of tetrahedron t that some ray of the camera may cross
+// inwards (bit k for face k): the eye (perspective; camera space, the origin) or the view
+// direction (parallel, -z) lies on the face's outer side, the side away from
+// the opposite vertex. A cull, so conservative: a face within a relative
+// 1e-9 of edge-on, or of a flat cell, counts as crossable; the exact entry
+// test (IntersectTetra's signs) decides the rest.
+namespace
+{
+unsigned char EntryFaces(
+  const vtkPiecewiseTetraMesh& mesh, const double* cam, bool parallel, vtkIdType t)
+{
+  const vtkIdType* ids = mesh.GetTetra() + 4 * t;
+  unsigned char faces = 0;
+  for (int k = 0; k < 4; ++k)
+  {
+    if (mesh.GetNeighbor(t, k) >= 0)
+    {
+      continue;
+    }
+    const int(&f)[3] = Faces[k];
+    const double* a = cam + 3 * ids[f[0]];
+    const double* b = cam + 3 * ids[f[1]];
+    const double* c = cam + 3 * ids[f[2]];
+    const double* d = cam + 3 * ids[k];
+    const double u[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
+    const double v[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
+    const double n[3] = { u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
+      u[0] * v[1] - u[1] * v[0] };
+    const double nn = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    // The opposite vertex's side, and the eye's (or the direction's).
+    const double w[3] = { d[0] - a[0], d[1] - a[1], d[2] - a[2] };
+    const double inner = n[0] * w[0] + n[1] * w[1] + n[2] * w[2];
+    const double innerScale = nn * std::sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);
+    double eye, eyeScale;
+    if (parallel)
+    {
+      eye = n[2]; // the side the ray comes from: +z, against the direction -z
+      eyeScale = nn;
+    }
+    else
+    {
+      eye = -(n[0] * a[0] + n[1] * a[1] + n[2] * a[2]);
+      eyeScale = nn * std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
+    }
+    const double eps = 1e-9;
+    if (!(std::abs(inner) > eps * innerScale) || !(std::abs(eye) > eps * eyeScale) ||
+      (inner > 0.0) != (eye > 0.0))
+    {
+      faces |= static_cast<unsigned char>(1 << k); // near-degenerate, or the eye outside it
+    }
+  }
+  return faces;
+}
+
+// The ray's crossing of face k of tetrahedron t, with the arithmetic of
+// IntersectTetra() and the walk's Step() (the same bits), when it enters t
+// there.
+bool EntryHit(const vtkPiecewiseTetraMesh& mesh, const RayFrame& frame, vtkIdType t, int k,
+  FaceHit& hit)
+{
+  const vtkIdType* ids = mesh.GetTetra() + 4 * t;
+  const int(&f)[3] = Faces[k];
+  double x[4], y[4], z[4], value[6];
+  int sign[6];
+  for (int v : f)
+  {
+    ToFrame(frame, mesh.GetPoints() + 3 * ids[v], x[v], y[v], z[v]);
+  }
+  for (int a = 0; a < 3; ++a)
+  {
+    const int i = std::min(f[a], f[(a + 1) % 3]), j = std::max(f[a], f[(a + 1) % 3]);
+    const int e = EdgeIndex[i][j];
+    OrientedEdge(e, ids, x, y, value[e], sign[e]);
+  }
+  int common;
+  return CrossedFace(k, value, sign, ids, z, hit, common) &&
+    Enters(common, mesh.GetOrientation(t));
+}
+} // namespace
+
+//------------------------------------------------------------------------------
 void Bins::Build(const vtkPiecewiseTetraMesh& mesh, const vtkPiecewiseCameraRays& view,
   int tileSize, bool starts, double startZ)
 {
@@ -166,14 +249,17 @@ void Bins::Build(const vtkPiecewiseTetraMesh& mesh, const vtkPiecewiseCameraRays
     }
   });
   this->Ranges.resize(4 * static_cast<size_t>(nt));
+  this->StartFlags.assign(starts ? static_cast<size_t>(nt) : 0, 0);
   std::vector<char> visible(nt);
   vtkSMPTools::For(0, nt, [&](vtkIdType begin, vtkIdType end) {
     for (vtkIdType t = begin; t < end; ++t)
     {
       visible[t] = view.ProjectTetra(cam.data(), tetra + 4 * t, this->Ranges.data() + 4 * t);
-      if (visible[t] && starts && !mesh.IsBoundary(t))
+      if (visible[t] && starts)
       {
-        // Crossing the start plane (conservatively)?
+        // A walk starts in a cell the start plane cuts (conservatively) or
+        // where a ray enters the mesh: at a boundary face some ray can cross
+        // inwards.
         const vtkIdType* ids = tetra + 4 * t;
         double zmin = cam[3 * ids[0] + 2], zmax = zmin, scale = std::abs(zmin);
         for (int k = 1; k < 4; ++k)
@@ -184,7 +270,11 @@ void Bins::Build(const vtkPiecewiseTetraMesh& mesh, const vtkPiecewiseCameraRays
           scale = std::max(scale, std::abs(z));
         }
         const double eps = 1e-9 * std::max(scale, std::abs(startZ));
-        visible[t] = zmin <= startZ + eps && zmax >= startZ - eps;
+        const bool cut = zmin <= startZ + eps && zmax >= startZ - eps;
+        const unsigned char entries =
+          mesh.IsBoundary(t) ? EntryFaces(mesh, cam.data(), view.Parallel, t) : 0;
+        this->StartFlags[t] = static_cast<unsigned char>(entries | (cut ? CutByStart : 0));
+        visible[t] = this->StartFlags[t] != 0;
       }
     }
   });
@@ -285,8 +375,26 @@ void StartWalk(const vtkPiecewiseTetraMesh& mesh, const vtkPiecewiseCameraRays& 
   for (const vtkIdType* it = begin; it != end; ++it)
   {
     const vtkIdType t = *it;
-    if (!bins.Covers(t, i, j) ||
-      !IntersectTetra(walk.Frame, mesh.GetPoints(), mesh.GetTetra() + 4 * t, hits, faces, signs))
+    if (!bins.Covers(t, i, j))
+    {
+      continue;
+    }
+    const unsigned char flags = bins.StartFlags[t];
+    if (!(flags & Bins::CutByStart))
+    {
+      // Only entries through boundary faces: test just those faces.
+      for (int k = 0; k < 4; ++k)
+      {
+        FaceHit hit;
+        if ((flags & (1 << k)) && EntryHit(mesh, walk.Frame, t, k, hit) && hit.T >= tStart &&
+          hit.T < tMax)
+        {
+          walk.Starts.push_back(Walk::Start{ hit.T, t, k });
+        }
+      }
+      continue;
+    }
+    if (!IntersectTetra(walk.Frame, mesh.GetPoints(), mesh.GetTetra() + 4 * t, hits, faces, signs))
     {
       continue;
     }

@@ -60,10 +60,15 @@ struct Bins
   std::vector<int> Ranges;          // i0, i1, j0, j1 per tetrahedron
   std::vector<vtkIdType> TileStart; // tiles + 1 offsets into TileList
   std::vector<vtkIdType> TileList;  // tetrahedra, increasing per tile
+  /// With `starts`, per tetrahedron: bit k (k < 4) for a boundary face k
+  /// some ray may cross inwards, CutByStart for a cell the start plane cuts.
+  std::vector<unsigned char> StartFlags;
+  static constexpr unsigned char CutByStart = 16;
   /**
    * Bin the tetrahedra; with `starts`, only those where a walk may start:
-   * boundary tetrahedra and those that cross the camera-space plane
-   * z = startZ (where the rays start).
+   * those with a boundary face some ray may cross inwards (a conservative
+   * cull of the faces that face away from the eye) and those that cross the
+   * camera-space plane z = startZ (where the rays start).
    */
   void Build(const vtkPiecewiseTetraMesh& mesh, const vtkPiecewiseCameraRays& view,
     int tileSize, bool starts = false, double startZ = 0.0);
