@@ -8,6 +8,7 @@
 #include "vtkDataSet.h"
 #include "vtkPiecewiseIntegratorDescription.h"
 #include "vtkPiecewiseTransferFunction.h"
+#include "vtkSMPTools.h"
 
 #include <algorithm>
 #include <cmath>
@@ -260,7 +261,7 @@ int vtkPiecewiseSlabGeometry::UpdateMesh(
 
 //------------------------------------------------------------------------------
 void vtkPiecewiseSlabGeometry::AppendSlab(
-  const Tet& tet, const Piece& piece, const Piece* colorPiece)
+  const Tet& tet, const Piece& piece, const Piece* colorPiece, SlabBuffers& out) const
 {
   const vtkPiecewiseTransferFunction* model = piece.Model;
   const int j = piece.Interval;
@@ -325,18 +326,18 @@ void vtkPiecewiseSlabGeometry::AppendSlab(
         return c.second;
       }
     }
-    const auto index = static_cast<std::uint32_t>(this->Vertices.size() / this->VertexFloats());
+    const auto index = static_cast<std::uint32_t>(out.Vertices.size() / this->VertexFloats());
     shared.emplace_back(x, index);
     for (int k = 0; k < 3; ++k)
     {
-      this->Vertices.push_back(static_cast<float>(x[k]));
+      out.Vertices.push_back(static_cast<float>(x[k]));
     }
-    this->Vertices.push_back(0.0f);
-    this->Vertices.insert(this->Vertices.end(), data, data + dataFloats);
-    this->Vertices.insert(this->Vertices.end(), extra, extra + 12);
+    out.Vertices.push_back(0.0f);
+    out.Vertices.insert(out.Vertices.end(), data, data + dataFloats);
+    out.Vertices.insert(out.Vertices.end(), extra, extra + 12);
     if (this->MeshLayout == LAYOUT_LA)
     {
-      this->Vertices.insert(this->Vertices.end(), tail, tail + 8);
+      out.Vertices.insert(out.Vertices.end(), tail, tail + 8);
     }
     return index;
   };
@@ -401,7 +402,7 @@ void vtkPiecewiseSlabGeometry::AppendSlab(
   // the span of its segment's two ends: an edge, or a face (the segment then
   // runs along the other field's level line on it).
   auto clip = [&](const std::vector<Corner>& in, int f, double level, double sign) {
-    std::vector<Corner> out;
+    std::vector<Corner> kept;
     for (size_t i = 0; i < in.size(); ++i)
     {
       const Corner& c0 = in[i];
@@ -409,7 +410,7 @@ void vtkPiecewiseSlabGeometry::AppendSlab(
       const double d0 = sign * (c0.V[f] - level), d1 = sign * (c1.V[f] - level);
       if (d0 >= 0.0)
       {
-        out.push_back(c0);
+        kept.push_back(c0);
       }
       if ((d0 >= 0.0) == (d1 >= 0.0))
       {
@@ -428,13 +429,13 @@ void vtkPiecewiseSlabGeometry::AppendSlab(
       }
       if (n == 2)
       {
-        out.push_back(onEdge(span[0], span[1], f, level));
+        kept.push_back(onEdge(span[0], span[1], f, level));
       }
       else if (n == 3)
       {
         const double other = c0.V[1 - f];
-        out.push_back(f == 1 ? onFace(span[0], span[1], span[2], other, level)
-                             : onFace(span[0], span[1], span[2], level, other));
+        kept.push_back(f == 1 ? onFace(span[0], span[1], span[2], other, level)
+                              : onFace(span[0], span[1], span[2], level, other));
       }
       else
       {
@@ -448,10 +449,10 @@ void vtkPiecewiseSlabGeometry::AppendSlab(
         }
         c.V[f] = level;
         c.V[1 - f] = c0.V[1 - f] + t * (c1.V[1 - f] - c0.V[1 - f]);
-        out.push_back(c);
+        kept.push_back(c);
       }
     }
-    return out;
+    return kept;
   };
   // The slab's bounds per field (none where the piece spans the cell).
   struct Bound
@@ -480,7 +481,7 @@ void vtkPiecewiseSlabGeometry::AppendSlab(
     return polygon;
   };
   // A convex polygon, counter-clockwise seen from outside the slab: a fan.
-  const size_t firstTriangle = this->SlabTriangles.size();
+  const size_t firstTriangle = out.SlabTriangles.size();
   auto polygon = [&](const std::vector<Corner>& corners) {
     if (corners.size() < 3)
     {
@@ -493,7 +494,7 @@ void vtkPiecewiseSlabGeometry::AppendSlab(
     }
     for (size_t i = 1; i + 1 < ids.size(); ++i)
     {
-      this->SlabTriangles.insert(this->SlabTriangles.end(), { ids[0], ids[i], ids[i + 1] });
+      out.SlabTriangles.insert(out.SlabTriangles.end(), { ids[0], ids[i], ids[i + 1] });
     }
   };
 
@@ -572,12 +573,12 @@ void vtkPiecewiseSlabGeometry::AppendSlab(
     }
     polygon(clipAll(ordered, f));
   }
-  if (this->SlabTriangles.size() == firstTriangle)
+  if (out.SlabTriangles.size() == firstTriangle)
   {
     return; // the pieces' bounds do not meet inside the cell
   }
-  this->SlabFirst.push_back(static_cast<std::uint32_t>(firstTriangle));
-  this->SlabRange.push_back({ { piece.A, piece.B, colorPiece ? colorPiece->A : 0.0,
+  out.SlabFirst.push_back(static_cast<std::uint32_t>(firstTriangle));
+  out.SlabRange.push_back({ { piece.A, piece.B, colorPiece ? colorPiece->A : 0.0,
     colorPiece ? colorPiece->B : 0.0 } });
 }
 
@@ -621,68 +622,128 @@ void vtkPiecewiseSlabGeometry::BuildSlabs(
     return q.Model->ValueIn(q.Interval, q.A).Tau == 0.0 &&
       q.Model->ValueIn(q.Interval, q.B).Tau == 0.0;
   };
-  for (const Tet& tet : this->Tets)
-  {
-    const std::vector<Piece> pieces = piecesOf(model, tet.S[1]);
-    if (!std::all_of(pieces.begin(), pieces.end(), clear))
+  // Runs of cells built in parallel, each into its own buffers with local
+  // indices, then joined in cell order: the same buffers, bit for bit, as
+  // one serial pass, whatever the number of threads.
+  constexpr size_t RunLength = 256;
+  const size_t numTets = this->Tets.size();
+  std::vector<SlabBuffers> runs((numTets + RunLength - 1) / RunLength);
+  vtkSMPTools::For(0, static_cast<vtkIdType>(runs.size()), [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType r = begin; r < end; ++r)
     {
-      if (!split)
+      SlabBuffers& out = runs[r];
+      const size_t first = static_cast<size_t>(r) * RunLength;
+      for (size_t c = first; c < std::min(numTets, first + RunLength); ++c)
       {
-        // The whole cell, unbounded: the kernel integrates across breakpoints.
-        this->AppendSlab(tet, { model, pieces[0].Interval, -Unbounded, Unbounded, true }, nullptr);
-      }
-      else
-      {
-        const std::vector<Piece> colors =
-          colorModel ? piecesOf(colorModel, tet.S[0]) : std::vector<Piece>();
-        for (const Piece& piece : pieces)
+        const Tet& tet = this->Tets[c];
+        const std::vector<Piece> pieces = piecesOf(model, tet.S[1]);
+        if (!std::all_of(pieces.begin(), pieces.end(), clear))
         {
-          if (clear(piece))
+          if (!split)
           {
-            continue;
+            // The whole cell, unbounded: the kernel integrates across breakpoints.
+            this->AppendSlab(
+              tet, { model, pieces[0].Interval, -Unbounded, Unbounded, true }, nullptr, out);
           }
-          if (colors.empty())
+          else
           {
-            this->AppendSlab(tet, piece, nullptr);
-          }
-          for (const Piece& color : colors)
-          {
-            this->AppendSlab(tet, piece, &color);
+            const std::vector<Piece> colors =
+              colorModel ? piecesOf(colorModel, tet.S[0]) : std::vector<Piece>();
+            for (const Piece& piece : pieces)
+            {
+              if (clear(piece))
+              {
+                continue;
+              }
+              if (colors.empty())
+              {
+                this->AppendSlab(tet, piece, nullptr, out);
+              }
+              for (const Piece& color : colors)
+              {
+                this->AppendSlab(tet, piece, &color, out);
+              }
+            }
           }
         }
+        out.TetSlabs.push_back(static_cast<std::uint32_t>(out.SlabFirst.size()));
       }
     }
-    this->TetSlabs.push_back(static_cast<std::uint32_t>(this->SlabFirst.size()));
+  });
+  const size_t vertexFloats = static_cast<size_t>(this->VertexFloats());
+  // Sized once: the vertex records are large (160 bytes each), and growing
+  // the joined arrays would copy them again.
+  size_t sizes[4] = { 0, 0, 0, 0 };
+  for (const SlabBuffers& run : runs)
+  {
+    sizes[0] += run.Vertices.size();
+    sizes[1] += run.SlabTriangles.size();
+    sizes[2] += run.SlabFirst.size();
+    sizes[3] += run.TetSlabs.size();
+  }
+  this->Vertices.reserve(sizes[0]);
+  this->SlabTriangles.reserve(sizes[1]);
+  this->SlabFirst.reserve(sizes[2] + 1);
+  this->SlabRange.reserve(sizes[2]);
+  this->TetSlabs.reserve(sizes[3] + 1);
+  for (SlabBuffers& run : runs)
+  {
+    const auto vertexBase = static_cast<std::uint32_t>(this->Vertices.size() / vertexFloats);
+    const auto triangleBase = static_cast<std::uint32_t>(this->SlabTriangles.size());
+    const auto slabBase = static_cast<std::uint32_t>(this->SlabFirst.size());
+    this->Vertices.insert(this->Vertices.end(), run.Vertices.begin(), run.Vertices.end());
+    for (std::uint32_t v : run.SlabTriangles)
+    {
+      this->SlabTriangles.push_back(vertexBase + v);
+    }
+    for (std::uint32_t f : run.SlabFirst)
+    {
+      this->SlabFirst.push_back(triangleBase + f);
+    }
+    this->SlabRange.insert(this->SlabRange.end(), run.SlabRange.begin(), run.SlabRange.end());
+    for (std::uint32_t n : run.TetSlabs)
+    {
+      this->TetSlabs.push_back(slabBase + n);
+    }
+    run = SlabBuffers(); // released as the join goes
   }
   this->SlabFirst.push_back(static_cast<std::uint32_t>(this->SlabTriangles.size()));
-  const int stride = this->VertexFloats();
-  this->TrianglePlanes.resize(this->SlabTriangles.size() / 3);
+  // Every vertex is a corner of some triangle: the mesh's scale is theirs.
   this->MeshScale = 0.0;
-  for (size_t t = 0; t < this->TrianglePlanes.size(); ++t)
+  for (size_t v = 0; v < this->Vertices.size(); v += vertexFloats)
   {
-    double p[3][3];
-    for (int v = 0; v < 3; ++v)
+    for (int k = 0; k < 3; ++k)
     {
-      const size_t first = static_cast<size_t>(this->SlabTriangles[3 * t + v]) * stride;
-      const float* x = &this->Vertices[first];
-      for (int k = 0; k < 3; ++k)
-      {
-        p[v][k] = x[k];
-        this->MeshScale = std::max(this->MeshScale, std::abs(p[v][k]));
-      }
+      this->MeshScale = std::max(this->MeshScale, std::abs(double(this->Vertices[v + k])));
     }
-    const double e[2][3] = { { p[1][0] - p[0][0], p[1][1] - p[0][1], p[1][2] - p[0][2] },
-      { p[2][0] - p[0][0], p[2][1] - p[0][1], p[2][2] - p[0][2] } };
-    double n[3] = { e[0][1] * e[1][2] - e[0][2] * e[1][1], e[0][2] * e[1][0] - e[0][0] * e[1][2],
-      e[0][0] * e[1][1] - e[0][1] * e[1][0] };
-    const double norm = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
-    for (double& c : n)
-    {
-      c = norm > 0.0 ? c / norm : 0.0; // degenerate: always kept, GL drops it
-    }
-    const double d = n[0] * p[0][0] + n[1] * p[0][1] + n[2] * p[0][2];
-    this->TrianglePlanes[t] = { { n[0], n[1], n[2], d } };
   }
+  this->TrianglePlanes.resize(this->SlabTriangles.size() / 3);
+  vtkSMPTools::For(0, static_cast<vtkIdType>(this->TrianglePlanes.size()),
+    [this, vertexFloats](vtkIdType begin, vtkIdType end) {
+      for (vtkIdType t = begin; t < end; ++t)
+      {
+        double p[3][3];
+        for (int v = 0; v < 3; ++v)
+        {
+          const float* x = &this->Vertices[this->SlabTriangles[3 * t + v] * vertexFloats];
+          for (int k = 0; k < 3; ++k)
+          {
+            p[v][k] = x[k];
+          }
+        }
+        const double e[2][3] = { { p[1][0] - p[0][0], p[1][1] - p[0][1], p[1][2] - p[0][2] },
+          { p[2][0] - p[0][0], p[2][1] - p[0][1], p[2][2] - p[0][2] } };
+        double n[3] = { e[0][1] * e[1][2] - e[0][2] * e[1][1],
+          e[0][2] * e[1][0] - e[0][0] * e[1][2], e[0][0] * e[1][1] - e[0][1] * e[1][0] };
+        const double norm = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+        for (double& c : n)
+        {
+          c = norm > 0.0 ? c / norm : 0.0; // degenerate: always kept, GL drops it
+        }
+        const double d = n[0] * p[0][0] + n[1] * p[0][1] + n[2] * p[0][2];
+        this->TrianglePlanes[t] = { { n[0], n[1], n[2], d } };
+      }
+    });
 }
 
 //------------------------------------------------------------------------------

@@ -189,8 +189,20 @@ private:
     double A, B;
     bool Whole;
   };
-  /// The cell's part in `piece` of field 1 and in `colorPiece` of field 0.
-  void AppendSlab(const Tet& tet, const Piece& piece, const Piece* colorPiece);
+  /// Slabs of a run of cells, indices local to the run (BuildSlabs builds
+  /// runs in parallel and joins them in order).
+  struct SlabBuffers
+  {
+    std::vector<float> Vertices;
+    std::vector<std::uint32_t> SlabTriangles;
+    std::vector<std::uint32_t> SlabFirst;
+    std::vector<std::array<double, 4>> SlabRange;
+    std::vector<std::uint32_t> TetSlabs; // per cell: slabs of the run up to it
+  };
+  /// The cell's part in `piece` of field 1 and in `colorPiece` of field 0,
+  /// appended to `out`.
+  void AppendSlab(
+    const Tet& tet, const Piece& piece, const Piece* colorPiece, SlabBuffers& out) const;
 
   // The mesh and what it was made from.
   const void* MeshInput = nullptr;
