@@ -12,6 +12,7 @@ set(private_headers
 set(private_sources
   vtkPiecewiseProjectedTetrahedraGPU.cxx
   vtkPiecewiseSlabGeometry.cxx
+  vtkPiecewiseSlabGeometryIndices.cxx
   vtkPiecewiseVisibilitySort.cxx)
 
 vtk_module_add_module(Piecewise::RenderingOpenGL
