@@ -148,16 +148,21 @@ int Step(
 
 //------------------------------------------------------------------------------
 // The boundary faces of tetrahedron t that some ray of the camera may cross
-// inwards (bit k for face k): the eye (perspective; camera space, the origin) or the view
-// direction (parallel, -z) lies on the face's outer side, the side away from
-// the opposite vertex. A cull, so conservative: a face within a relative
-// 1e-9 of edge-on, or of a flat cell, counts as crossable; the exact entry
-// test (IntersectTetra's signs) decides the rest.
+// inwards (bit k for face k): the eye (perspective; camera space, the origin)
+// or the view direction (parallel, -z) lies on the face's outer side, the
+// side away from the opposite vertex. A cull, so conservative: each sign is
+// trusted only beyond 1e-12 (4 500 ulp) of a bound on its rounding, which covers the
+// camera-space points' own (their absolute error is a few ulp of `reach`,
+// the largest dataset coordinate plus the transform's offset) and the
+// cross product's (relative to |u| |v|, not to the normal's length: a
+// sliver face's normal can be wrong in direction). Everything else counts
+// as crossable and the exact entry test (the walk's signs) decides.
 namespace
 {
-unsigned char EntryFaces(
-  const vtkPiecewiseTetraMesh& mesh, const double* cam, bool parallel, vtkIdType t)
+unsigned char EntryFaces(const vtkPiecewiseTetraMesh& mesh, const double* cam, double reach,
+  bool parallel, vtkIdType t)
 {
+  auto norm = [](const double* x) { return std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]); };
   const vtkIdType* ids = mesh.GetTetra() + 4 * t;
   unsigned char faces = 0;
   for (int k = 0; k < 4; ++k)
@@ -175,23 +180,28 @@ unsigned char EntryFaces(
     const double v[3] = { c[0] - a[0], c[1] - a[1], c[2] - a[2] };
     const double n[3] = { u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
       u[0] * v[1] - u[1] * v[0] };
-    const double nn = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    // The normal's error: of the cross product, and of u and v through the
+    // points' error.
+    // n . x errs by |dn| |x| + |n| |dx|, with |dn| <= (|u| |v| + reach
+    // (|u| + |v|)) and |dx| <= reach in units of the rounding.
+    const double nu = norm(u), nv = norm(v);
+    const double normalScale = nu * nv + reach * (nu + nv);
     // The opposite vertex's side, and the eye's (or the direction's).
     const double w[3] = { d[0] - a[0], d[1] - a[1], d[2] - a[2] };
     const double inner = n[0] * w[0] + n[1] * w[1] + n[2] * w[2];
-    const double innerScale = nn * std::sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);
+    const double innerScale = normalScale * norm(w) + nu * nv * reach;
     double eye, eyeScale;
     if (parallel)
     {
       eye = n[2]; // the side the ray comes from: +z, against the direction -z
-      eyeScale = nn;
+      eyeScale = normalScale;
     }
     else
     {
       eye = -(n[0] * a[0] + n[1] * a[1] + n[2] * a[2]);
-      eyeScale = nn * std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
+      eyeScale = normalScale * norm(a) + nu * nv * reach;
     }
-    const double eps = 1e-9;
+    const double eps = 1e-12; // about 4 500 ulp of each term
     if (!(std::abs(inner) > eps * innerScale) || !(std::abs(eye) > eps * eyeScale) ||
       (inner > 0.0) != (eye > 0.0))
     {
@@ -248,6 +258,28 @@ void Bins::Build(const vtkPiecewiseTetraMesh& mesh, const vtkPiecewiseCameraRays
       view.ToCamera(points + 3 * i, cam.data() + 3 * i);
     }
   });
+  // The camera-space points' rounding is a few ulp of `reach`: the
+  // products of the transform's linear part with the dataset coordinates,
+  // and its offset (for the start cull's margins).
+  double reach = 0.0;
+  if (starts)
+  {
+    double linear = 0.0, offset = 0.0;
+    for (int r = 0; r < 3; ++r)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        linear = std::max(linear, std::abs(view.HasModel ? view.ModelToCamera[r][c] : view.R[r][c]));
+      }
+      offset = std::max(offset, std::abs(view.HasModel ? view.ModelToCamera[r][3] : view.T[r]));
+    }
+    double coordinate = 0.0;
+    for (vtkIdType i = 0; i < 3 * np; ++i)
+    {
+      coordinate = std::max({ coordinate, std::abs(points[i]), std::abs(cam[i]) });
+    }
+    reach = 3.0 * linear * coordinate + coordinate + 2.0 * offset;
+  }
   this->Ranges.resize(4 * static_cast<size_t>(nt));
   this->StartFlags.assign(starts ? static_cast<size_t>(nt) : 0, 0);
   std::vector<char> visible(nt);
@@ -272,7 +304,7 @@ void Bins::Build(const vtkPiecewiseTetraMesh& mesh, const vtkPiecewiseCameraRays
         const double eps = 1e-9 * std::max(scale, std::abs(startZ));
         const bool cut = zmin <= startZ + eps && zmax >= startZ - eps;
         const unsigned char entries =
-          mesh.IsBoundary(t) ? EntryFaces(mesh, cam.data(), view.Parallel, t) : 0;
+          mesh.IsBoundary(t) ? EntryFaces(mesh, cam.data(), reach, view.Parallel, t) : 0;
         this->StartFlags[t] = static_cast<unsigned char>(entries | (cut ? CutByStart : 0));
         visible[t] = this->StartFlags[t] != 0;
       }

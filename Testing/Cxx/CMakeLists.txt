@@ -19,6 +19,7 @@ vtk_add_test_cxx(PiecewiseIntegrationCxxTests tests
   TestPiecewiseIntegratorConcurrency.cxx
   TestPiecewisePreIntegrator.cxx
   TestPiecewiseRayCastImageFilter.cxx
+  TestPiecewiseRayTraversal.cxx
   TestOpenEXRReaderWriter.cxx
   TestPiecewiseStabilityAtlas.cxx)
 vtk_add_test_cxx(PiecewiseIntegrationCxxTests tests
