@@ -43,10 +43,22 @@ struct vtkPiecewiseIntegratorDescription
   /// DEPENDENT_RGBA) and, for DEPENDENT_LA, the colour's (else nullptr).
   const vtkPiecewiseTransferFunction* OpacityModel = nullptr;
   const vtkPiecewiseTransferFunction* ColorModel = nullptr;
-  /// How the model was built (vtkPiecewiseRayIntegrator's settings), for a
-  /// mapper that models part of the property itself.
+  /// How the model was built (vtkPiecewiseRayIntegrator's settings).
   int OpacityUnits = 0;
   double TransferFunctionTolerance = 0.0;
+
+  ///@{
+  /**
+   * SINGLE with a discretized colour map
+   * (vtkPiecewiseTransferFunction::GetColorSteps): its bin colours (RGB,
+   * NumberOfValues of them over StepRange) and the opacity's own model, for
+   * a mapper that walks the steps itself instead of cutting at each of them
+   * (the colour is constant between two bin edges). nullptr otherwise.
+   */
+  const std::vector<float>* StepColors = nullptr;
+  double StepRange[2] = { 0.0, 1.0 };
+  const vtkPiecewiseTransferFunction* StepOpacityModel = nullptr;
+  ///@}
 
   /// Attenuation kept finite in float storage (tables, vertex data): the
   /// per-unit-distance model maps opacity 1 to infinity, and inf * 0 weights

@@ -137,6 +137,13 @@ void vtkPiecewiseRayIntegrator::Describe(vtkPiecewiseIntegratorDescription& d) c
   d.OpacityModel = opacity;
   d.ColorModel = color;
   d.Kernel = this->GetKernel();
+  if (this->HasSteps)
+  {
+    d.StepColors = &this->StepColors;
+    d.StepRange[0] = this->StepRange[0];
+    d.StepRange[1] = this->StepRange[1];
+    d.StepOpacityModel = &this->StepOpacity;
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -322,6 +329,25 @@ bool vtkPiecewiseRayIntegrator::BuildModel(vtkVolume* volume, vtkDataArray* scal
         << this->GetBuildTolerance() << " by "
         << vtkPiecewiseTransferFunction::MaximumRefinedBreakpoints
         << " breakpoints (not continuous, or rough at that scale); the model is coarser there.");
+    }
+  }
+
+  // A discretized colour map of one component: its steps, and the opacity
+  // modelled alone, for a mapper that walks the steps per fragment
+  // (Describe()); built here once per change of the property.
+  this->HasSteps = false;
+  this->StepColors.clear();
+  if (this->DataLayout == SINGLE && property->GetColorChannels(0) == 3 &&
+    vtkPiecewiseTransferFunction::GetColorSteps(
+      property->GetRGBTransferFunction(0), this->StepRange, this->StepColors))
+  {
+    std::string error;
+    this->HasSteps = this->StepOpacity.Build(nullptr, nullptr, property->GetScalarOpacity(0),
+      property->GetScalarOpacityUnitDistance(0), this->OpacityModel,
+      this->TransferFunctionTolerance, &error);
+    if (!this->HasSteps)
+    {
+      this->StepColors.clear(); // the full model, which did build, serves
     }
   }
   return true;

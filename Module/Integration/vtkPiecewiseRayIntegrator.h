@@ -275,6 +275,13 @@ protected:
 private:
   bool BuildModel(vtkVolume* volume, vtkDataArray* scalars);
 
+  // SINGLE with a discretized colour map: its steps and the opacity alone
+  // (Describe()'s StepColors, StepRange, StepOpacityModel).
+  bool HasSteps = false;
+  std::vector<float> StepColors;
+  double StepRange[2] = { 0.0, 1.0 };
+  vtkPiecewiseTransferFunction StepOpacity;
+
   std::atomic<bool> NaNWarned;
   std::string LastMessage;
   const void* ChordDataSet = nullptr; // identity only, never dereferenced

@@ -79,11 +79,6 @@ public:
   // were made from (the models' versions, the tolerance, L_max).
   vtkPiecewiseTransferFunction SlabModel, SlabColorModel;
   std::array<double, 4> SlabModelKey = { { -1.0, -1.0, -1.0, -1.0 } };
-  // A discretized colour map walked per fragment: its bins' colours, and
-  // the opacity's own model that the slabs then follow.
-  std::vector<float> StepColors;
-  vtkPiecewiseTransferFunction OpacityModel;
-  vtkMTimeType OpacityModelKey = 0;
   bool WarnedSkipped = false;
   bool WarnedSceneDepth = false;
 };
@@ -202,10 +197,7 @@ void vtkPiecewiseProjectedTetrahedraMapper::Render(vtkRenderer* renderer, vtkVol
   this->ChooseKernel(state);
   // The models the slabs follow: the integrator's, simplified within
   // SlabTolerance; a discretized colour map's steps walked per fragment.
-  if (!this->ChooseSlabModel(volume, state))
-  {
-    return;
-  }
+  this->ChooseSlabModel(state);
   // The camera and the volume's matrix in the mesh's local frame.
   if (!this->SetUpView(renderer, volume, state))
   {
@@ -338,8 +330,7 @@ void vtkPiecewiseProjectedTetrahedraMapper::ChooseKernel(vtkRenderState& state)
 }
 
 //------------------------------------------------------------------------------
-bool vtkPiecewiseProjectedTetrahedraMapper::ChooseSlabModel(
-  vtkVolume* volume, vtkRenderState& state)
+void vtkPiecewiseProjectedTetrahedraMapper::ChooseSlabModel(vtkRenderState& state)
 {
   vtkInternals* internals = this->Internals;
   const vtkPiecewiseIntegratorDescription& described = internals->Description;
@@ -347,35 +338,17 @@ bool vtkPiecewiseProjectedTetrahedraMapper::ChooseSlabModel(
   const vtkPiecewiseTransferFunction* fullColorModel = described.ColorModel;
   // A discretized colour map's steps are walked per fragment (exact: the
   // colour is constant between two bin edges) rather than cut into slabs,
-  // so the slabs follow the opacity alone: ParaView's default map draws as
-  // many slabs as a two-node one. The pre-integration kernel keeps its
-  // tables, which carry the steps.
-  vtkVolumeProperty* property = volume->GetProperty();
+  // so the slabs follow the opacity alone (the description's model of it):
+  // ParaView's default map draws as many slabs as a two-node one. The
+  // pre-integration kernel keeps its tables, which carry the steps.
   const bool stepColors = state.Layout == vtkPiecewiseSlabGeometry::LAYOUT_SINGLE &&
-    state.Kernel != KERNEL_PRE_INTEGRATION && property->GetColorChannels(0) == 3 &&
-    vtkPiecewiseTransferFunction::GetColorSteps(
-      property->GetRGBTransferFunction(0), state.StepRange, internals->StepColors) &&
-    internals->StepColors.size() <= 3 * static_cast<size_t>(MaximumStepColors);
+    state.Kernel != KERNEL_PRE_INTEGRATION && described.StepColors &&
+    described.StepColors->size() <= 3 * static_cast<size_t>(MaximumStepColors);
   state.StepColors = stepColors;
   if (stepColors)
   {
-    // The opacity's own model, built as the integrator builds its own.
-    vtkPiecewiseFunction* opacity = property->GetScalarOpacity(0);
-    const vtkMTimeType key =
-      std::max({ property->GetMTime(), opacity->GetMTime(), state.Integrator->GetMTime() });
-    if (key != internals->OpacityModelKey)
-    {
-      std::string error;
-      if (!internals->OpacityModel.Build(nullptr, nullptr, opacity,
-            property->GetScalarOpacityUnitDistance(0), described.OpacityUnits,
-            described.TransferFunctionTolerance, &error))
-      {
-        vtkPiecewiseErrorMacro("The opacity function: " << error << ". Nothing drawn.");
-        return false;
-      }
-      internals->OpacityModelKey = key;
-    }
-    fullModel = &internals->OpacityModel;
+    std::copy(described.StepRange, described.StepRange + 2, state.StepRange);
+    fullModel = described.StepOpacityModel;
   }
   // The models the slabs and the kernel use: the integrator's, simplified
   // within the slab tolerance (half to L, half to tau: a relative tau
@@ -383,9 +356,9 @@ bool vtkPiecewiseProjectedTetrahedraMapper::ChooseSlabModel(
   // Direct colours (four components) and steps are not the model's.
   double lmax = std::max(fullModel->GetMaximumLuminance(),
     fullColorModel ? fullColorModel->GetMaximumLuminance() : 0.0);
-  for (size_t k = 0; stepColors && k < internals->StepColors.size(); ++k)
+  for (size_t k = 0; stepColors && k < described.StepColors->size(); ++k)
   {
-    lmax = std::max(lmax, double(internals->StepColors[k]));
+    lmax = std::max(lmax, double((*described.StepColors)[k]));
   }
   for (int c = 0; state.Layout == vtkPiecewiseSlabGeometry::LAYOUT_RGBA && c < 3; ++c)
   {
@@ -408,7 +381,6 @@ bool vtkPiecewiseProjectedTetrahedraMapper::ChooseSlabModel(
   state.Model = &internals->SlabModel;
   state.ColorModel = fullColorModel ? &internals->SlabColorModel : nullptr;
   this->NumberOfSlabBreakpoints = state.Model->GetNumberOfBreakpoints();
-  return true;
 }
 
 //------------------------------------------------------------------------------
@@ -619,7 +591,7 @@ void vtkPiecewiseProjectedTetrahedraMapper::DrawSlabs(vtkRenderState& state)
   vtkPiecewiseSlabGeometry::IntervalOf(state.Model, -1, frame.Below, slope);
   vtkPiecewiseSlabGeometry::IntervalOf(
     state.Model, state.Model->GetNumberOfBreakpoints() - 1, frame.Above, slope);
-  frame.StepColors = state.StepColors ? &this->Internals->StepColors : nullptr;
+  frame.StepColors = state.StepColors ? this->Internals->Description.StepColors : nullptr;
   std::copy(state.StepRange, state.StepRange + 2, frame.StepRange);
   frame.SceneDepth = state.SceneDepth;
   this->Internals->GPU.Draw(state.Window, state.View, frame);

@@ -251,7 +251,7 @@ private:
   bool DescribeIntegrator(vtkVolume* volume, vtkRenderState& state);
   bool UpdateMesh(vtkRenderState& state);
   void ChooseKernel(vtkRenderState& state);
-  bool ChooseSlabModel(vtkVolume* volume, vtkRenderState& state);
+  void ChooseSlabModel(vtkRenderState& state);
   bool SetUpView(vtkRenderer* renderer, vtkVolume* volume, vtkRenderState& state);
   void SortSlabs(vtkRenderState& state);
   void PrepareKernelTables(vtkVolume* volume, vtkRenderState& state);
