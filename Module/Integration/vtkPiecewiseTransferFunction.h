@@ -256,11 +256,15 @@ private:
   std::vector<Interval> P;
   Value At(int j, double s) const
   {
+    // Every breakpoint value is >= 0, but V0 + d * slope at an interval's
+    // far end rounds below zero when that end is 0 (about one time in
+    // five): clamped, so no kernel sees a negative emission or attenuation.
     const Interval& iv = this->P[j + 1];
     const double d = s - iv.X0;
-    return Value{ { iv.V0.L[0] + d * iv.Slope.L[0], iv.V0.L[1] + d * iv.Slope.L[1],
-                    iv.V0.L[2] + d * iv.Slope.L[2] },
-      iv.V0.Tau + d * iv.Slope.Tau };
+    return Value{ { std::max(0.0, iv.V0.L[0] + d * iv.Slope.L[0]),
+                    std::max(0.0, iv.V0.L[1] + d * iv.Slope.L[1]),
+                    std::max(0.0, iv.V0.L[2] + d * iv.Slope.L[2]) },
+      std::max(0.0, iv.V0.Tau + d * iv.Slope.Tau) };
   }
   std::vector<int> Grid;    // last breakpoint <= start of each uniform cell
   double GridScale = 0.0;   // cells per unit scalar
