@@ -43,10 +43,6 @@ struct vtkPiecewiseIntegratorDescription
   /// DEPENDENT_RGBA) and, for DEPENDENT_LA, the colour's (else nullptr).
   const vtkPiecewiseTransferFunction* OpacityModel = nullptr;
   const vtkPiecewiseTransferFunction* ColorModel = nullptr;
-  /// How the model was built (vtkPiecewiseRayIntegrator's settings).
-  int OpacityUnits = 0;
-  double TransferFunctionTolerance = 0.0;
-
   ///@{
   /**
    * SINGLE with a discretized colour map

@@ -189,9 +189,10 @@ public:
   /**
    * Under a TableTolerance: the most exact piece integrations (one kernel
    * call each) the measurement of the cells may spend over all the
-   * resolutions it tries, counted as the upper bound
-   * 2 K sum over measured cells of (samples of row i) (samples of column j)
-   * (1 + breakpoints in intervals i..j). Measuring every breakpoint of a
+   * resolutions it tries. Before a resolution is measured, its work is
+   * bounded by 2 K sum over measured cells of (samples of row i) (samples
+   * of column j) (1 + breakpoints in intervals i..j), and that bound must
+   * fit in what the work done so far leaves. Measuring every breakpoint of a
    * dense transfer function in every cell would otherwise cost without
    * bound (a 625-breakpoint function took 8 s at 16^2 x 4, a 256-node map
    * 55 s up to 256^2 x 32). Within the budget, a cell whose row or column
@@ -209,14 +210,11 @@ public:
   ///@}
 
   /**
-   * Under a TableTolerance: the measurement's work (piece integrations, the
-   * upper bound described at SetMeasurementBudget) over all the
-   * resolutions tried, at most MeasurementBudget. 0 otherwise.
+   * Under a TableTolerance: the measurement's work done (exact piece
+   * integrations) over all the resolutions tried, at most
+   * MeasurementBudget. 0 otherwise.
    */
-  double GetMeasurementWork() const
-  {
-    return this->MeasurementWork;
-  }
+  double GetMeasurementWork() const { return this->MeasurementWork; }
 
   /**
    * Under a TableTolerance: true when the budget left cells unmeasured (and
@@ -337,8 +335,9 @@ protected:
   bool ChooseTables(vtkVolume* volume, double maximumLength, bool modelChanged);
   /// Flag the cells that fail the tolerance and those not measured (a row
   /// or column interval with more than `inner` breakpoints inside: error
-  /// HUGE_VAL); returns the cells' errors.
-  void MeasureCells(
+  /// HUGE_VAL); returns the cells' errors and the work done (pieces
+  /// integrated exactly).
+  double MeasureCells(
     double tolerance, int inner, std::vector<float>& nodeError, std::vector<float>& midError);
   /// (front scalar, back scalar, length) of the scene's probe segments.
   void SceneProbes(vtkVolume* volume, double maximumLength, std::vector<double>& probes);

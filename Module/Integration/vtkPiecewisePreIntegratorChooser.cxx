@@ -177,7 +177,7 @@ double MeasurementWorkOf(const std::vector<int>& count, int nk, int inner)
 } // namespace
 
 //------------------------------------------------------------------------------
-void vtkPiecewisePreIntegrator::MeasureCells(
+double vtkPiecewisePreIntegrator::MeasureCells(
   double tolerance, int inner, std::vector<float>& nodeError, std::vector<float>& midError)
 {
   const vtkPiecewiseTransferFunction& model = this->Functions[0];
@@ -238,6 +238,13 @@ void vtkPiecewisePreIntegrator::MeasureCells(
     return exact[3] > 0.0 ? e / exact[3] : HUGE_VAL;
   };
 
+  // The pieces an exact integral from x to y crosses (the unit of the
+  // budget), counted per cell: the sum is the same whatever the threads.
+  auto pieces = [&model](double x, double y) {
+    return 1.0 + std::abs(model.Locate(x) - model.Locate(y));
+  };
+  std::vector<double> cellWork(static_cast<size_t>(m) * m, 0.0);
+
   const double limit = 0.5 * tolerance;
   nodeError.assign(static_cast<size_t>(m) * m, 0.0f);
   midError.assign(static_cast<size_t>(m) * m, 0.0f);
@@ -261,13 +268,16 @@ void vtkPiecewisePreIntegrator::MeasureCells(
           {
             continue;
           }
+          const double crossed = pieces(xs[p], ys[q]);
           for (size_t k = 0; k < nodes.size() && eNode <= limit; ++k)
           {
             eNode = std::max(eNode, relative(nodes[k], xs[p], ys[q]));
+            cellWork[cell] += crossed;
           }
           for (size_t k = 0; k < mids.size() && eMid <= limit; ++k)
           {
             eMid = std::max(eMid, relative(mids[k], xs[p], ys[q]));
+            cellWork[cell] += crossed;
           }
         }
       }
@@ -292,6 +302,12 @@ void vtkPiecewisePreIntegrator::MeasureCells(
       this->TableError = std::max(this->TableError, e);
     }
   }
+  double work = 0.0;
+  for (double w : cellWork)
+  {
+    work += w;
+  }
+  return work;
 }
 
 //------------------------------------------------------------------------------
@@ -337,18 +353,17 @@ bool vtkPiecewisePreIntegrator::ChooseTables(
   if (work(n, nk, inner) > this->MeasurementBudget)
   {
     this->MeasurementLimited = true;
-    int lo = -1, hi = *std::max_element(inside.begin(),
-                   inside.end()); // lo fits, hi does not
+    // work(lo) fits (-1: nothing measured), work(hi) does not.
+    int lo = -1, hi = *std::max_element(inside.begin(), inside.end());
     while (hi - lo > 1)
     {
       const int mid = lo + (hi - lo) / 2;
-      (work(n, nk, mid) <= this->MeasurementBudget ? lo : hi) = mid;
+      (MeasurementWorkOf(inside, nk, mid) <= this->MeasurementBudget ? lo : hi) = mid;
     }
     inner = lo;
   }
   for (;;)
   {
-    this->MeasurementWork += work(n, nk, inner);
     this->TableScalarResolution = n;
     this->TableLengthResolution = nk;
     this->TableMaximumLength = maximumLength;
@@ -356,7 +371,9 @@ bool vtkPiecewisePreIntegrator::ChooseTables(
     {
       return false;
     }
-    this->MeasureCells(tolerance, inner, nodeError, midError);
+    // The work done, not its bound: cells that fail stop at their first
+    // failing sample, which leaves budget for a finer resolution.
+    this->MeasurementWork += this->MeasureCells(tolerance, inner, nodeError, midError);
     // Share of the probes on exact cells, by cause: failing at a length
     // sample (the scalar grid is too coarse) or only between them.
     const double smin = this->TableMinimumScalar, smax = this->TableMaximumScalar;

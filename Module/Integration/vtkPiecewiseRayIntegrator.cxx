@@ -121,8 +121,6 @@ void vtkPiecewiseRayIntegrator::Describe(vtkPiecewiseIntegratorDescription& d) c
   d.DataLayout = this->DataLayout;
   d.NumberOfComponents = this->NumberOfComponents;
   d.ColorScale = this->ColorScale;
-  d.OpacityUnits = this->OpacityModel;
-  d.TransferFunctionTolerance = this->TransferFunctionTolerance;
   d.KernelIsOwn = this->GetKernelIsOwn();
   const vtkPiecewiseTransferFunction* opacity =
     this->Valid ? this->GetTransferFunctionModel(this->DataLayout == DEPENDENT_LA ? 1 : 0) : nullptr;
