@@ -180,28 +180,33 @@ PIECEWISE_ALWAYS_INLINE void OrientedEdge(
   }
 }
 
-/// Face k crossed (its three oriented edge signs agree)? Then its hit `h`
-/// (depths z of the vertices in the frame) and the common sign.
-PIECEWISE_ALWAYS_INLINE bool CrossedFace(int k, const double value[6], const int sign[6],
-  const vtkIdType* ids, const double z[4], FaceHit& h, int& common)
+/// Face k crossed? The common sign of its three oriented edge functions
+/// when they agree and are not 0, else 0.
+PIECEWISE_ALWAYS_INLINE int FaceSign(int k, const int sign[6])
 {
   const int(&f)[3] = Faces[k];
-  auto oriented = [&](int i, int j, double& v) {
+  auto oriented = [&](int i, int j) {
     const int e = EdgeIndex[i][j];
-    v = i < j ? value[e] : -value[e];
     return i < j ? sign[e] : -sign[e];
   };
-  double wa, wb, wc;
-  const int sc = oriented(f[0], f[1], wc); // weight of the opposite vertex
-  const int sa = oriented(f[1], f[2], wa);
-  const int sb = oriented(f[2], f[0], wb);
-  if (sa == 0 || sa != sb || sb != sc)
-  {
-    return false;
-  }
-  common = sa;
+  const int sc = oriented(f[0], f[1]);
+  const int sa = oriented(f[1], f[2]);
+  const int sb = oriented(f[2], f[0]);
+  return sa != 0 && sa == sb && sb == sc ? sa : 0;
+}
+
+/// The hit `h` of a crossed face k (depths z of the vertices in the frame).
+PIECEWISE_ALWAYS_INLINE void FaceHitOf(
+  int k, const double value[6], const vtkIdType* ids, const double z[4], FaceHit& h)
+{
+  const int(&f)[3] = Faces[k];
+  auto oriented = [&](int i, int j) {
+    const int e = EdgeIndex[i][j];
+    return i < j ? value[e] : -value[e];
+  };
   int v[3] = { f[0], f[1], f[2] };
-  double w[3] = { wa, wb, wc };
+  // The weight of each vertex is the edge function of the edge opposite it.
+  double w[3] = { oriented(f[1], f[2]), oriented(f[2], f[0]), oriented(f[0], f[1]) };
   // Sort by point id so that both cells sum in the same order.
   for (int s = 0; s < 2; ++s)
   {
@@ -229,6 +234,19 @@ PIECEWISE_ALWAYS_INLINE bool CrossedFace(int k, const double value[6], const int
   }
   h.Sum = sum;
   h.T = ((w[0] * z[v[0]] + w[1] * z[v[1]]) + w[2] * z[v[2]]) / sum;
+}
+
+/// Face k crossed (its three oriented edge signs agree)? Then its hit `h`
+/// and the common sign.
+PIECEWISE_ALWAYS_INLINE bool CrossedFace(int k, const double value[6], const int sign[6],
+  const vtkIdType* ids, const double z[4], FaceHit& h, int& common)
+{
+  common = FaceSign(k, sign);
+  if (common == 0)
+  {
+    return false;
+  }
+  FaceHitOf(k, value, ids, z, h);
   return true;
 }
 

@@ -18,9 +18,12 @@
 namespace vtkPiecewiseRayTraversal
 {
 using vtkPiecewiseExactPredicates::CrossedFace;
+using vtkPiecewiseExactPredicates::EdgeEnds;
 using vtkPiecewiseExactPredicates::EdgeIndex;
 using vtkPiecewiseExactPredicates::Enters;
+using vtkPiecewiseExactPredicates::FaceHitOf;
 using vtkPiecewiseExactPredicates::Faces;
+using vtkPiecewiseExactPredicates::FaceSign;
 using vtkPiecewiseExactPredicates::IntersectTetra;
 using vtkPiecewiseExactPredicates::OrientedEdge;
 using vtkPiecewiseExactPredicates::ToFrame;
@@ -30,9 +33,10 @@ namespace
 {
 // Keep the part of a tetrahedron's crossing (entry and exit hits) in
 // [tMin, tMax], if not empty.
-bool Emit(const FaceHit hits[2], vtkIdType t, double tMin, double tMax, RaySegments& out)
+bool Emit(const FaceHit& first, const FaceHit& second, vtkIdType t, double tMin, double tMax,
+  RaySegments& out)
 {
-  const double tIn = hits[0].T, tOut = hits[1].T;
+  const double tIn = first.T, tOut = second.T;
   if (!(tOut > tIn) || !(tOut > tMin) || !(tIn < tMax))
   {
     return false;
@@ -43,8 +47,8 @@ bool Emit(const FaceHit hits[2], vtkIdType t, double tMin, double tMax, RaySegme
     return false;
   }
   out.Segments.push_back(Segment{ a, b, t, out.Hits.size() });
-  out.Hits.push_back(hits[0]);
-  out.Hits.push_back(hits[1]);
+  out.Hits.push_back(first);
+  out.Hits.push_back(second);
   return true;
 }
 
@@ -73,76 +77,112 @@ bool BinnedRay(const vtkPiecewiseCameraRays& view, const Bins& bins, int i, int 
 }
 
 //------------------------------------------------------------------------------
-// The walk's step through tetrahedron t, entered through local face
-// walk.Face: the hits as IntersectTetra() gives them (same arithmetic, so the
-// same bits) and the index (0 or 1) of the exit hit, -1 if the ray does not
-// leave through exactly one other face. The entry face's vertices, edges and
-// hit are those the previous step left in the walk (walk.Shared).
-int Step(
-  const vtkPiecewiseTetraMesh& mesh, Walk& walk, vtkIdType t, FaceHit hits[2], int faces[2])
+// The edges of face k (those not incident to vertex k) and those incident to k.
+constexpr int FaceEdges[4][3] = { { 3, 4, 5 }, { 1, 2, 5 }, { 0, 2, 4 }, { 0, 1, 3 } };
+constexpr int VertexEdges[4][3] = { { 0, 1, 2 }, { 0, 3, 4 }, { 1, 3, 5 }, { 2, 4, 5 } };
+
+// The result of one step: the cell's entry and exit hits in the order
+// IntersectTetra() gives them (by T, ties in face order), and the exit face.
+struct Crossing
+{
+  const FaceHit* First;
+  const FaceHit* Second;
+  const FaceHit* Exit;
+  int ExitFace;
+};
+
+//------------------------------------------------------------------------------
+// The walk's step through tetrahedron t, entered through local face kin
+// (a template argument, so that every face and edge index is a constant):
+// the hits with IntersectTetra()'s arithmetic (so the same bits); false if
+// the ray does not leave through exactly one other face. Within a chain the
+// entry face's vertices, edges and hit are the previous cell's, carried over
+// through the mesh's vertex map: only the vertex across the face and its
+// three edges are new.
+template <int kin>
+bool Step(const vtkPiecewiseTetraMesh& mesh, Walk& walk, vtkIdType t, Crossing& crossing)
 {
   const vtkIdType* ids = mesh.GetTetra() + 4 * t;
-  const int kin = walk.Face;
-  // Recomputed rather than looked up: the same arithmetic gives the same
-  // bits as in the previous cell, and costs less than matching ids.
-  double x[4], y[4], z[4];
-  for (int k = 0; k < 4; ++k)
+  const double* points = mesh.GetPoints();
+  const int current = walk.Current, next = 1 - current;
+  const Walk::Cell& prev = walk.Cells[current];
+  Walk::Cell& cell = walk.Cells[next];
+  double* x = cell.X;
+  double* y = cell.Y;
+  double* z = cell.Z;
+  double* value = cell.Value;
+  int* sign = cell.Sign;
+  FaceHit& entry = walk.Exits[current];
+  if (walk.Carried)
   {
-    ToFrame(walk.Frame, mesh.GetPoints() + 3 * ids[k], x[k], y[k], z[k]);
+    // Copied, not recomputed: the same arithmetic would give the same bits.
+    // An edge keeps its value in canonical (point id) order; in local order
+    // it is negated where the two cells number its ends the other way round.
+    const unsigned map = walk.Map;
+    int from[4];
+    for (int v : Faces[kin])
+    {
+      from[v] = static_cast<int>((map >> (2 * v)) & 3u);
+      x[v] = prev.X[from[v]];
+      y[v] = prev.Y[from[v]];
+      z[v] = prev.Z[from[v]];
+    }
+    for (int e : FaceEdges[kin])
+    {
+      const int p = from[EdgeEnds[e][0]], q = from[EdgeEnds[e][1]];
+      const int pe = EdgeIndex[p][q];
+      value[e] = p < q ? prev.Value[pe] : -prev.Value[pe];
+      sign[e] = p < q ? prev.Sign[pe] : -prev.Sign[pe];
+    }
+    ToFrame(walk.Frame, points + 3 * ids[kin], x[kin], y[kin], z[kin]);
+    for (int e : VertexEdges[kin])
+    {
+      OrientedEdge(e, ids, x, y, value[e], sign[e]);
+    }
   }
-  double value[6];
-  int sign[6];
-  for (int e = 0; e < 6; ++e)
+  else
   {
-    OrientedEdge(e, ids, x, y, value[e], sign[e]);
+    for (int k = 0; k < 4; ++k)
+    {
+      ToFrame(walk.Frame, points + 3 * ids[k], x[k], y[k], z[k]);
+    }
+    for (int e = 0; e < 6; ++e)
+    {
+      OrientedEdge(e, ids, x, y, value[e], sign[e]);
+    }
+    if (FaceSign(kin, sign) == 0)
+    {
+      return false;
+    }
+    FaceHitOf(kin, value, ids, z, entry);
   }
-  // The entry hit: the previous exit (same bits), or computed.
-  FaceHit hin;
-  int common;
-  if (walk.Shared == 3)
-  {
-    hin = walk.SharedHit;
-  }
-  else if (!CrossedFace(kin, value, sign, ids, z, hin, common))
-  {
-    return -1;
-  }
-  FaceHit hout;
+  // Exactly one other face is crossed (with exact signs; be safe).
   int kout = -1;
   for (int k = 0; k < 4; ++k)
   {
-    FaceHit h;
-    if (k == kin || !CrossedFace(k, value, sign, ids, z, h, common))
+    if (k != kin && FaceSign(k, sign) != 0)
     {
-      continue;
+      if (kout >= 0)
+      {
+        return false;
+      }
+      kout = k;
     }
-    if (kout >= 0)
-    {
-      return -1; // impossible with exact signs; be safe
-    }
-    kout = k;
-    hout = h;
   }
   if (kout < 0)
   {
-    return -1;
+    return false;
   }
+  FaceHit& exit = walk.Exits[next];
+  FaceHitOf(kout, value, ids, z, exit);
   // As IntersectTetra: in face order, then by T.
-  int exit = kin < kout ? 1 : 0;
-  hits[0] = exit == 1 ? hin : hout;
-  hits[1] = exit == 1 ? hout : hin;
-  faces[0] = exit == 1 ? kin : kout;
-  faces[1] = exit == 1 ? kout : kin;
-  if (hits[1].T < hits[0].T)
-  {
-    std::swap(hits[0], hits[1]);
-    std::swap(faces[0], faces[1]);
-    exit = 1 - exit;
-  }
-  // What the next cell shares: the exit face's hit.
-  walk.Shared = 3;
-  walk.SharedHit = hout;
-  return exit;
+  const bool entryFirst = kin < kout ? !(exit.T < entry.T) : entry.T < exit.T;
+  crossing.First = entryFirst ? &entry : &exit;
+  crossing.Second = entryFirst ? &exit : &entry;
+  crossing.Exit = &exit;
+  crossing.ExitFace = kout;
+  walk.Current = next; // what the next cell carries over
+  return true;
 }
 } // namespace
 
@@ -365,7 +405,7 @@ bool AddSegment(const vtkPiecewiseTetraMesh& mesh, const RayFrame& ray, vtkIdTyp
   {
     return false;
   }
-  return Emit(hits, t, tMin, tMax, out);
+  return Emit(hits[0], hits[1], t, tMin, tMax, out);
 }
 
 //------------------------------------------------------------------------------
@@ -453,8 +493,6 @@ int WalkSegments(const vtkPiecewiseTetraMesh& mesh, Walk& walk, int count, RaySe
 {
   out.Clear();
   int n = 0;
-  FaceHit hits[2];
-  int faces[2];
   // Consistent meshes cannot loop; inconsistent ones (duplicated cells) are
   // cut off after as many steps as there are cells.
   const vtkIdType maxSteps = mesh.GetNumberOfTetrahedra() + 1;
@@ -470,27 +508,45 @@ int WalkSegments(const vtkPiecewiseTetraMesh& mesh, Walk& walk, int count, RaySe
       walk.Tetra = s.Tetra;
       walk.Face = s.Face;
       walk.Steps = 0;
+      walk.Carried = false; // a new chain: nothing known yet
     }
     const vtkIdType t = walk.Tetra;
-    if (walk.Steps == 0)
+    Crossing c;
+    bool crossed = ++walk.Steps <= maxSteps;
+    if (crossed)
     {
-      walk.Shared = 0; // a new chain: nothing known yet
+      switch (walk.Face)
+      {
+        case 0:
+          crossed = Step<0>(mesh, walk, t, c);
+          break;
+        case 1:
+          crossed = Step<1>(mesh, walk, t, c);
+          break;
+        case 2:
+          crossed = Step<2>(mesh, walk, t, c);
+          break;
+        default:
+          crossed = Step<3>(mesh, walk, t, c);
+          break;
+      }
     }
-    const int exit = ++walk.Steps > maxSteps ? -1 : Step(mesh, walk, t, hits, faces);
-    if (exit < 0)
+    if (!crossed)
     {
       walk.Tetra = -1; // not entered where expected (inconsistent mesh)
       continue;
     }
-    n += Emit(hits, t, walk.TMin, walk.TMax, out) ? 1 : 0;
-    const vtkIdType next = mesh.GetNeighbor(t, faces[exit]);
-    if (next < 0 || !(hits[exit].T < walk.TMax))
+    n += Emit(*c.First, *c.Second, t, walk.TMin, walk.TMax, out) ? 1 : 0;
+    const vtkIdType next = mesh.GetNeighbor(t, c.ExitFace);
+    if (next < 0 || !(c.Exit->T < walk.TMax))
     {
       walk.Tetra = -1;
       continue;
     }
     walk.Tetra = next / 4;
     walk.Face = static_cast<int>(next % 4);
+    walk.Carried = true;
+    walk.Map = mesh.GetNeighborVertices(t, c.ExitFace);
   }
   return n;
 }

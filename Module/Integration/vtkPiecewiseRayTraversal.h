@@ -148,9 +148,18 @@ struct Walk
   vtkIdType Tetra = -1; // current tetrahedron, entered through Face
   int Face = -1;
   vtkIdType Steps = 0;
-  // The entry face's hit as the previous cell computed it (Shared == 3).
-  int Shared = 0;
-  FaceHit SharedHit;
+  /// A cell's vertices in the ray frame and its oriented edge functions
+  /// (local order), handed to the next cell of the chain.
+  struct Cell
+  {
+    double X[4], Y[4], Z[4], Value[6];
+    int Sign[6];
+  };
+  Cell Cells[2];
+  FaceHit Exits[2];      // the exit hit of each
+  int Current = 0;       // Cells[Current]: the cell last stepped through
+  bool Carried = false;  // it is the previous cell of the chain (its exit
+  unsigned char Map = 0; // this one's entry), and its vertex map to this one
 };
 
 /**

@@ -27,6 +27,7 @@ void vtkPiecewiseTetraMesh::Reset()
   this->Orientation.clear();
   this->Boundary.clear();
   this->Neighbor.clear();
+  this->NeighborVertices.clear();
 }
 
 //------------------------------------------------------------------------------
@@ -181,7 +182,26 @@ void vtkPiecewiseTetraMesh::BuildAdjacency()
   });
   vtkSMPTools::Sort(faces.begin(), faces.end());
   this->Neighbor.assign(4 * static_cast<size_t>(nt), -1);
+  this->NeighborVertices.assign(4 * static_cast<size_t>(nt), 0);
   this->Boundary.assign(nt, 0);
+  // Where each vertex of the neighbour across code `from` is in the cell
+  // `from` leaves (the shared face's three; the one across is left 0).
+  auto vertexMap = [this](vtkIdType from, vtkIdType to) {
+    const vtkIdType* a = this->Tetra.data() + 4 * (from / 4);
+    const vtkIdType* b = this->Tetra.data() + 4 * (to / 4);
+    unsigned char map = 0;
+    for (int j = 0; j < 4; ++j)
+    {
+      for (int i = 0; i < 4; ++i)
+      {
+        if (j != to % 4 && b[j] == a[i])
+        {
+          map = static_cast<unsigned char>(map | (i << (2 * j)));
+        }
+      }
+    }
+    return map;
+  };
   for (size_t a = 0; a < faces.size();)
   {
     size_t b = a + 1;
@@ -193,6 +213,8 @@ void vtkPiecewiseTetraMesh::BuildAdjacency()
     {
       this->Neighbor[faces[a].Code] = faces[a + 1].Code;
       this->Neighbor[faces[a + 1].Code] = faces[a].Code;
+      this->NeighborVertices[faces[a].Code] = vertexMap(faces[a].Code, faces[a + 1].Code);
+      this->NeighborVertices[faces[a + 1].Code] = vertexMap(faces[a + 1].Code, faces[a].Code);
     }
     else
     {

@@ -56,6 +56,14 @@ public:
   bool IsBoundary(vtkIdType t) const { return this->Boundary[t] != 0; }
   /// 4 t' + k' of the tetrahedron t' and local face k' across face k of t, or -1.
   vtkIdType GetNeighbor(vtkIdType t, int k) const { return this->Neighbor[4 * t + k]; }
+  /// Where the neighbour's vertices are in t: for each local vertex j of the
+  /// neighbour across face k but the one opposite the shared face, the local
+  /// index in t of the same point, in bits 2j and 2j + 1 (so that a walk
+  /// carries the shared face's arithmetic over instead of matching ids).
+  unsigned char GetNeighborVertices(vtkIdType t, int k) const
+  {
+    return this->NeighborVertices[4 * t + k];
+  }
 
 private:
   vtkDataSet* Input = nullptr;
@@ -67,6 +75,7 @@ private:
   std::vector<signed char> Orientation; // sign of the volume
   std::vector<char> Boundary;
   std::vector<vtkIdType> Neighbor;
+  std::vector<unsigned char> NeighborVertices;
 
   void BuildAdjacency();
 };
