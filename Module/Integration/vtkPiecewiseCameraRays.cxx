@@ -217,11 +217,18 @@ void vtkPiecewiseCameraRays::ToCamera(const double p[3], double c[3]) const
 bool vtkPiecewiseCameraRays::ProjectTetra(
   const double* cam, const vtkIdType* ids, int range[4]) const
 {
+  return this->ProjectPoints(cam, ids, 4, range);
+}
+
+//------------------------------------------------------------------------------
+bool vtkPiecewiseCameraRays::ProjectPoints(
+  const double* cam, const vtkIdType* ids, int n, int range[4]) const
+{
   constexpr double inf = std::numeric_limits<double>::infinity();
   double xmin = inf, xmax = -inf, ymin = inf, ymax = -inf;
   int front = 0;
   double scale = 0.0;
-  for (int k = 0; k < 4; ++k)
+  for (int k = 0; k < n; ++k)
   {
     const double* p = cam + 3 * ids[k];
     scale = std::max(scale, std::max(std::abs(p[0]), std::max(std::abs(p[1]), std::abs(p[2]))));
@@ -244,7 +251,7 @@ bool vtkPiecewiseCameraRays::ProjectTetra(
   if (this->Parallel)
   {
     // Orthographic: the vertices at or behind the start plane project too.
-    for (int k = 0; k < 4; ++k)
+    for (int k = 0; k < n; ++k)
     {
       const double* p = cam + 3 * ids[k];
       xmin = std::min(xmin, p[0]);
@@ -253,7 +260,7 @@ bool vtkPiecewiseCameraRays::ProjectTetra(
       ymax = std::max(ymax, p[1]);
     }
   }
-  else if (front < 4)
+  else if (front < n)
   {
     // The part just in front of the eye plane projects towards infinity in
     // the direction of where the cell meets the plane; conservative around 0.
@@ -276,7 +283,7 @@ bool vtkPiecewiseCameraRays::ProjectTetra(
         ymin = -inf;
       }
     };
-    for (int a = 0; a < 4; ++a)
+    for (int a = 0; a < n; ++a)
     {
       const double* pa = cam + 3 * ids[a];
       if (!(pa[2] < 0.0))
@@ -287,7 +294,7 @@ bool vtkPiecewiseCameraRays::ProjectTetra(
         }
         continue;
       }
-      for (int b = 0; b < 4; ++b)
+      for (int b = 0; b < n; ++b)
       {
         const double* pb = cam + 3 * ids[b];
         if (pb[2] > 0.0)

@@ -97,6 +97,8 @@ public:
    * where it crosses it.
    */
   bool ProjectTetra(const double* cameraPoints, const vtkIdType* ids, int range[4]) const;
+  /// The same for the convex hull of `n` points (a face: 3).
+  bool ProjectPoints(const double* cameraPoints, const vtkIdType* ids, int n, int range[4]) const;
 };
 
 #endif

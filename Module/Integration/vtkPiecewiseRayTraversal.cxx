@@ -322,6 +322,7 @@ void Bins::Build(const vtkPiecewiseTetraMesh& mesh, const vtkPiecewiseCameraRays
   }
   this->Ranges.resize(4 * static_cast<size_t>(nt));
   this->StartFlags.assign(starts ? static_cast<size_t>(nt) : 0, 0);
+  this->FaceRanges.resize(starts ? 16 * static_cast<size_t>(nt) : 0);
   std::vector<char> visible(nt);
   vtkSMPTools::For(0, nt, [&](vtkIdType begin, vtkIdType end) {
     for (vtkIdType t = begin; t < end; ++t)
@@ -343,8 +344,34 @@ void Bins::Build(const vtkPiecewiseTetraMesh& mesh, const vtkPiecewiseCameraRays
         }
         const double eps = 1e-9 * std::max(scale, std::abs(startZ));
         const bool cut = zmin <= startZ + eps && zmax >= startZ - eps;
-        const unsigned char entries =
+        unsigned char entries =
           mesh.IsBoundary(t) ? EntryFaces(mesh, cam.data(), reach, view.Parallel, t) : 0;
+        // Each entry face's own pixels (rays test only the faces, and only
+        // where they may cross them).
+        int* cell = this->Ranges.data() + 4 * t;
+        int faces[4] = { W, -1, H, -1 };
+        for (int k = 0; k < 4; ++k)
+        {
+          if (!(entries & (1 << k)))
+          {
+            continue;
+          }
+          const vtkIdType face[3] = { ids[Faces[k][0]], ids[Faces[k][1]], ids[Faces[k][2]] };
+          int* r = this->FaceRanges.data() + 16 * t + 4 * k;
+          if (!view.ProjectPoints(cam.data(), face, 3, r))
+          {
+            entries = static_cast<unsigned char>(entries & ~(1 << k));
+            continue;
+          }
+          faces[0] = std::min(faces[0], r[0]);
+          faces[1] = std::max(faces[1], r[1]);
+          faces[2] = std::min(faces[2], r[2]);
+          faces[3] = std::max(faces[3], r[3]);
+        }
+        if (!cut && entries)
+        {
+          std::copy(faces, faces + 4, cell);
+        }
         this->StartFlags[t] = static_cast<unsigned char>(entries | (cut ? CutByStart : 0));
         visible[t] = this->StartFlags[t] != 0;
       }
@@ -458,8 +485,8 @@ void StartWalk(const vtkPiecewiseTetraMesh& mesh, const vtkPiecewiseCameraRays& 
       for (int k = 0; k < 4; ++k)
       {
         FaceHit hit;
-        if ((flags & (1 << k)) && EntryHit(mesh, walk.Frame, t, k, hit) && hit.T >= tStart &&
-          hit.T < tMax)
+        if ((flags & (1 << k)) && bins.FaceCovers(t, k, i, j) &&
+          EntryHit(mesh, walk.Frame, t, k, hit) && hit.T >= tStart && hit.T < tMax)
         {
           walk.Starts.push_back(Walk::Start{ hit.T, t, k });
         }

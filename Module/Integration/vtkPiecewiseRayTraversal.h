@@ -64,6 +64,10 @@ struct Bins
   /// some ray may cross inwards, CutByStart for a cell the start plane cuts.
   std::vector<unsigned char> StartFlags;
   static constexpr unsigned char CutByStart = 16;
+  /// With `starts`, the pixel range of each face in StartFlags (16 per
+  /// tetrahedron, face k at 4 k); the tetrahedron's range is then their
+  /// union, or its own where the start plane cuts it.
+  std::vector<int> FaceRanges;
   /**
    * Bin the tetrahedra; with `starts`, only those where a walk may start:
    * those with a boundary face some ray may cross inwards (a conservative
@@ -76,7 +80,14 @@ struct Bins
   const vtkIdType* End(int tile) const { return this->TileList.data() + this->TileStart[tile + 1]; }
   bool Covers(vtkIdType t, int i, int j) const
   {
-    const int* r = this->Ranges.data() + 4 * t;
+    return InRange(this->Ranges.data() + 4 * t, i, j);
+  }
+  bool FaceCovers(vtkIdType t, int k, int i, int j) const
+  {
+    return InRange(this->FaceRanges.data() + 16 * t + 4 * k, i, j);
+  }
+  static bool InRange(const int* r, int i, int j)
+  {
     return i >= r[0] && i <= r[1] && j >= r[2] && j <= r[3];
   }
 };
