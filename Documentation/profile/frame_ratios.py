@@ -3,9 +3,11 @@
   PYTHONPATH=build/lib/python3/site-packages xvfb-run -a \\
       /usr/bin/python3 Documentation/profile/frame_ratios.py Testing/Data [SIZE] [FRAMES]
 
-For post.vtk and disk_out_ref.ex2 (tetrahedralised), on one camera, the
-median of FRAMES frames after a warm-up frame (the first frame is printed
-apart, mesh preparation included):
+For post.vtk and disk_out_ref.ex2 (tetrahedralised), from one camera position
+turning by 1 degree a frame, FRAMES rounds after a first frame (printed
+apart, mesh preparation included); each round renders one frame of every path
+in turn, so that the machine's changing speed affects all paths alike, and the
+ratio printed is the median of the rounds' ratios:
   VTK's ray-cast mapper with Bunyk's function and VTK's homogeneous integrator,
   the same mapper with Bunyk's function and Piecewise's Adaptive integrator,
   the same mapper with vtkPiecewiseRayCastFunction and Adaptive,
@@ -21,7 +23,7 @@ from vtkmodules.vtkFiltersCore import vtkAppendFilter
 from vtkmodules.vtkFiltersGeneral import vtkDataSetTriangleFilter
 from vtkmodules.vtkIOExodus import vtkExodusIIReader
 from vtkmodules.vtkIOLegacy import vtkUnstructuredGridReader
-from vtkmodules.vtkRenderingCore import vtkRenderer, vtkRenderWindow, vtkVolume, vtkVolumeProperty
+from vtkmodules.vtkRenderingCore import vtkCamera, vtkRenderer, vtkRenderWindow, vtkVolume, vtkVolumeProperty
 from vtkmodules.vtkRenderingVolume import (vtkUnstructuredGridBunykRayCastFunction,
                                            vtkUnstructuredGridHomogeneousRayIntegrator,
                                            vtkUnstructuredGridVolumeRayCastMapper)
@@ -57,18 +59,6 @@ def load(name):
     return grid
 
 
-def timed(render):
-    t0 = time.perf_counter()
-    render()
-    first = time.perf_counter() - t0
-    times = []
-    for _ in range(frames):
-        t0 = time.perf_counter()
-        render(True)
-        times.append(time.perf_counter() - t0)
-    return first, statistics.median(times)
-
-
 for name in ["post.vtk", "disk_out_ref.ex2"]:
     grid = load(name)
     lo, hi = grid.GetPointData().GetScalars().GetRange()
@@ -77,22 +67,13 @@ for name in ["post.vtk", "disk_out_ref.ex2"]:
     prop = vtkVolumeProperty()
     piecewise.vtkPiecewiseSceneSource.ConfigureProperty(prop, lo, hi, 0.05 * extent)
 
-    window = vtkRenderWindow()
-    window.SetSize(size, size)
-    window.SetMultiSamples(0)
-    renderer = vtkRenderer()
-    window.AddRenderer(renderer)
-    volume = vtkVolume()
-    volume.SetProperty(prop)
-    renderer.AddVolume(volume)
-    camera = renderer.GetActiveCamera()
-    c = [(b[0] + b[1]) / 2, (b[2] + b[3]) / 2, (b[4] + b[5]) / 2]
-    camera.SetFocalPoint(c)
-    camera.SetPosition(c[0] + extent, c[1] - 1.5 * extent, c[2] + 0.8 * extent)
-    camera.SetViewUp(0, 0, 1)
-    renderer.ResetCameraClippingRange()
+    def place(camera):
+        camera.SetFocalPoint(c)
+        camera.SetPosition(c[0] + extent, c[1] - 1.5 * extent, c[2] + 0.8 * extent)
+        camera.SetViewUp(0, 0, 1)
 
-    rows = []
+    c = [(b[0] + b[1]) / 2, (b[2] + b[3]) / 2, (b[4] + b[5]) / 2]
+    paths = []  # (label, render(again)), each with its own camera
     for label, function, integrator in [
             ("RC mapper, Bunyk + VTK Homogeneous", vtkUnstructuredGridBunykRayCastFunction,
              vtkUnstructuredGridHomogeneousRayIntegrator),
@@ -100,21 +81,33 @@ for name in ["post.vtk", "disk_out_ref.ex2"]:
              piecewise.vtkPiecewiseAdaptiveIntegrator),
             ("RC mapper, Piecewise function + Adaptive", piecewise.vtkPiecewiseRayCastFunction,
              piecewise.vtkPiecewiseAdaptiveIntegrator)]:
+        window = vtkRenderWindow()
+        window.SetSize(size, size)
+        window.SetMultiSamples(0)
+        renderer = vtkRenderer()
+        window.AddRenderer(renderer)
         mapper = vtkUnstructuredGridVolumeRayCastMapper()
         mapper.SetInputData(grid)
         mapper.SetRayCastFunction(function())
         mapper.SetRayIntegrator(integrator())
         mapper.AutoAdjustSampleDistancesOff()
         mapper.SetImageSampleDistance(1.0)
+        volume = vtkVolume()
+        volume.SetProperty(prop)
         volume.SetMapper(mapper)
+        renderer.AddVolume(volume)
+        place(renderer.GetActiveCamera())
+        renderer.ResetCameraClippingRange()
 
-        def render(again=False, mapper=mapper):
+        def render(again, window=window, renderer=renderer):
             if again:
-                camera.Azimuth(1.0)
+                renderer.GetActiveCamera().Azimuth(1.0)
                 renderer.ResetCameraClippingRange()
             window.Render()
-        rows.append((label, timed(render)))
+        paths.append((label, render))
 
+    camera = vtkCamera()
+    place(camera)
     image_filter = piecewise.vtkPiecewiseRayCastImageFilter()
     image_filter.SetInputData(grid)
     image_filter.SetVolumeProperty(prop)
@@ -122,16 +115,23 @@ for name in ["post.vtk", "disk_out_ref.ex2"]:
     image_filter.SetImageSize(size, size)
     image_filter.SetRayIntegrator(piecewise.vtkPiecewiseAdaptiveIntegrator())
 
-    def render_filter(again=False):
+    def render_filter(again):
         if again:
             camera.Azimuth(1.0)
         image_filter.Modified()
         image_filter.Update()
-    rows.append(("vtkPiecewiseRayCastImageFilter + Adaptive", timed(render_filter)))
+    paths.append(("vtkPiecewiseRayCastImageFilter + Adaptive", render_filter))
 
-    base = rows[0][1][1]
-    print("%s (%d tets), %dx%d, median of %d frames" % (name, grid.GetNumberOfCells(), size, size,
-                                                         frames))
-    for label, (first, frame) in rows:
-        print("  %-44s first %7.1f ms  frame %7.1f ms  %5.2fx" % (label, 1e3 * first, 1e3 * frame,
-                                                                  frame / base))
+    def timed(render, again):
+        t0 = time.perf_counter()
+        render(again)
+        return time.perf_counter() - t0
+
+    firsts = [timed(render, False) for _, render in paths]
+    rounds = [[timed(render, True) for _, render in paths] for _ in range(frames)]
+    print("%s (%d tets), %dx%d, %d rounds" % (name, grid.GetNumberOfCells(), size, size, frames))
+    for p, (label, _) in enumerate(paths):
+        frame = statistics.median(r[p] for r in rounds)
+        ratio = statistics.median(r[p] / r[0] for r in rounds)
+        print("  %-44s first %7.1f ms  frame %7.1f ms  %5.2fx" % (label, 1e3 * firsts[p],
+                                                                  1e3 * frame, ratio))

@@ -77,6 +77,15 @@ bool BinnedRay(const vtkPiecewiseCameraRays& view, const Bins& bins, int i, int 
 }
 
 //------------------------------------------------------------------------------
+// The step's loops are short and their indices constants once unrolled.
+#if defined(__GNUC__) && !defined(__clang__)
+#define PIECEWISE_UNROLL _Pragma("GCC unroll 6")
+#elif defined(__clang__)
+#define PIECEWISE_UNROLL _Pragma("clang loop unroll(full)")
+#else
+#define PIECEWISE_UNROLL
+#endif
+
 // The edges of face k (those not incident to vertex k) and those incident to k.
 constexpr int FaceEdges[4][3] = { { 3, 4, 5 }, { 1, 2, 5 }, { 0, 2, 4 }, { 0, 1, 3 } };
 constexpr int VertexEdges[4][3] = { { 0, 1, 2 }, { 0, 3, 4 }, { 1, 3, 5 }, { 2, 4, 5 } };
@@ -120,6 +129,7 @@ bool Step(const vtkPiecewiseTetraMesh& mesh, Walk& walk, vtkIdType t, Crossing& 
     // it is negated where the two cells number its ends the other way round.
     const unsigned map = walk.Map;
     int from[4];
+    PIECEWISE_UNROLL
     for (int v : Faces[kin])
     {
       from[v] = static_cast<int>((map >> (2 * v)) & 3u);
@@ -127,6 +137,7 @@ bool Step(const vtkPiecewiseTetraMesh& mesh, Walk& walk, vtkIdType t, Crossing& 
       y[v] = prev.Y[from[v]];
       z[v] = prev.Z[from[v]];
     }
+    PIECEWISE_UNROLL
     for (int e : FaceEdges[kin])
     {
       const int p = from[EdgeEnds[e][0]], q = from[EdgeEnds[e][1]];
@@ -135,6 +146,7 @@ bool Step(const vtkPiecewiseTetraMesh& mesh, Walk& walk, vtkIdType t, Crossing& 
       sign[e] = p < q ? prev.Sign[pe] : -prev.Sign[pe];
     }
     ToFrame(walk.Frame, points + 3 * ids[kin], x[kin], y[kin], z[kin]);
+    PIECEWISE_UNROLL
     for (int e : VertexEdges[kin])
     {
       OrientedEdge(e, ids, x, y, value[e], sign[e]);
@@ -142,10 +154,12 @@ bool Step(const vtkPiecewiseTetraMesh& mesh, Walk& walk, vtkIdType t, Crossing& 
   }
   else
   {
+    PIECEWISE_UNROLL
     for (int k = 0; k < 4; ++k)
     {
       ToFrame(walk.Frame, points + 3 * ids[k], x[k], y[k], z[k]);
     }
+    PIECEWISE_UNROLL
     for (int e = 0; e < 6; ++e)
     {
       OrientedEdge(e, ids, x, y, value[e], sign[e]);
@@ -158,6 +172,7 @@ bool Step(const vtkPiecewiseTetraMesh& mesh, Walk& walk, vtkIdType t, Crossing& 
   }
   // Exactly one other face is crossed (with exact signs; be safe).
   int kout = -1;
+  PIECEWISE_UNROLL
   for (int k = 0; k < 4; ++k)
   {
     if (k != kin && FaceSign(k, sign) != 0)
