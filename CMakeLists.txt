@@ -72,13 +72,13 @@ vtk_module_scan(
   PROVIDES_MODULES    piecewise_modules
   ENABLE_TESTS        "${BUILD_TESTING}")
 
-# One build per module set: the top-level Testing/ can be entered once only
-# (vtk_module_build adds <module>/<TEST_DIRECTORY_NAME> per module), so every
-# test lives with Piecewise::Integration's, whose TEST_DEPENDS name the other
-# modules; those are built first, without a test directory.
-# Piecewise::RenderingOpenGL is built with Integration (it depends on it,
-# Integration's tests on it) and lives one level deeper (Module/Rendering/OpenGL)
-# so that its own ../../Testing does not exist: Testing/ is still entered once.
+# Each module's C++ tests are beside it (Module/<module>/Testing/Cxx, baselines
+# in its Testing/Data/Baseline); the real datasets they read, the Python
+# tests, the test helpers and the package tests are in the top-level Testing/.
+# Piecewise::IOOpenEXR is a package of its own (PiecewiseIO): it needs nothing
+# of the integrators.
+set(PIECEWISE_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/Testing/Data")
+include(Testing/Support/PiecewiseTesting.cmake)
 set(piecewise_build_args
   ARCHIVE_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
   HEADERS_DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/piecewise"
@@ -91,14 +91,12 @@ vtk_module_build(
   MODULES             Piecewise::IOOpenEXR
   PACKAGE             PiecewiseIO
   INSTALL_EXPORT      PiecewiseIO
-  ${piecewise_build_args}
-  TEST_DIRECTORY_NAME NONE)
+  ${piecewise_build_args})
 vtk_module_build(
   MODULES             Piecewise::Integration Piecewise::RenderingOpenGL
   PACKAGE             Piecewise
   INSTALL_EXPORT      Piecewise
-  ${piecewise_build_args}
-  TEST_DIRECTORY_NAME "../../Testing")
+  ${piecewise_build_args})
 
 if (PIECEWISE_WRAP_PYTHON)
   vtk_module_wrap_python(
@@ -120,6 +118,9 @@ if (PIECEWISE_WRAP_PYTHON)
 endif ()
 
 add_subdirectory(Module/Tools)
+if (BUILD_TESTING)
+  add_subdirectory(Testing)
+endif ()
 
 # The CMake package: vtk_module_build writes the targets and module properties
 # but no config file.

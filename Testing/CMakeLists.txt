@@ -1,9 +1,9 @@
-# Entered by vtk_module_build for Piecewise::Integration (TEST_DIRECTORY_NAME).
-# The real datasets the tests read (post.vtk, disk_out_ref.ex2,
-# office.binary.vtk: VTK's test data, Data/README.md).
-set(PIECEWISE_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/Data")
-
-add_subdirectory(Cxx)
+# What the modules' tests share and what tests the whole package: the real
+# datasets (Data/: post.vtk, disk_out_ref.ex2, office.binary.vtk, VTK's test
+# data, Data/README.md; PIECEWISE_DATA_DIR), the C++ tests' helpers
+# (Support/), the Python tests, the installed package and piecewise-bench.
+# The modules' own C++ tests are beside them (Module/<module>/Testing/Cxx).
+add_subdirectory(Support)
 if (PIECEWISE_WRAP_PYTHON)
   add_subdirectory(Python)
 endif ()

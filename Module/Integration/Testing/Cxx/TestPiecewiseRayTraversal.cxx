@@ -7,7 +7,7 @@
 // same cells with the same bits, and each cell must start at the hit the
 // last one left through. A boundary face culled wrongly, or an entry test that differs
 // from the cell test, loses or changes a chain.
-#include "PiecewiseTestUtilities.h"
+#include "PiecewiseTestSupport.h"
 #include "vtkCamera.h"
 #include "vtkNew.h"
 #include "vtkPiecewiseCameraRays.h"

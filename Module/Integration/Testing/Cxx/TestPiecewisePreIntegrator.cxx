@@ -4,7 +4,8 @@
 // table memory, progress events and rebuilds, the automatic maximum length,
 // the multi-component fallback, an empty opacity function, and the table
 // choice from a tolerance within its measurement budget.
-#include "PiecewiseTestUtilities.h"
+#include "PiecewiseTestSupport.h"
+#include "vtkUnstructuredGridVolumeRayIntegrator.h"
 #include "vtkCallbackCommand.h"
 #include "vtkColorTransferFunction.h"
 #include "vtkCommand.h"
@@ -19,6 +20,7 @@
 #include "vtkUnstructuredGridVolumeRayCastMapper.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
+#include "vtkPiecewiseRayIntegrator.h"
 
 #include <algorithm>
 #include <chrono>

@@ -8,7 +8,8 @@
 // and no NaN or negative pixel. VTK's four built-ins on the same segments are
 // printed, not asserted. Fails when the data (Testing/Data) is absent.
 #include "PiecewiseScene.h"
-#include "PiecewiseTestUtilities.h"
+#include "PiecewiseTestSupport.h"
+#include "vtkUnstructuredGridVolumeRayIntegrator.h"
 
 #include "vtkCamera.h"
 #include "vtkNew.h"
@@ -23,6 +24,7 @@
 #include "vtkUnstructuredGridPartialPreIntegration.h"
 #include "vtkUnstructuredGridPreIntegration.h"
 #include "vtkVolumeProperty.h"
+#include "vtkPiecewiseRayCastImageFilter.h"
 
 #include <cmath>
 #include <cstdlib>
@@ -47,15 +49,13 @@ int TestPiecewiseRealScenes(int argc, char* argv[])
   };
   const Case cases[] = { { "post.vtk", "Pressure" }, { "disk_out_ref.ex2", "Temp" },
     { "office.binary.vtk", "scalars" } };
-  int failures = 0;
   const int size = 96;
   for (const Case& c : cases)
   {
     const std::string path = dir + "/" + c.File;
     if (dir.empty() || !std::ifstream(path).good())
     {
-      std::cerr << "FAIL: " << c.File << " not found in '" << dir << "' (Testing/Data)\n";
-      ++failures;
+      PiecewiseTest::Fail() << c.File << " not found in '" << dir << "' (Testing/Data)";
       continue;
     }
     PiecewiseScene::Scene scene;
@@ -65,8 +65,7 @@ int TestPiecewiseRealScenes(int argc, char* argv[])
     if (!PiecewiseScene::Load(path, c.Array, nullptr, scene, error) ||
       !PiecewiseScene::DefaultView(scene, property, camera))
     {
-      std::cerr << "FAIL: " << c.File << ": " << error << "\n";
-      ++failures;
+      PiecewiseTest::Fail() << c.File << ": " << error;
       continue;
     }
     vtkDataSet* data = scene.Data;
@@ -82,8 +81,7 @@ int TestPiecewiseRealScenes(int argc, char* argv[])
     norm = std::sqrt(norm / std::max<size_t>(ref.size(), 1));
     if (ref.empty() || !(norm > 1e-4))
     {
-      std::cerr << "FAIL: " << c.File << ": the reference image is empty\n";
-      ++failures;
+      PiecewiseTest::Fail() << c.File << ": the reference image is empty";
       continue;
     }
     struct Row
@@ -123,11 +121,10 @@ int TestPiecewiseRealScenes(int argc, char* argv[])
                 << std::defaultfloat << (sane ? "" : "   NaN or negative pixels") << "\n";
       if (row.Bound > 0 && !(rel <= row.Bound))
       {
-        std::cerr << "FAIL: " << c.File << ": " << row.Name << " relative RMS " << rel
-                  << " above " << row.Bound << "\n";
-        ++failures;
+        PiecewiseTest::Fail() << c.File << ": " << row.Name << " relative RMS " << rel
+                  << " above " << row.Bound;
       }
     }
   }
-  return failures ? EXIT_FAILURE : EXIT_SUCCESS;
+  return PiecewiseTest::Result();
 }

@@ -27,9 +27,10 @@
 // Errors and warnings are observed as events (the sweep's MessageCounter,
 // which is PiecewiseTest::EventCounter: PiecewiseScene.h), so nothing is
 // printed that ctest would take for a failure.
-#include "PiecewiseTestUtilities.h"
+#include "PiecewiseTestSupport.h"
 
 #include "PiecewiseAtlas.h"
+#include "vtkPiecewiseReferenceIntegrator.h"
 
 #include <cstdlib>
 #include <iostream>

@@ -37,7 +37,12 @@
 #include "vtkVolumeProperty.h"
 #include "vtkWindowToImageFilter.h"
 
-#include "PiecewiseTestUtilities.h"
+#include "PiecewiseTestSupport.h"
+#include "vtkUnstructuredGridVolumeRayIntegrator.h"
+#include "vtkPiecewiseHomogeneousIntegrator.h"
+#include "vtkPiecewiseLinearIntegrator.h"
+#include "vtkPiecewisePartialPreIntegrator.h"
+#include "vtkPiecewisePreIntegrator.h"
 
 #include <algorithm>
 #include <cmath>

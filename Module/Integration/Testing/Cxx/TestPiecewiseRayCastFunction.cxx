@@ -14,7 +14,7 @@
 // their mean 8-bit difference to the float filter.
 #include "PiecewiseConstantScene.h"
 #include "PiecewiseScene.h"
-#include "PiecewiseTestUtilities.h"
+#include "PiecewiseTestSupport.h"
 #include "vtkActor.h"
 #include "vtkCamera.h"
 #include "vtkDataSetTriangleFilter.h"
@@ -43,6 +43,7 @@
 #include "vtkUnstructuredGridVolumeRayCastMapper.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
+#include "vtkPiecewiseRayCastImageFilter.h"
 
 #include <algorithm>
 #include <chrono>

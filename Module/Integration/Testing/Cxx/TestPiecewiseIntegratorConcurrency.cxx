@@ -1,7 +1,8 @@
 // One integrator instance, many threads (as VTK's mappers use it): every
 // thread's results must equal the serial ones bit for bit. Run under
 // ThreadSanitizer this is also the data-race check of Integrate().
-#include "PiecewiseTestUtilities.h"
+#include "PiecewiseTestSupport.h"
+#include "vtkUnstructuredGridVolumeRayIntegrator.h"
 
 #include "vtkDoubleArray.h"
 #include "vtkNew.h"
@@ -15,6 +16,7 @@
 #include <random>
 #include <thread>
 #include <vector>
+#include <cstdlib>
 
 namespace
 {
@@ -68,7 +70,6 @@ int TestPiecewiseIntegratorConcurrency(int, char*[])
   }
 
   const auto integrators = PiecewiseTest::AllIntegrators();
-  int failures = 0;
   for (auto& integ : integrators)
   {
     integ->Initialize(volume, scalars);
@@ -91,18 +92,12 @@ int TestPiecewiseIntegratorConcurrency(int, char*[])
     }
     for (int t = 0; t < nthreads; ++t)
     {
-      if (std::memcmp(results[t].data(), serial.data(), serial.size() * sizeof(float)) != 0)
-      {
-        std::cerr << "FAIL: " << integ->GetClassName() << " thread " << t
-                  << " differs from the serial result\n";
-        ++failures;
-      }
+      PiecewiseTest::Check(
+        std::memcmp(results[t].data(), serial.data(), serial.size() * sizeof(float)) == 0,
+        std::string(integ->GetClassName()) + " thread " + std::to_string(t) +
+          " differs from the serial result");
     }
-    if (!nonzero)
-    {
-      std::cerr << "FAIL: " << integ->GetClassName() << " produced only zeros\n";
-      ++failures;
-    }
+    PiecewiseTest::Check(nonzero, std::string(integ->GetClassName()) + " produced only zeros");
   }
-  return failures ? EXIT_FAILURE : EXIT_SUCCESS;
+  return PiecewiseTest::Result();
 }

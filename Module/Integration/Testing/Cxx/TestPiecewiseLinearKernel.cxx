@@ -2,11 +2,13 @@
 // erfcx and Dawson on dense grids, and the piece weights against adaptive
 // Gauss-Kronrod quadrature of their defining integrals.
 
+#include "PiecewiseTestSupport.h"
 #include "vtkPiecewiseLinearKernel.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <iomanip>
 #include <iostream>
 #include <limits>
 #include <random>
@@ -239,9 +241,8 @@ struct Stats
   }
 };
 
-int CheckSpecial(const std::vector<double>& xs)
+void CheckSpecial(const std::vector<double>& xs)
 {
-  int failures = 0;
   Stats se, sd, sen, sdn;
   const double tol = 2e-14;
   for (double x : xs)
@@ -251,22 +252,19 @@ int CheckSpecial(const std::vector<double>& xs)
     se.Add(ee, x);
     if (!(ee <= tol))
     {
-      std::cerr << "Erfcx(" << x << ") = " << ve << " rel err " << ee << "\n";
-      ++failures;
+      PiecewiseTest::Fail() << "Erfcx(" << x << ") = " << ve << " rel err " << ee;
     }
     const double vd = vtkPiecewiseLinearKernel::Dawson(x);
     const double ed = RelErr(vd, DawsonRef(x));
     sd.Add(ed, x);
     if (!(ed <= tol))
     {
-      std::cerr << "Dawson(" << x << ") = " << vd << " rel err " << ed << "\n";
-      ++failures;
+      PiecewiseTest::Fail() << "Dawson(" << x << ") = " << vd << " rel err " << ed;
     }
     // Oddness of Dawson is exact by construction; check it anyway.
     if (vtkPiecewiseLinearKernel::Dawson(-x) != -vd)
     {
-      std::cerr << "Dawson(" << -x << ") != -Dawson(" << x << ")\n";
-      ++failures;
+      PiecewiseTest::Fail() << "Dawson(" << -x << ") != -Dawson(" << x << ")";
     }
     // Negative erfcx: only reported, its accuracy is bounded by exp().
     if (x > 0 && x < 26)
@@ -278,14 +276,12 @@ int CheckSpecial(const std::vector<double>& xs)
   std::cout << "Dawson max rel err " << sd.MaxErr << " at x = " << sd.At << "\n";
   std::cout << "Erfcx(x<0, |x|<26) max rel err " << sen.MaxErr << " at x = " << sen.At
             << " (not asserted)\n";
-  return failures;
 }
 
-int CheckReferences()
+void CheckReferences()
 {
   // The references switch formulas; make sure both agree where they overlap,
   // which also validates expl*erfcl and the series independently.
-  int failures = 0;
   double me = 0.0, md = 0.0;
   for (ld x = 10; x <= 26; x += 0.37L)
   {
@@ -298,17 +294,14 @@ int CheckReferences()
   // The double cast limits the visible agreement to ~1e-16.
   if (!(me < 3e-16) || !(md < 3e-16))
   {
-    std::cerr << "Reference self-check failed: erfcx " << me << " dawson " << md << "\n";
-    ++failures;
+    PiecewiseTest::Fail() << "Reference self-check failed: erfcx " << me << " dawson " << md;
   }
   // Known values: erfcx(1) = e erfc(1), F(1).
   if (RelErr(vtkPiecewiseLinearKernel::Erfcx(1.0), 0.42758357615580700442L) > 2e-16 ||
     RelErr(vtkPiecewiseLinearKernel::Dawson(1.0), 0.53807950691276841914L) > 2e-16)
   {
-    std::cerr << "Known values erfcx(1), F(1) wrong\n";
-    ++failures;
+    PiecewiseTest::Fail() << "Known values erfcx(1), F(1) wrong";
   }
-  return failures;
 }
 
 struct WeightStats
@@ -317,23 +310,20 @@ struct WeightStats
   long Count = 0;
 };
 
-int CheckWeights(double a, double b, WeightStats& st)
+void CheckWeights(double a, double b, WeightStats& st)
 {
   double wf = -1, wb = -1;
   const double alpha = vtkPiecewiseLinearKernel::Weights(a, b, wf, wb);
   ++st.Count;
-  int failures = 0;
   auto report = [&](const char* what, double err) {
-    std::cerr.precision(17);
-    std::cerr << "Weights(a=" << a << ", b=" << b << "): " << what << " err " << err
-              << " (wFront=" << wf << " wBack=" << wb << " alpha=" << alpha << ")\n";
-    ++failures;
+    PiecewiseTest::Fail() << std::setprecision(17) << "Weights(a=" << a << ", b=" << b << "): " << what << " err " << err
+              << " (wFront=" << wf << " wBack=" << wb << " alpha=" << alpha << ")";
   };
   if (!std::isfinite(wf) || !std::isfinite(wb) || !std::isfinite(alpha) || wf < 0 || wb < 0 ||
     alpha < 0 || alpha > 1)
   {
     report("range", 0);
-    return failures;
+    return;
   }
   if (a == 0 && b == 0)
   {
@@ -341,7 +331,7 @@ int CheckWeights(double a, double b, WeightStats& st)
     {
       report("zero piece", 0);
     }
-    return failures;
+    return;
   }
   ld rf, rb;
   WeightsRef(a, b, rf, rb);
@@ -379,12 +369,10 @@ int CheckWeights(double a, double b, WeightStats& st)
       report("wFront+wBack-alpha", es);
     }
   }
-  return failures;
 }
 
-int CheckInfinite()
+void CheckInfinite()
 {
-  int failures = 0;
   const double inf = std::numeric_limits<double>::infinity();
   const double vals[] = { 0.0, 1e-12, 1.0, 1e6, inf };
   for (double v : vals)
@@ -396,9 +384,8 @@ int CheckInfinite()
       const double alpha = vtkPiecewiseLinearKernel::Weights(a, b, wf, wb);
       if (wf != 1 || wb != 0 || alpha != 1)
       {
-        std::cerr << "Weights(a=" << a << ", b=" << b << ") = " << wf << ", " << wb << ", "
-                  << alpha << "; expected 1, 0, 1\n";
-        ++failures;
+        PiecewiseTest::Fail() << "Weights(a=" << a << ", b=" << b << ") = " << wf << ", " << wb
+                              << ", " << alpha << "; expected 1, 0, 1";
       }
     }
   }
@@ -411,22 +398,19 @@ int CheckInfinite()
     const double alpha = vtkPiecewiseLinearKernel::Weights(p[0], p[1], wf, wb);
     if (!(wf >= 0 && wb >= 0 && alpha >= 0 && alpha <= 1 && wf <= alpha && wb <= alpha))
     {
-      std::cerr << "Weights(a=" << p[0] << ", b=" << p[1] << ") = " << wf << ", " << wb << ", "
-                << alpha << ": invalid\n";
-      ++failures;
+      PiecewiseTest::Fail() << "Weights(a=" << p[0] << ", b=" << p[1] << ") = " << wf << ", " << wb << ", "
+                << alpha << ": invalid";
     }
   }
-  return failures;
 }
 }
 
 //------------------------------------------------------------------------------
 int TestPiecewiseLinearKernel(int, char*[])
 {
-  int failures = 0;
   std::cout.precision(3);
 
-  failures += CheckReferences();
+  CheckReferences();
 
   // Special functions: log-spaced 1e-10..1e3 and linear 0..30.
   std::vector<double> xs;
@@ -447,7 +431,7 @@ int TestPiecewiseLinearKernel(int, char*[])
     xs.push_back(std::nextafter(x, 0.0));
     xs.push_back(std::nextafter(x, 100.0));
   }
-  failures += CheckSpecial(xs);
+  CheckSpecial(xs);
 
   // Weights.
   WeightStats st;
@@ -457,14 +441,14 @@ int TestPiecewiseLinearKernel(int, char*[])
   {
     for (double b : grid)
     {
-      failures += CheckWeights(a, b, st);
+      CheckWeights(a, b, st);
     }
     if (a > 0)
     {
       for (double e : { 1e-12, 1e-6, 1e-3 })
       {
-        failures += CheckWeights(a, a * (1 + e), st);
-        failures += CheckWeights(a, a * (1 - e), st);
+        CheckWeights(a, a * (1 + e), st);
+        CheckWeights(a, a * (1 - e), st);
       }
     }
   }
@@ -476,7 +460,7 @@ int TestPiecewiseLinearKernel(int, char*[])
       for (double e : { -1e-13, 0.0, 1e-13 })
       {
         const double t = s * (1 + e);
-        failures += CheckWeights(t * f, t * (1 - f), st);
+        CheckWeights(t * f, t * (1 - f), st);
       }
     }
   }
@@ -486,7 +470,7 @@ int TestPiecewiseLinearKernel(int, char*[])
   {
     const double a = std::exp(lu(rng));
     const double b = std::exp(lu(rng));
-    failures += CheckWeights(a, b, st);
+    CheckWeights(a, b, st);
   }
   std::cout << "Weights: " << st.Count << " pairs; max rel err\n"
             << "  wFront " << st.F.MaxErr << " at a=" << st.F.At << " b=" << st.F.At2 << "\n"
@@ -494,12 +478,7 @@ int TestPiecewiseLinearKernel(int, char*[])
             << "  alpha  " << st.A.MaxErr << " at a=" << st.A.At << " b=" << st.A.At2 << "\n"
             << "  |wFront+wBack-alpha|/alpha " << st.Sum.MaxErr << "\n";
 
-  failures += CheckInfinite();
+  CheckInfinite();
 
-  if (failures)
-  {
-    std::cerr << failures << " failure(s)\n";
-    return 1;
-  }
-  return 0;
+  return PiecewiseTest::Result();
 }

@@ -38,7 +38,9 @@
 
 #include "PiecewiseColorMaps.h"
 #include "PiecewiseScene.h"
-#include "PiecewiseTestUtilities.h"
+#include "PiecewiseTestSupport.h"
+#include "vtkUnstructuredGridVolumeRayIntegrator.h"
+#include "vtkPiecewiseRayIntegrator.h"
 
 #include <algorithm>
 #include <chrono>
@@ -48,6 +50,7 @@
 #include <iostream>
 #include <sstream>
 #include <string>
+#include <cstdlib>
 
 namespace
 {

@@ -2,7 +2,7 @@
 // vtkUnstructuredGridVolumeRayCastMapper on the generated scene. The
 // integrator is chosen by the first argument after the test name (its class
 // name); the baseline is TestPiecewiseRayCastMapper<Name>.png.
-#include "PiecewiseTestUtilities.h"
+#include "PiecewiseTestSupport.h"
 
 #include "vtkCamera.h"
 #include "vtkNew.h"
@@ -21,6 +21,7 @@
 
 #include <cstring>
 #include <iostream>
+#include <cstdlib>
 
 int TestPiecewiseRayCastMapper(int argc, char* argv[])
 {

@@ -13,7 +13,8 @@
 // tolerance loosens, and a volume with a mapper (the scene's longest chord
 // known) must not need a larger table than one without.
 #include "PiecewiseScene.h"
-#include "PiecewiseTestUtilities.h"
+#include "PiecewiseTestSupport.h"
+#include "vtkUnstructuredGridVolumeRayIntegrator.h"
 
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
@@ -40,6 +41,7 @@
 #include <fstream>
 #include <string>
 #include <vector>
+#include <iostream>
 
 using PiecewiseTest::Check;
 

@@ -16,7 +16,7 @@
 //    allows (Documentation/transfer-functions.md).
 #include "PiecewiseColorMaps.h"
 #include "PiecewiseScene.h"
-#include "PiecewiseTestUtilities.h"
+#include "PiecewiseTestSupport.h"
 
 #include "vtkCamera.h"
 #include "vtkDataSet.h"
@@ -30,6 +30,7 @@
 #include "vtkPiecewiseFunction.h"
 #include "vtkPiecewiseTransferFunction.h"
 #include "vtkVolumeProperty.h"
+#include "vtkPiecewiseRayCastImageFilter.h"
 
 #include <chrono>
 #include <cmath>

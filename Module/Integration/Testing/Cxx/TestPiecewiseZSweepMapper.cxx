@@ -2,7 +2,7 @@
 // (which passes one-tuple double arrays) on the generated scene: the image
 // must not be empty and must agree with the ray-cast mapper's image with the
 // same integrator (both integrate the same segments up to rasterisation).
-#include "PiecewiseTestUtilities.h"
+#include "PiecewiseTestSupport.h"
 
 #include "vtkCamera.h"
 #include "vtkNew.h"
@@ -12,6 +12,7 @@
 #include "vtkSmartPointer.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkUnstructuredGridVolumeRayCastMapper.h"
+#include "vtkUnstructuredGridVolumeRayIntegrator.h"
 #include "vtkUnstructuredGridVolumeZSweepMapper.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
@@ -19,6 +20,7 @@
 #include <cmath>
 #include <iostream>
 #include <vector>
+#include <cstdlib>
 
 namespace
 {
@@ -72,7 +74,6 @@ int TestPiecewiseZSweepMapper(int, char*[])
   vtkNew<vtkVolumeProperty> property;
   vtkPiecewiseSceneSource::ConfigureProperty(property);
   const auto integrators = PiecewiseTest::AllIntegrators();
-  int failures = 0;
   Viewer viewer(property);
   for (auto& integ : integrators)
   {
@@ -98,9 +99,8 @@ int TestPiecewiseZSweepMapper(int, char*[])
     // walks faces): a few 8-bit levels on average, not a different image.
     if (!(sumZ / n > 0.02) || !(diff / n < 0.02))
     {
-      std::cerr << "FAIL: " << integ->GetClassName() << " in ZSweep\n";
-      ++failures;
+      PiecewiseTest::Fail() << integ->GetClassName() << " in ZSweep";
     }
   }
-  return failures ? EXIT_FAILURE : EXIT_SUCCESS;
+  return PiecewiseTest::Result();
 }

@@ -20,7 +20,8 @@
 //   with beta_h = (2-r)/3 the thin limit of beta, so the error is O(t) times
 //   alpha: asserted <= t/12 * alpha * |L_b - L_f| (|beta - beta_h| <= t/12,
 //   the slope at t -> 0, r = 1/2).
-#include "PiecewiseTestUtilities.h"
+#include "PiecewiseTestSupport.h"
+#include "vtkUnstructuredGridVolumeRayIntegrator.h"
 #include "vtkColorTransferFunction.h"
 #include "vtkCommand.h"
 #include "vtkDoubleArray.h"

@@ -3,7 +3,8 @@
 // vertices, a camera inside the mesh, a non-convex mesh, cell scalars, array
 // selection, bad input, determinism across runs and thread counts.
 #include "PiecewiseConstantScene.h"
-#include "PiecewiseTestUtilities.h"
+#include "PiecewiseTestSupport.h"
+#include "vtkUnstructuredGridVolumeRayIntegrator.h"
 #include "vtkCamera.h"
 #include "vtkCellArray.h"
 #include "vtkCommand.h"

@@ -13,6 +13,7 @@
 // - the pre-integration mode (no split): one unbounded slab per cell;
 // - a frame's indices for a parallel view: only faces turned away from the
 //   eye kept (each slab's footprint covered once), slabs back to front.
+#include "PiecewiseTestSupport.h"
 #include "vtkCellArray.h"
 #include "vtkCellType.h"
 #include "vtkDoubleArray.h"
@@ -35,13 +36,12 @@ namespace
 {
 using Geometry = vtkPiecewiseSlabGeometry;
 
-int Failures = 0;
+// PiecewiseTest::Check with the value found and the one expected.
 void Check(bool ok, const char* what, double got = 0.0, double want = 0.0)
 {
   if (!ok)
   {
-    std::cerr << "FAILED: " << what << " (got " << got << ", expected " << want << ")\n";
-    ++Failures;
+    PiecewiseTest::Fail() << what << " (got " << got << ", expected " << want << ")";
   }
 }
 
@@ -459,9 +459,9 @@ int TestPiecewiseSlabGeometry(int, char*[])
   OneTetrahedron();
   TransparentHalfOfACube();
   TwoFieldsAndSlabOrder();
-  if (Failures == 0)
+  if (PiecewiseTest::Failures() == 0)
   {
     std::cout << "vtkPiecewiseSlabGeometry: all checks passed\n";
   }
-  return Failures == 0 ? 0 : 1;
+  return PiecewiseTest::Result();
 }

@@ -1,7 +1,7 @@
 // Tests of the transfer-function core (vtkPiecewiseTransferFunction):
 // breakpoints, exactness for linear functions, tolerance for non-linear
 // ones, clamping, jumps, piece splitting in both directions, bad input.
-#include "PiecewiseTestUtilities.h"
+#include "PiecewiseTestSupport.h"
 #include "vtkColorTransferFunction.h"
 #include "vtkNew.h"
 #include "vtkPiecewiseFunction.h"

@@ -13,7 +13,7 @@
 // filter as well: the mapper splits every 3-D cell as the filter does.
 #include "PiecewiseColorMaps.h"
 #include "PiecewiseScene.h"
-#include "PiecewiseTestUtilities.h"
+#include "PiecewiseTestSupport.h"
 
 #include "vtkCamera.h"
 #include "vtkDataArray.h"
@@ -35,6 +35,7 @@
 #include "vtkExtractCells.h"
 #include "vtkIdList.h"
 #include "vtkSmartPointer.h"
+#include "vtkPiecewiseRayIntegrator.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,19 +1,19 @@
 // Equations 1.12 and 1.13 as a property test: compositing a sequence of
 // premultiplied segment colours front to back with *under* and back to front
 // with *over* gives the same colour, to float rounding, for random sequences.
+#include "PiecewiseTestSupport.h"
 #include "vtkPiecewiseCompositing.h"
 
 #include <cmath>
-#include <cstdlib>
 #include <iostream>
 #include <random>
+#include <string>
 #include <vector>
 
 int TestPiecewiseCompositing(int, char*[])
 {
   std::mt19937 rng(1234);
   std::uniform_real_distribution<float> unit(0.0f, 1.0f);
-  int failures = 0;
   double worst = 0.0;
   for (int trial = 0; trial < 2000; ++trial)
   {
@@ -46,14 +46,9 @@ int TestPiecewiseCompositing(int, char*[])
     {
       const double d = std::abs(double(under[c]) - double(over[c]));
       worst = std::max(worst, d);
-      if (!(d <= bound) || under[c] < 0.0f || (c == 3 && under[c] > 1.0f + 1e-6f))
-      {
-        if (failures++ < 10)
-        {
-          std::cerr << "trial " << trial << " channel " << c << ": under " << under[c]
-                    << " over " << over[c] << "\n";
-        }
-      }
+      PiecewiseTest::Check(d <= bound && under[c] >= 0.0f && (c != 3 || under[c] <= 1.0f + 1e-6f),
+        "trial " + std::to_string(trial) + " channel " + std::to_string(c) + ": under " +
+          PiecewiseTest::Num(under[c]) + " over " + PiecewiseTest::Num(over[c]));
     }
     // Associativity: compositing two halves separately, then together.
     const int m = n / 2;
@@ -69,13 +64,8 @@ int TestPiecewiseCompositing(int, char*[])
     vtkPiecewiseCompositing::Under(front, back);
     for (int c = 0; c < 4; ++c)
     {
-      if (!(std::abs(double(front[c]) - double(under[c])) <= bound))
-      {
-        if (failures++ < 10)
-        {
-          std::cerr << "associativity trial " << trial << " channel " << c << "\n";
-        }
-      }
+      PiecewiseTest::Check(std::abs(double(front[c]) - double(under[c])) <= bound,
+        "associativity trial " + std::to_string(trial) + " channel " + std::to_string(c));
     }
   }
   // The order matters for non-commuting segments: a sanity check that the
@@ -84,11 +74,7 @@ int TestPiecewiseCompositing(int, char*[])
   const float red[4] = { 1, 0, 0, 1 }, green[4] = { 0, 1, 0, 1 };
   vtkPiecewiseCompositing::Under(a, red);
   vtkPiecewiseCompositing::Under(a, green);
-  if (a[0] != 1.0f || a[1] != 0.0f)
-  {
-    std::cerr << "under: the front segment must win\n";
-    ++failures;
-  }
+  PiecewiseTest::Check(a[0] == 1.0f && a[1] == 0.0f, "under: the front segment must win");
   std::cout << "max |under - over| = " << worst << "\n";
-  return failures ? EXIT_FAILURE : EXIT_SUCCESS;
+  return PiecewiseTest::Result();
 }

@@ -5,7 +5,7 @@
 // files, writer errors, a 3-D input, and a render window saved through
 // vtkWindowToImageFilter.
 
-#include "PiecewiseTestUtilities.h"
+#include "PiecewiseTestSupport.h"
 #include "vtkOpenEXRReader.h"
 #include "vtkOpenEXRWriter.h"
 
@@ -45,15 +45,13 @@
 
 namespace
 {
-// PiecewiseTest::Check with a message composed by streaming.
+// PiecewiseTest::Fail with a message composed by streaming.
 #define EXPECT(condition, message)                                                                 \
   do                                                                                               \
   {                                                                                                \
     if (!(condition))                                                                              \
     {                                                                                              \
-      std::ostringstream expectStream;                                                             \
-      expectStream << message;                                                                     \
-      PiecewiseTest::Check(false, expectStream.str());                                             \
+      PiecewiseTest::Fail() << message;                                                            \
     }                                                                                              \
   } while (false)
 
