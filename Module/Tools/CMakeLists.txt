@@ -26,7 +26,7 @@ find_package(benchmark QUIET)
 if (benchmark_FOUND)
   add_executable(piecewise-bench-integrators piecewiseBenchIntegrators.cxx)
   target_link_libraries(piecewise-bench-integrators PRIVATE
-    Piecewise::Integration PiecewiseToolsScene benchmark::benchmark
+    Piecewise::Integration PiecewiseToolsBench PiecewiseToolsScene benchmark::benchmark
     VTK::CommonCore VTK::CommonDataModel VTK::FiltersGeneral VTK::IOExodus VTK::IOLegacy
     VTK::RenderingCore
     VTK::InteractionStyle VTK::RenderingOpenGL2 VTK::RenderingVolume VTK::RenderingVolumeOpenGL2)
@@ -45,7 +45,7 @@ endif ()
 # initialises the OpenGL overrides itself.
 add_library(PiecewiseToolsBench STATIC
   PiecewiseBenchChart.cxx PiecewiseBenchEntries.cxx PiecewiseBenchOptions.cxx
-  PiecewiseBenchOutputs.cxx PiecewiseBenchRuns.cxx)
+  PiecewiseBenchOutputs.cxx PiecewiseBenchRuns.cxx PiecewiseChartFile.cxx PiecewiseRecorder.cxx)
 target_include_directories(PiecewiseToolsBench PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(PiecewiseToolsBench PUBLIC
   PiecewiseToolsScene VTK::CommonCore VTK::RenderingVolume PRIVATE
@@ -81,7 +81,7 @@ vtk_module_autoinit(TARGETS PiecewiseToolsAtlas MODULES
 set_target_properties(PiecewiseToolsAtlas PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # piecewise-atlas: the stability atlas (Documentation/stability.md + chart).
-add_executable(piecewise-atlas piecewiseAtlas.cxx)
+add_executable(piecewise-atlas piecewiseAtlas.cxx PiecewiseChartFile.cxx)
 target_link_libraries(piecewise-atlas PRIVATE
   Piecewise::Integration PiecewiseToolsAtlas
   VTK::ChartsCore VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::IOImage

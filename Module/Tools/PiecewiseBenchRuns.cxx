@@ -30,10 +30,27 @@
 #include <chrono>
 #include <exception>
 #include <iomanip>
+#include <iostream>
 #include <sstream>
 
 namespace PiecewiseBench
 {
+//------------------------------------------------------------------------------
+void Progress::Show(int done, const std::string& what)
+{
+  const int width = 20;
+  const int filled = this->Total ? done * width / this->Total : width;
+  std::string line = "[" + std::string(filled, '#') + std::string(width - filled, '-') + "] " +
+    std::to_string(done) + "/" + std::to_string(this->Total) + " " + what;
+  const size_t length = line.size();
+  if (line.size() < this->Last)
+  {
+    line += std::string(this->Last - line.size(), ' ');
+  }
+  this->Last = length;
+  std::cerr << "\r" << line << std::flush;
+}
+
 namespace
 {
 using PiecewiseScene::FirstLine;
