@@ -14,6 +14,7 @@ paraview_add_plugin(PiecewiseVolume
     "${piecewise_module}/Rendering/OpenGL/vtk.module"
     "${CMAKE_CURRENT_SOURCE_DIR}/Representation/vtk.module"
   # Built against ParaView's VTK 9.2, so named apart from the main build's
-  # libraries (VTK 9.1), as ParaView names its own.
-  MODULE_ARGS LIBRARY_NAME_SUFFIX "pv5.11"
+  # libraries (VTK 9.1), as ParaView names its own. The modules' own tests
+  # (Module/*/Testing) are the main build's; the plugin's are ParaView/Testing.
+  MODULE_ARGS LIBRARY_NAME_SUFFIX "pv5.11" TEST_DIRECTORY_NAME NONE
   SERVER_MANAGER_XML PiecewiseVolume.xml)
