@@ -79,6 +79,10 @@ inline constexpr int EdgeIndex[4][4] = { { -1, 0, 1, 2 }, { 0, -1, 3, 4 }, { 1, 
 /// End points of each edge.
 inline constexpr int EdgeEnds[6][2] = { { 0, 1 }, { 0, 2 }, { 0, 3 }, { 1, 2 }, { 1, 3 },
   { 2, 3 } };
+/// The edges of face k (those not incident to vertex k), in increasing order.
+inline constexpr int FaceEdges[4][3] = { { 3, 4, 5 }, { 1, 2, 5 }, { 0, 2, 4 }, { 0, 1, 3 } };
+/// The edges incident to vertex k.
+inline constexpr int VertexEdges[4][3] = { { 0, 1, 2 }, { 0, 3, 4 }, { 1, 3, 5 }, { 2, 4, 5 } };
 
 //------------------------------------------------------------------------------
 /// A ray in the ray-centred frame: origin on the ray, ray along +z after the

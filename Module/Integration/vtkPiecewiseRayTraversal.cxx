@@ -13,6 +13,7 @@
 #include "vtkSMPTools.h"
 
 #include <algorithm>
+#include <cstdint>
 #include <cmath>
 
 namespace vtkPiecewiseRayTraversal
@@ -22,11 +23,13 @@ using vtkPiecewiseExactPredicates::EdgeEnds;
 using vtkPiecewiseExactPredicates::EdgeIndex;
 using vtkPiecewiseExactPredicates::Enters;
 using vtkPiecewiseExactPredicates::FaceHitOf;
+using vtkPiecewiseExactPredicates::FaceEdges;
 using vtkPiecewiseExactPredicates::Faces;
 using vtkPiecewiseExactPredicates::FaceSign;
 using vtkPiecewiseExactPredicates::IntersectTetra;
 using vtkPiecewiseExactPredicates::OrientedEdge;
 using vtkPiecewiseExactPredicates::ToFrame;
+using vtkPiecewiseExactPredicates::VertexEdges;
 
 //------------------------------------------------------------------------------
 namespace
@@ -86,10 +89,6 @@ bool BinnedRay(const vtkPiecewiseCameraRays& view, const Bins& bins, int i, int 
 #define PIECEWISE_UNROLL
 #endif
 
-// The edges of face k (those not incident to vertex k) and those incident to k.
-constexpr int FaceEdges[4][3] = { { 3, 4, 5 }, { 1, 2, 5 }, { 0, 2, 4 }, { 0, 1, 3 } };
-constexpr int VertexEdges[4][3] = { { 0, 1, 2 }, { 0, 3, 4 }, { 1, 3, 5 }, { 2, 4, 5 } };
-
 // The result of one step: the cell's entry and exit hits in the order
 // IntersectTetra() gives them (by T, ties in face order), and the exit face.
 struct Crossing
@@ -106,7 +105,7 @@ struct Crossing
 // the hits with IntersectTetra()'s arithmetic (so the same bits); false if
 // the ray does not leave through exactly one other face. Within a chain the
 // entry face's vertices, edges and hit are the previous cell's, carried over
-// through the mesh's vertex map: only the vertex across the face and its
+// through the mesh's carry code: only the vertex across the face and its
 // three edges are new.
 template <int kin>
 bool Step(const vtkPiecewiseTetraMesh& mesh, Walk& walk, vtkIdType t, Crossing& crossing)
@@ -127,23 +126,24 @@ bool Step(const vtkPiecewiseTetraMesh& mesh, Walk& walk, vtkIdType t, Crossing& 
     // Copied, not recomputed: the same arithmetic would give the same bits.
     // An edge keeps its value in canonical (point id) order; in local order
     // it is negated where the two cells number its ends the other way round.
-    const unsigned map = walk.Map;
-    int from[4];
+    const std::uint32_t carry = walk.Carry;
     PIECEWISE_UNROLL
     for (int v : Faces[kin])
     {
-      from[v] = static_cast<int>((map >> (2 * v)) & 3u);
-      x[v] = prev.X[from[v]];
-      y[v] = prev.Y[from[v]];
-      z[v] = prev.Z[from[v]];
+      const int p = static_cast<int>((carry >> (2 * v)) & 3u);
+      x[v] = prev.X[p];
+      y[v] = prev.Y[p];
+      z[v] = prev.Z[p];
     }
     PIECEWISE_UNROLL
-    for (int e : FaceEdges[kin])
+    for (int i = 0; i < 3; ++i)
     {
-      const int p = from[EdgeEnds[e][0]], q = from[EdgeEnds[e][1]];
-      const int pe = EdgeIndex[p][q];
-      value[e] = p < q ? prev.Value[pe] : -prev.Value[pe];
-      sign[e] = p < q ? prev.Sign[pe] : -prev.Sign[pe];
+      const int e = FaceEdges[kin][i];
+      const unsigned field = (carry >> (8 + 4 * i)) & 15u;
+      const int pe = static_cast<int>(field & 7u);
+      const bool flip = (field & 8u) != 0;
+      value[e] = flip ? -prev.Value[pe] : prev.Value[pe];
+      sign[e] = flip ? -prev.Sign[pe] : prev.Sign[pe];
     }
     ToFrame(walk.Frame, points + 3 * ids[kin], x[kin], y[kin], z[kin]);
     PIECEWISE_UNROLL
@@ -189,7 +189,21 @@ bool Step(const vtkPiecewiseTetraMesh& mesh, Walk& walk, vtkIdType t, Crossing& 
     return false;
   }
   FaceHit& exit = walk.Exits[next];
-  FaceHitOf(kout, value, ids, z, exit);
+  switch (kout) // a constant face in each case, as kin is
+  {
+    case 0:
+      FaceHitOf(0, value, ids, z, exit);
+      break;
+    case 1:
+      FaceHitOf(1, value, ids, z, exit);
+      break;
+    case 2:
+      FaceHitOf(2, value, ids, z, exit);
+      break;
+    default:
+      FaceHitOf(3, value, ids, z, exit);
+      break;
+  }
   // As IntersectTetra: in face order, then by T.
   const bool entryFirst = kin < kout ? !(exit.T < entry.T) : entry.T < exit.T;
   crossing.First = entryFirst ? &entry : &exit;
@@ -588,7 +602,7 @@ int WalkSegments(const vtkPiecewiseTetraMesh& mesh, Walk& walk, int count, RaySe
     walk.Tetra = next / 4;
     walk.Face = static_cast<int>(next % 4);
     walk.Carried = true;
-    walk.Map = mesh.GetNeighborVertices(t, c.ExitFace);
+    walk.Carry = mesh.GetNeighborCarry(t, c.ExitFace);
   }
   return n;
 }

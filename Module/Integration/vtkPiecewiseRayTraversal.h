@@ -35,6 +35,7 @@
 #include "vtkType.h"
 
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 class vtkDataArray;
@@ -169,8 +170,8 @@ struct Walk
   Cell Cells[2];
   FaceHit Exits[2];      // the exit hit of each
   int Current = 0;       // Cells[Current]: the cell last stepped through
-  bool Carried = false;  // it is the previous cell of the chain (its exit
-  unsigned char Map = 0; // this one's entry), and its vertex map to this one
+  bool Carried = false;   // it is the previous cell of the chain (its exit
+  std::uint32_t Carry = 0; // this one's entry), and GetNeighborCarry to here
 };
 
 /**

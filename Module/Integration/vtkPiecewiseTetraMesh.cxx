@@ -27,7 +27,7 @@ void vtkPiecewiseTetraMesh::Reset()
   this->Orientation.clear();
   this->Boundary.clear();
   this->Neighbor.clear();
-  this->NeighborVertices.clear();
+  this->NeighborCarry.clear();
 }
 
 //------------------------------------------------------------------------------
@@ -182,25 +182,38 @@ void vtkPiecewiseTetraMesh::BuildAdjacency()
   });
   vtkSMPTools::Sort(faces.begin(), faces.end());
   this->Neighbor.assign(4 * static_cast<size_t>(nt), -1);
-  this->NeighborVertices.assign(4 * static_cast<size_t>(nt), 0);
+  this->NeighborCarry.assign(4 * static_cast<size_t>(nt), 0);
   this->Boundary.assign(nt, 0);
-  // Where each vertex of the neighbour across code `from` is in the cell
-  // `from` leaves (the shared face's three; the one across is left 0).
-  auto vertexMap = [this](vtkIdType from, vtkIdType to) {
+  // GetNeighborCarry from code `from` to the neighbour across it, `to`.
+  auto carry = [this](vtkIdType from, vtkIdType to) {
+    using namespace vtkPiecewiseExactPredicates;
     const vtkIdType* a = this->Tetra.data() + 4 * (from / 4);
     const vtkIdType* b = this->Tetra.data() + 4 * (to / 4);
-    unsigned char map = 0;
+    const int across = static_cast<int>(to % 4);
+    int map[4] = { 0, 0, 0, 0 };
     for (int j = 0; j < 4; ++j)
     {
       for (int i = 0; i < 4; ++i)
       {
-        if (j != to % 4 && b[j] == a[i])
+        if (j != across && b[j] == a[i])
         {
-          map = static_cast<unsigned char>(map | (i << (2 * j)));
+          map[j] = i;
         }
       }
     }
-    return map;
+    std::uint32_t code = 0;
+    for (int j = 0; j < 4; ++j)
+    {
+      code |= static_cast<std::uint32_t>(map[j]) << (2 * j);
+    }
+    for (int i = 0; i < 3; ++i)
+    {
+      const int e = FaceEdges[across][i];
+      const int p = map[EdgeEnds[e][0]], q = map[EdgeEnds[e][1]];
+      const std::uint32_t field = static_cast<std::uint32_t>(EdgeIndex[p][q]) | (p > q ? 8u : 0u);
+      code |= field << (8 + 4 * i);
+    }
+    return code;
   };
   for (size_t a = 0; a < faces.size();)
   {
@@ -213,8 +226,8 @@ void vtkPiecewiseTetraMesh::BuildAdjacency()
     {
       this->Neighbor[faces[a].Code] = faces[a + 1].Code;
       this->Neighbor[faces[a + 1].Code] = faces[a].Code;
-      this->NeighborVertices[faces[a].Code] = vertexMap(faces[a].Code, faces[a + 1].Code);
-      this->NeighborVertices[faces[a + 1].Code] = vertexMap(faces[a + 1].Code, faces[a].Code);
+      this->NeighborCarry[faces[a].Code] = carry(faces[a].Code, faces[a + 1].Code);
+      this->NeighborCarry[faces[a + 1].Code] = carry(faces[a + 1].Code, faces[a].Code);
     }
     else
     {

@@ -28,6 +28,7 @@
 
 #include "vtkType.h"
 
+#include <cstdint>
 #include <vector>
 
 class vtkDataSet;
@@ -56,13 +57,18 @@ public:
   bool IsBoundary(vtkIdType t) const { return this->Boundary[t] != 0; }
   /// 4 t' + k' of the tetrahedron t' and local face k' across face k of t, or -1.
   vtkIdType GetNeighbor(vtkIdType t, int k) const { return this->Neighbor[4 * t + k]; }
-  /// Where the neighbour's vertices are in t: for each local vertex j of the
-  /// neighbour across face k but the one opposite the shared face, the local
-  /// index in t of the same point, in bits 2j and 2j + 1 (so that a walk
-  /// carries the shared face's arithmetic over instead of matching ids).
-  unsigned char GetNeighborVertices(vtkIdType t, int k) const
+  /**
+   * How a walk carries the shared face's arithmetic from t to the neighbour
+   * across face k (entered there through its local face k'), instead of
+   * matching ids: bits 2j, 2j + 1 (j != k'): the local index in t of the
+   * neighbour's vertex j; bits 8 + 4i .. 11 + 4i: for the neighbour's edge
+   * vtkPiecewiseExactPredicates::FaceEdges[k'][i], the index of the same
+   * edge in t (3 bits) and whether the two cells number its ends the other
+   * way round (bit 3).
+   */
+  std::uint32_t GetNeighborCarry(vtkIdType t, int k) const
   {
-    return this->NeighborVertices[4 * t + k];
+    return this->NeighborCarry[4 * t + k];
   }
 
 private:
@@ -75,7 +81,7 @@ private:
   std::vector<signed char> Orientation; // sign of the volume
   std::vector<char> Boundary;
   std::vector<vtkIdType> Neighbor;
-  std::vector<unsigned char> NeighborVertices;
+  std::vector<std::uint32_t> NeighborCarry;
 
   void BuildAdjacency();
 };
