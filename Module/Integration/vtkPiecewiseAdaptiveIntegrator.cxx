@@ -119,7 +119,8 @@ void vtkPiecewiseAdaptiveIntegrator::Integrate(
     {
       return; // the rest of the ray cannot change the pixel by more than tol / 2
     }
-    auto withAcc = [&piece, acc](double l, const Value& f, const Value& b) { piece(l, f, b, acc); };
+    auto withAcc = [&piece, acc](double l, const Value& f, const Value& b)
+                     VTK_PIECEWISE_ALWAYS_INLINE { piece(l, f, b, acc); };
     if (nc == 1 || this->DataLayout == SINGLE)
     {
       this->Coarse.ForEachPiece(sf[0], sb[0], length, withAcc);
