@@ -67,6 +67,12 @@ public:
   vtkGetMacro(Tolerance, double);
   ///@}
 
+  ///@{
+  /// The base class's pixel tolerance is this Tolerance.
+  bool AcceptsPixelTolerance() const override { return true; }
+  void SetPixelTolerance(double tolerance) override { this->SetTolerance(tolerance); }
+  ///@}
+
   /// Breakpoints of the simplified model in use (single component), for reports.
   int GetNumberOfSimplifiedBreakpoints() const { return this->Coarse.GetNumberOfBreakpoints(); }
 

@@ -114,6 +114,19 @@ public:
 
   ///@{
   /**
+   * One accuracy control for whichever integrator a user interface offers:
+   * the absolute colour error (final colour units) every pixel is to stay
+   * within. Integrators with such a control take it
+   * (vtkPiecewiseAdaptiveIntegrator: its Tolerance) and AcceptsPixelTolerance()
+   * is true for them; the others have their kernel's fixed bound
+   * (GetIntegratorBound) and ignore it. Default: not accepted, ignored.
+   */
+  virtual bool AcceptsPixelTolerance() const { return false; }
+  virtual void SetPixelTolerance(double vtkNotUsed(tolerance)) {}
+  ///@}
+
+  ///@{
+  /**
    * The Piecewise integrators by name: "Adaptive", "Homogeneous", "Linear",
    * "PartialPre", "Pre", "Quadrature", "Reference" (the class name without
    * vtkPiecewise...Integrator; the full class names are accepted too, and

@@ -4,7 +4,6 @@
 #include "vtkInformation.h"
 #include "vtkInformationStringVectorKey.h"
 #include "vtkObjectFactory.h"
-#include "vtkPiecewiseAdaptiveIntegrator.h"
 #include "vtkPiecewiseProjectedTetrahedraMapper.h"
 #include "vtkPiecewiseRayCastFunction.h"
 #include "vtkPiecewiseRayIntegrator.h"
@@ -128,9 +127,9 @@ void vtkPiecewiseVolumeRepresentation::ApplyTolerance()
   for (vtkPiecewiseRayIntegrator* integrator :
     { this->ProjectedTetrahedraIntegrator.Get(), this->RayCastIntegrator.Get() })
   {
-    if (auto* adaptive = vtkPiecewiseAdaptiveIntegrator::SafeDownCast(integrator))
+    if (integrator)
     {
-      adaptive->SetTolerance(this->PiecewiseTolerance);
+      integrator->SetPixelTolerance(this->PiecewiseTolerance); // ignored where fixed
     }
   }
   this->ProjectedTetrahedra->SetSlabTolerance(this->PiecewiseTolerance / 2.0);

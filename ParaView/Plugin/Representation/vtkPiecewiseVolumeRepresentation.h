@@ -15,7 +15,8 @@
  *
  * Both integrate with the integrator named by PiecewiseIntegrator (one of
  * vtkPiecewiseRayIntegrator's labels, default "Adaptive"). PiecewiseTolerance
- * (default 1/1024) is the Adaptive integrator's pixel tolerance; the
+ * (default 1/1024) is the integrator's pixel tolerance where it takes one
+ * (vtkPiecewiseRayIntegrator::SetPixelTolerance: the Adaptive integrator's); the
  * projected-tetrahedra mapper's SlabTolerance is half of it, so that the two
  * errors together stay within it.
  *
@@ -74,8 +75,8 @@ public:
 
   ///@{
   /**
-   * Pixel tolerance, in final premultiplied colour units: the Adaptive
-   * integrator's Tolerance, and twice the projected-tetrahedra mapper's
+   * Pixel tolerance, in final premultiplied colour units: the integrator's
+   * SetPixelTolerance (the Adaptive one's Tolerance), and twice the projected-tetrahedra mapper's
    * SlabTolerance. Default 1/1024; clamped to [1e-9, 1].
    */
   void SetPiecewiseTolerance(double tolerance);

@@ -227,6 +227,31 @@ void CheckTableChooser(vtkDataSet* data, vtkVolumeProperty* property)
     "the scene's optical depth range never needs a larger table");
   Check(a->GetTableError() <= 1.0 / 1024, "the table error is reported");
 }
+//------------------------------------------------------------------------------
+// The base class's one accuracy control (user interfaces set it for any
+// integrator): the Adaptive integrator's Tolerance, ignored by the others.
+void CheckPixelTolerance()
+{
+  for (const auto& integrator : PiecewiseTest::AllIntegrators())
+  {
+    auto* piecewise = vtkPiecewiseRayIntegrator::SafeDownCast(integrator);
+    if (!PiecewiseTest::Check(piecewise != nullptr, "a registered integrator is Piecewise's"))
+    {
+      continue;
+    }
+    auto* adaptive = vtkPiecewiseAdaptiveIntegrator::SafeDownCast(piecewise);
+    PiecewiseTest::Check(piecewise->AcceptsPixelTolerance() == (adaptive != nullptr),
+      std::string(piecewise->GetClassName()) + ": AcceptsPixelTolerance");
+    piecewise->SetPixelTolerance(1.0 / 256.0);
+    if (adaptive)
+    {
+      PiecewiseTest::Check(adaptive->GetTolerance() == 1.0 / 256.0,
+        "SetPixelTolerance sets the Adaptive integrator's Tolerance: " +
+          PiecewiseTest::Num(adaptive->GetTolerance()));
+    }
+  }
+}
+
 } // namespace
 
 int TestPiecewiseAdaptiveIntegrator(int argc, char* argv[])
@@ -245,6 +270,7 @@ int TestPiecewiseAdaptiveIntegrator(int argc, char* argv[])
   CheckScene("generated scene", scene->GetOutput(), property, camera, &fewer);
   CheckTableChooser(scene->GetOutput(), property);
   CheckThinKernel();
+  CheckPixelTolerance();
 
   // A densely noded, smooth transfer function (a preset sampled from smooth
   // curves): most nodes are redundant at loose tolerances.
