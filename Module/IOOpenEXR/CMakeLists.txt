@@ -7,5 +7,6 @@ set(classes
 
 vtk_module_add_module(Piecewise::IOOpenEXR
   CLASSES ${classes}
+  SOURCES vtkOpenEXRInternals.cxx
   PRIVATE_HEADERS vtkOpenEXRInternals.h)
 vtk_module_link(Piecewise::IOOpenEXR PRIVATE OpenEXR::OpenEXR)

@@ -5,28 +5,13 @@
 #ifndef vtkOpenEXRInternals_h
 #define vtkOpenEXRInternals_h
 
-#include <exception>
 #include <string>
 
 namespace vtkOpenEXRInternals
 {
 /// The message of the exception being handled: OpenEXR throws Iex::BaseExc
 /// (a std::exception), but nothing may leave the reader or writer.
-inline std::string CurrentExceptionMessage()
-{
-  try
-  {
-    throw;
-  }
-  catch (const std::exception& e)
-  {
-    return e.what();
-  }
-  catch (...)
-  {
-    return "unknown exception";
-  }
-}
+std::string CurrentExceptionMessage();
 } // namespace vtkOpenEXRInternals
 
 #endif

@@ -26,6 +26,7 @@ set(nowrap_headers
 set(private_headers
   vtkPiecewiseCameraRays.h
   vtkPiecewiseExactPredicates.h
+  vtkPiecewiseGaussLegendre.h
   vtkPiecewiseImageCaster.h
   vtkPiecewiseRayIntegratorImpl.h
   vtkPiecewiseRayTraversal.h
@@ -36,6 +37,8 @@ set(private_headers
 set(private_sources
   vtkPiecewiseCameraRays.cxx
   vtkPiecewiseExactPredicates.cxx
+  # The quadrature and reference integrators' Gauss-Legendre rules.
+  vtkPiecewiseGaussLegendre.cxx
   vtkPiecewiseImageCaster.cxx
   # vtkPiecewisePreIntegrator's table choice under a TableTolerance.
   vtkPiecewisePreIntegratorChooser.cxx
