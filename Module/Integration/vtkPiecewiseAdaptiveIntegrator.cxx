@@ -89,9 +89,16 @@ void vtkPiecewiseAdaptiveIntegrator::Integrate(
   const double tol2 = tol * tol;
   const double tableConstant = 144.0 * this->TableError * this->TableError;
   using Thin = vtkPiecewiseKernels::Thin;
+  using ThinSeries = vtkPiecewiseKernels::ThinSeries;
   const double thinConstant = 144.0 * Thin::RemainderConstant * Thin::RemainderConstant;
-  auto piece = [tol2, tableConstant, thinConstant, &table](double l, const Value& f,
-                 const Value& b, double acc[4]) VTK_PIECEWISE_ALWAYS_INLINE {
+  // The series alpha errs by at most t^5/120 <= (t^4/60) alpha: with the
+  // light max(1, L_max) it may take the thin kernel's spare 1/24 of the
+  // budget, (t^5/120) max(1, L_max) T <= (tol/24) alpha sqrt(T), which holds
+  // when (t^4 max(1, L_max))^2 T <= 6.25 tol^2.
+  const double light = std::max(1.0, this->MaximumLuminance);
+  const double seriesLimit = 6.25 * tol2 / (light * light);
+  auto piece = [tol2, tableConstant, thinConstant, seriesLimit, &table](double l,
+                 const Value& f, const Value& b, double acc[4]) VTK_PIECEWISE_ALWAYS_INLINE {
     const double s = (f.Tau + b.Tau) * l;
     double dl = 0.0;
     for (int c = 0; c < 3; ++c)
@@ -102,7 +109,15 @@ void vtkPiecewiseAdaptiveIntegrator::Integrate(
     double rgba[4];
     if (s <= Thin::MaximumDepth && thinConstant * s * s * s * s * dl * dl * T <= tol2)
     {
-      Thin()(l, f, b, rgba);
+      const double t = 0.5 * s, t4 = t * t * t * t;
+      if (t <= ThinSeries::MaximumDepth && t4 * t4 * T <= seriesLimit)
+      {
+        ThinSeries()(l, f, b, rgba); // no exponential
+      }
+      else
+      {
+        Thin()(l, f, b, rgba);
+      }
     }
     else if (tableConstant * dl * dl * T <= tol2)
     {

@@ -19,7 +19,10 @@
  *   the thin-piece expansion (vtkPiecewiseKernels::Thin, the homogeneous
  *   kernel plus its first-order correction) where its bound
  *   K s^2 alpha |L_b - L_f| (K = 1e-3, s = a + b <= 2 the piece's optical
- *   depth) fits, i.e. 12 K s^2 |L_b - L_f| sqrt(T) <= Tolerance; else the Psi table of vtkPiecewisePartialPreIntegrator (bound
+ *   depth) fits, i.e. 12 K s^2 |L_b - L_f| sqrt(T) <= Tolerance, with
+ *   alpha from its series and no exponential (vtkPiecewiseKernels::ThinSeries,
+ *   alpha low by at most t^5/120, t = s/2 <= 1/4) where also
+ *   (t^4 max(1, L_max))^2 T <= 6.25 Tolerance^2; else the Psi table of vtkPiecewisePartialPreIntegrator (bound
  *   e alpha |L_b - L_f|, e its measured |beta error|) where
  *   12 e |L_b - L_f| sqrt(T) <= Tolerance; else the exact linear kernel.
  *   The table is the smallest with e <= Tolerance / (12 L_max) over the

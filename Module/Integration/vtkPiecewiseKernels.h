@@ -77,10 +77,46 @@ struct Thin
       rgba[0] = rgba[1] = rgba[2] = rgba[3] = 0.0;
       return;
     }
-    const double alpha = -std::expm1(-0.5 * s);
+    WithAlpha(f, b, a, s, -std::expm1(-0.5 * s), rgba);
+  }
+  /// The colour for a given alpha (a the front's depth, s = a + b > 0).
+  static void WithAlpha(
+    const Value& f, const Value& b, double a, double s, double alpha, double rgba[4])
+  {
     const double r = a / s;
     const double beta = (2.0 - r) / 3.0 + s * (r * r - r - 1.0) / 30.0;
     Emit(f, b, alpha * (1.0 - beta), alpha * beta, alpha, rgba);
+  }
+};
+
+/**
+ * Very thin pieces: the thin-piece kernel with alpha = 1 - exp(-t) (t = s / 2
+ * the piece's optical depth) from its series to t^4,
+ *   alpha = t (1 - t (1/2 - t (1/6 - t/24))),
+ * instead of a call to expm1. For t <= 1 the series alternates with
+ * decreasing terms, so this alpha is below the exact one by at most t^5/120
+ * (asserted by TestPiecewiseAdaptiveIntegrator); it is meant for
+ * t <= MaximumDepth, where that is at most t^4/60 of alpha (alpha >= t/2).
+ * The adaptive integrator takes it where that error, times the light, fits
+ * its budget (Documentation/adaptive.md).
+ */
+struct ThinSeries
+{
+  static constexpr double MaximumDepth = 0.25; // in t = s / 2
+
+  void operator()(double l, const Value& f, const Value& b, double rgba[4]) const
+  {
+    const double a = std::max(f.Tau * l, 0.0), c = std::max(b.Tau * l, 0.0), s = a + c;
+    if (!(s > 0.0))
+    {
+      rgba[0] = rgba[1] = rgba[2] = rgba[3] = 0.0;
+      return;
+    }
+    Thin::WithAlpha(f, b, a, s, Alpha(0.5 * s), rgba);
+  }
+  static double Alpha(double t)
+  {
+    return t * (1.0 - t * (0.5 - t * (1.0 / 6.0 - t * (1.0 / 24.0))));
   }
 };
 

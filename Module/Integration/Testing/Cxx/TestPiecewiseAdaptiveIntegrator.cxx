@@ -180,6 +180,23 @@ void CheckThinKernel()
   const double s = 1.2;
   Check(std::abs(thin[3] - exact[3]) <= 1e-15 && std::abs(thin[0] - exact[0]) <= Thin::RemainderConstant * s * s * exact[3],
     "the thin-piece kernel: exact alpha, colour within K s^2 alpha |dL|");
+  // The very-thin kernel's series alpha: below the exact one by at most
+  // t^5/120 (plus its rounding, a few ulp) for t <= its maximum depth.
+  using Series = vtkPiecewiseKernels::ThinSeries;
+  double worstSeries = 0.0;
+  for (int i = 0; i <= 4000; ++i)
+  {
+    const double t = Series::MaximumDepth * std::pow(1e-6, 1.0 - i / 4000.0);
+    const double exactAlpha = -std::expm1(-t);
+    const double series = Series::Alpha(t);
+    const double excess = (exactAlpha - series) - std::pow(t, 5) / 120.0;
+    worstSeries = std::max(worstSeries, excess / exactAlpha);
+    Check(series <= exactAlpha * (1.0 + 1e-15) && excess <= 1e-15 * exactAlpha,
+      "the series alpha at t = " + PiecewiseTest::Num(t) + ": " + PiecewiseTest::Num(series) +
+        " against " + PiecewiseTest::Num(exactAlpha));
+  }
+  std::cout << "very-thin kernel: max (alpha - series - t^5/120) / alpha = " << worstSeries
+            << "\n";
 }
 
 void CheckTableChooser(vtkDataSet* data, vtkVolumeProperty* property)
