@@ -71,18 +71,19 @@ struct Thin
 
   void operator()(double l, const Value& f, const Value& b, double rgba[4]) const
   {
+    Apply(l, f, b, rgba, [](double t) { return -std::expm1(-t); });
+  }
+  /// The kernel with alpha = alphaOf(t) for the optical depth t = s / 2.
+  template <typename AlphaOf>
+  static void Apply(double l, const Value& f, const Value& b, double rgba[4], AlphaOf alphaOf)
+  {
     const double a = std::max(f.Tau * l, 0.0), c = std::max(b.Tau * l, 0.0), s = a + c;
     if (!(s > 0.0))
     {
       rgba[0] = rgba[1] = rgba[2] = rgba[3] = 0.0;
       return;
     }
-    WithAlpha(f, b, a, s, -std::expm1(-0.5 * s), rgba);
-  }
-  /// The colour for a given alpha (a the front's depth, s = a + b > 0).
-  static void WithAlpha(
-    const Value& f, const Value& b, double a, double s, double alpha, double rgba[4])
-  {
+    const double alpha = alphaOf(0.5 * s);
     const double r = a / s;
     const double beta = (2.0 - r) / 3.0 + s * (r * r - r - 1.0) / 30.0;
     Emit(f, b, alpha * (1.0 - beta), alpha * beta, alpha, rgba);
@@ -106,13 +107,7 @@ struct ThinSeries
 
   void operator()(double l, const Value& f, const Value& b, double rgba[4]) const
   {
-    const double a = std::max(f.Tau * l, 0.0), c = std::max(b.Tau * l, 0.0), s = a + c;
-    if (!(s > 0.0))
-    {
-      rgba[0] = rgba[1] = rgba[2] = rgba[3] = 0.0;
-      return;
-    }
-    Thin::WithAlpha(f, b, a, s, Alpha(0.5 * s), rgba);
+    Thin::Apply(l, f, b, rgba, [](double t) { return Alpha(t); });
   }
   static double Alpha(double t)
   {

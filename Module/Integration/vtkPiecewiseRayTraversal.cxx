@@ -19,8 +19,6 @@
 namespace vtkPiecewiseRayTraversal
 {
 using vtkPiecewiseExactPredicates::CrossedFace;
-using vtkPiecewiseExactPredicates::EdgeEnds;
-using vtkPiecewiseExactPredicates::EdgeIndex;
 using vtkPiecewiseExactPredicates::Enters;
 using vtkPiecewiseExactPredicates::FaceHitOf;
 using vtkPiecewiseExactPredicates::FaceEdges;
@@ -90,12 +88,12 @@ bool BinnedRay(const vtkPiecewiseCameraRays& view, const Bins& bins, int i, int 
 #endif
 
 // The result of one step: the cell's entry and exit hits in the order
-// IntersectTetra() gives them (by T, ties in face order), and the exit face.
+// IntersectTetra() gives them (by T, ties in face order), and the exit face
+// (its hit is walk.Exits[walk.Current]).
 struct Crossing
 {
   const FaceHit* First;
   const FaceHit* Second;
-  const FaceHit* Exit;
   int ExitFace;
 };
 
@@ -121,7 +119,8 @@ bool Step(const vtkPiecewiseTetraMesh& mesh, Walk& walk, vtkIdType t, Crossing& 
   double* value = cell.Value;
   int* sign = cell.Sign;
   FaceHit& entry = walk.Exits[current];
-  if (walk.Carried)
+  // Past a chain's first step the previous cell is its neighbour (Carry).
+  if (walk.Steps > 1)
   {
     // Copied, not recomputed: the same arithmetic would give the same bits.
     // An edge keeps its value in canonical (point id) order; in local order
@@ -208,7 +207,6 @@ bool Step(const vtkPiecewiseTetraMesh& mesh, Walk& walk, vtkIdType t, Crossing& 
   const bool entryFirst = kin < kout ? !(exit.T < entry.T) : entry.T < exit.T;
   crossing.First = entryFirst ? &entry : &exit;
   crossing.Second = entryFirst ? &exit : &entry;
-  crossing.Exit = &exit;
   crossing.ExitFace = kout;
   walk.Current = next; // what the next cell carries over
   return true;
@@ -294,10 +292,8 @@ bool EntryHit(const vtkPiecewiseTetraMesh& mesh, const RayFrame& frame, vtkIdTyp
   {
     ToFrame(frame, mesh.GetPoints() + 3 * ids[v], x[v], y[v], z[v]);
   }
-  for (int a = 0; a < 3; ++a)
+  for (int e : FaceEdges[k])
   {
-    const int i = std::min(f[a], f[(a + 1) % 3]), j = std::max(f[a], f[(a + 1) % 3]);
-    const int e = EdgeIndex[i][j];
     OrientedEdge(e, ids, x, y, value[e], sign[e]);
   }
   int common;
@@ -563,8 +559,7 @@ int WalkSegments(const vtkPiecewiseTetraMesh& mesh, Walk& walk, int count, RaySe
       const Walk::Start& s = walk.Starts[walk.NextStart++];
       walk.Tetra = s.Tetra;
       walk.Face = s.Face;
-      walk.Steps = 0;
-      walk.Carried = false; // a new chain: nothing known yet
+      walk.Steps = 0; // a new chain: nothing carried
     }
     const vtkIdType t = walk.Tetra;
     Crossing c;
@@ -594,14 +589,13 @@ int WalkSegments(const vtkPiecewiseTetraMesh& mesh, Walk& walk, int count, RaySe
     }
     n += Emit(*c.First, *c.Second, t, walk.TMin, walk.TMax, out) ? 1 : 0;
     const vtkIdType next = mesh.GetNeighbor(t, c.ExitFace);
-    if (next < 0 || !(c.Exit->T < walk.TMax))
+    if (next < 0 || !(walk.Exits[walk.Current].T < walk.TMax))
     {
       walk.Tetra = -1;
       continue;
     }
     walk.Tetra = next / 4;
     walk.Face = static_cast<int>(next % 4);
-    walk.Carried = true;
     walk.Carry = mesh.GetNeighborCarry(t, c.ExitFace);
   }
   return n;

@@ -159,7 +159,7 @@ struct Walk
   std::size_t NextStart = 0;
   vtkIdType Tetra = -1; // current tetrahedron, entered through Face
   int Face = -1;
-  vtkIdType Steps = 0;
+  vtkIdType Steps = 0; // of this chain
   /// A cell's vertices in the ray frame and its oriented edge functions
   /// (local order), handed to the next cell of the chain.
   struct Cell
@@ -168,10 +168,9 @@ struct Walk
     int Sign[6];
   };
   Cell Cells[2];
-  FaceHit Exits[2];      // the exit hit of each
-  int Current = 0;       // Cells[Current]: the cell last stepped through
-  bool Carried = false;   // it is the previous cell of the chain (its exit
-  std::uint32_t Carry = 0; // this one's entry), and GetNeighborCarry to here
+  FaceHit Exits[2];        // the exit hit of each (the next cell's entry)
+  int Current = 0;         // Cells[Current]: the cell last stepped through
+  std::uint32_t Carry = 0; // GetNeighborCarry from it to the current tetrahedron
 };
 
 /**
