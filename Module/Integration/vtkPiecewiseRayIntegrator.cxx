@@ -325,7 +325,7 @@ bool vtkPiecewiseRayIntegrator::BuildModel(vtkVolume* volume, vtkDataArray* scal
       vtkPiecewiseWarningMacro("Component "
         << unitComponent << ": the transfer functions could not be followed within "
         << this->GetBuildTolerance() << " by "
-        << vtkPiecewiseTransferFunction::MaximumRefinedBreakpoints
+        << vtkPiecewiseTransferFunction::GetRefinementBudget(this->GetBuildTolerance())
         << " breakpoints (not continuous, or rough at that scale); the model is coarser there.");
     }
   }

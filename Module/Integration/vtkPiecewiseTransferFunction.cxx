@@ -104,6 +104,14 @@ bool SameValue(const Value& a, const Value& b)
 } // namespace
 
 //------------------------------------------------------------------------------
+int vtkPiecewiseTransferFunction::GetRefinementBudget(double tolerance)
+{
+  const double lo = 4096.0, hi = MaximumRefinedBreakpoints;
+  const double n = tolerance > 0.0 ? 64.0 / std::sqrt(tolerance) : hi;
+  return static_cast<int>(n > lo ? (n < hi ? n : hi) : lo);
+}
+
+//------------------------------------------------------------------------------
 bool vtkPiecewiseTransferFunction::Build(vtkColorTransferFunction* color,
   vtkPiecewiseFunction* gray, vtkPiecewiseFunction* opacity, double unitDistance,
   int opacityModel, double tolerance, std::string* error)
@@ -233,6 +241,7 @@ bool vtkPiecewiseTransferFunction::Build(vtkColorTransferFunction* color,
   // that the samples go where the functions bend (a function no chord can
   // follow, noisy at the tolerance's scale, stops there, evenly refined).
   const double sampleTolerance = SampleShare * b.Tolerance;
+  const int budget = GetRefinementBudget(b.Tolerance);
   std::vector<Sample> next, leaves;
   while (!level.empty())
   {
@@ -265,7 +274,7 @@ bool vtkPiecewiseTransferFunction::Build(vtkColorTransferFunction* color,
       next.push_back({ iv.X0, xm, iv.V0, iv.Mid, quarter[0], iv.Where, iv.Depth + 1 });
       next.push_back({ xm, iv.X1, iv.Mid, iv.V1, quarter[1], iv.Where, iv.Depth + 1 });
     }
-    if (leaves.size() + next.size() > static_cast<size_t>(MaximumRefinedBreakpoints))
+    if (leaves.size() + next.size() > static_cast<size_t>(budget))
     {
       // Over budget: the intervals that would split stay as they are.
       this->WithinTolerance = false;

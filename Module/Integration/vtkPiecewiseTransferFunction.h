@@ -24,7 +24,8 @@
  *   merged into one piece (a smooth 256-node preset becomes tens of
  *   pieces): a greedy pass over the slope cone, O(n), that keeps every
  *   jump larger than the tolerance allows (a discretized map's steps).
- * The refinement has a budget (MaximumRefinedBreakpoints), and the model's
+ * The refinement has a budget sized by the tolerance
+ * (GetRefinementBudget()), and the model's
  * deviation from VTK is measured after the build (GetMeasuredDeviation()).
  * IndexedLookup maps are refused: they have no colours between their
  * annotated values.
@@ -141,16 +142,26 @@ public:
   bool IsTransparent() const { return this->Transparent; }
   /**
    * False when Build()'s bisection stopped at its budget
-   * (MaximumRefinedBreakpoints in all) before every chord met the tolerance:
+   * (GetRefinementBudget() in all) before every chord met the tolerance:
    * a function that is not smooth at the scale of the tolerance. The model
    * is still valid, only coarser. (Bisection also stops 2^-24 of an
    * interval from a singularity, such as opacity 1 in the per-unit-distance
    * model; GetMeasuredDeviation() shows it, this does not.)
    */
   bool IsWithinTolerance() const { return this->WithinTolerance; }
-  /// The refinement budget of Build(): samples added by bisection, in all,
-  /// and the largest NumberOfValues of a discretized map.
+  /// The largest refinement budget (at tolerances of 1.5e-8 and below) and
+  /// the largest NumberOfValues of a discretized map.
   static constexpr int MaximumRefinedBreakpoints = 1 << 19;
+  /**
+   * Samples Build()'s bisection may add, in all, at a tolerance t:
+   * 64/sqrt(t) within [2^12, MaximumRefinedBreakpoints]. A chord of width h
+   * follows a function of second derivative K (range normalised to 1)
+   * within K h^2/8, so the budget follows any K up to 32 768 (the densest
+   * preset, Diverging Viridis, needs about 130); only a function rough at
+   * the tolerance's scale reaches it, and then at a cost proportional to
+   * it (65 536 samples at the default 1e-6, about 0.15 s, not 1.2 s).
+   */
+  static int GetRefinementBudget(double tolerance);
   /// Largest tau anywhere (for table ranges and adaptive choices).
   double GetMaximumTau() const { return this->MaxTau; }
   /// Range of the breakpoints.

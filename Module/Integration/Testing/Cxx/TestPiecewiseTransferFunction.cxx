@@ -183,7 +183,9 @@ int TestPiecewiseTransferFunction(int, char*[])
   // the model stays usable and says it is coarser than asked.
   color->SetColorSpaceToHSV();
   Check(model.Build(color, nullptr, opacity, 1.0, 0, 1e-300, &error), "build with tolerance 1e-300");
-  const int budget = vtkPiecewiseTransferFunction::MaximumRefinedBreakpoints;
+  const int budget = vtkPiecewiseTransferFunction::GetRefinementBudget(1e-300);
+  Check(budget == vtkPiecewiseTransferFunction::MaximumRefinedBreakpoints,
+    "the budget is at its largest below rounding");
   std::cout << "tolerance 1e-300: " << model.GetNumberOfBreakpoints() << " breakpoints (budget "
             << budget << "), within tolerance " << model.IsWithinTolerance() << "\n";
   Check(!model.IsWithinTolerance() && model.GetNumberOfBreakpoints() > budget / 2 &&
@@ -194,6 +196,28 @@ int TestPiecewiseTransferFunction(int, char*[])
   Check(model.Build(color, nullptr, opacity, 1.0, 0, 1e-5, &error) && model.IsWithinTolerance(),
     "a reachable tolerance is met and reported so");
   color->SetColorSpaceToRGB();
+
+  // 8b. The budget is sized by the tolerance (64/sqrt(t), from 2^12 to
+  // 2^19): a function that no chord follows at the default tolerance stops
+  // at 64 000 samples. The fuzzer's case: a Diverging map with a node of
+  // green 7.3e101, whose interpolation VTK draws as noise between 0 and 1.
+  Check(vtkPiecewiseTransferFunction::GetRefinementBudget(1e-6) == 64000 &&
+      vtkPiecewiseTransferFunction::GetRefinementBudget(1e-2) == 4096 &&
+      vtkPiecewiseTransferFunction::GetRefinementBudget(1e-9) == budget,
+    "the refinement budget follows the tolerance");
+  {
+    vtkNew<vtkColorTransferFunction> wild;
+    wild->SetColorSpaceToDiverging();
+    wild->AddRGBPoint(0.59375, 0.65625, 1.03125, 1.4375, 0.298039, 0.333333);
+    wild->AddRGBPoint(0.65625, 0.65625, 7.34916e+101, 0.65625, 0.027451, 0.333333);
+    vtkNew<vtkPiecewiseFunction> flat;
+    flat->AddPoint(0.65625, 0.65625);
+    Check(model.Build(wild, nullptr, flat, 1.0, 0, 1e-6, &error), "noisy Diverging map builds");
+    std::cout << "noisy Diverging map at 1e-6: " << model.GetNumberOfBreakpoints()
+              << " breakpoints in " << model.GetBuildTime() * 1e3 << " ms\n";
+    Check(!model.IsWithinTolerance() && model.GetNumberOfBreakpoints() <= 64000 + 16,
+      "a noisy map stops at the default tolerance's budget and says so");
+  }
 
   // Non-negative everywhere: an interval ending at zero, evaluated at its
   // end, rounds below zero about one time in five without the model's
