@@ -105,9 +105,20 @@ struct ThinSeries
 {
   static constexpr double MaximumDepth = 0.25; // in t = s / 2
 
+  /**
+   * The thin-piece kernel's weights without a division: with the series,
+   * alpha = s q where q = (1 - t (1/2 - t (1/6 - t/24))) / 2, so the back
+   * weight alpha beta = (2 alpha - q a) / 3 + (q a^2 - alpha a - alpha s) / 30
+   * (alpha r = q a, alpha s r^2 = q a^2): the same expansion, and for s = 0
+   * the weights vanish by themselves. Ends must be >= 0 (the model's are).
+   */
   void operator()(double l, const Value& f, const Value& b, double rgba[4]) const
   {
-    Thin::Apply(l, f, b, rgba, [](double t) { return Alpha(t); });
+    const double a = f.Tau * l, s = a + b.Tau * l, t = 0.5 * s;
+    const double q = 0.5 * (1.0 - t * (0.5 - t * (1.0 / 6.0 - t * (1.0 / 24.0))));
+    const double alpha = s * q;
+    const double wb = (2.0 * alpha - q * a) * (1.0 / 3.0) + (q * a * a - alpha * (a + s)) * (1.0 / 30.0);
+    Emit(f, b, alpha - wb, wb, alpha, rgba);
   }
   static double Alpha(double t)
   {

@@ -197,6 +197,34 @@ void CheckThinKernel()
   }
   std::cout << "very-thin kernel: max (alpha - series - t^5/120) / alpha = " << worstSeries
             << "\n";
+  // Its division-free weights are the thin-piece expansion's with that
+  // alpha, to rounding, over the depths it is used at; nothing at s = 0.
+  double worstWeights = 0.0;
+  for (int i = 0; i <= 100; ++i)
+  {
+    const double sd = 2.0 * Series::MaximumDepth * std::pow(1e-8, i / 100.0);
+    for (int k = 0; k <= 20; ++k)
+    {
+      const vtkPiecewiseKernels::Value f2{ { 1, 0, 0.5 }, sd * k / 20.0 },
+        b2{ { 0, 1, 0.25 }, sd * (20 - k) / 20.0 };
+      double fast[4], expansion[4];
+      Series()(1.0, f2, b2, fast);
+      vtkPiecewiseKernels::Thin::Apply(
+        1.0, f2, b2, expansion, [](double t) { return Series::Alpha(t); });
+      for (int c = 0; c < 4; ++c)
+      {
+        worstWeights = std::max(worstWeights, std::abs(fast[c] - expansion[c]) / expansion[3]);
+      }
+    }
+  }
+  std::cout << "very-thin kernel: division-free weights against the expansion: " << worstWeights
+            << " of alpha\n";
+  Check(worstWeights <= 1e-14, "the division-free weights are the expansion's");
+  const vtkPiecewiseKernels::Value clear{ { 1, 1, 1 }, 0.0 };
+  double none[4];
+  Series()(1.0, clear, clear, none);
+  Check(none[0] == 0.0 && none[1] == 0.0 && none[2] == 0.0 && none[3] == 0.0,
+    "a transparent piece adds nothing through the division-free weights");
 }
 
 void CheckTableChooser(vtkDataSet* data, vtkVolumeProperty* property)
