@@ -3,7 +3,8 @@
   PYTHONPATH=build/lib/python3/site-packages xvfb-run -a \\
       /usr/bin/python3 Documentation/profile/frame_ratios.py Testing/Data [SIZE] [FRAMES]
 
-For post.vtk and disk_out_ref.ex2 (tetrahedralised), from one camera position
+For the generated scene (vtkPiecewiseSceneSource, 24 576 tetrahedra, its own
+transfer functions), post.vtk and disk_out_ref.ex2 (tetrahedralised), from one camera position
 turning by 1 degree a frame, FRAMES rounds after a first frame (printed
 apart, mesh preparation included); each round renders one frame of every path
 in turn, so that the machine's changing speed affects all paths alike, and the
@@ -37,6 +38,10 @@ frames = int(sys.argv[3]) if len(sys.argv) > 3 else 5
 
 
 def load(name):
+    if name == "generated":
+        source = piecewise.vtkPiecewiseSceneSource()
+        source.Update()
+        return source.GetOutput()
     if name.endswith(".vtk"):
         reader = vtkUnstructuredGridReader()
         reader.SetFileName(os.path.join(data_dir, name))
@@ -59,13 +64,16 @@ def load(name):
     return grid
 
 
-for name in ["post.vtk", "disk_out_ref.ex2"]:
+for name in ["generated", "post.vtk", "disk_out_ref.ex2"]:
     grid = load(name)
     lo, hi = grid.GetPointData().GetScalars().GetRange()
     b = grid.GetBounds()
     extent = max(b[1] - b[0], b[3] - b[2], b[5] - b[4])
     prop = vtkVolumeProperty()
-    piecewise.vtkPiecewiseSceneSource.ConfigureProperty(prop, lo, hi, 0.05 * extent)
+    if name == "generated":
+        piecewise.vtkPiecewiseSceneSource.ConfigureProperty(prop)
+    else:
+        piecewise.vtkPiecewiseSceneSource.ConfigureProperty(prop, lo, hi, 0.05 * extent)
 
     def place(camera):
         camera.SetFocalPoint(c)
