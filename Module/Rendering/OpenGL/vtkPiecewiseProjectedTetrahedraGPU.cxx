@@ -237,7 +237,7 @@ vtkShaderProgram* vtkPiecewiseProjectedTetrahedraGPU::ReadyProgram(
   const bool parallel = variant.Parallel, nearClip = variant.NearClip;
   const bool lengthScale = variant.LengthScale, sceneDepth = variant.SceneDepth;
   const bool directColor = variant.DirectColor, twoFields = variant.TwoFields;
-  const bool stepColors = variant.StepColors;
+  const bool stepColors = variant.StepColors, walkModel = variant.WalkModel;
   static const char* defines[] = { "", "#define KERNEL_HOMOGENEOUS\n", "#define KERNEL_LINEAR\n",
     "#define KERNEL_PSI_TABLE\n", "#define KERNEL_PRE_INTEGRATION\n" };
   std::string fs = Shaders::FragmentShader;
@@ -250,7 +250,7 @@ vtkShaderProgram* vtkPiecewiseProjectedTetrahedraGPU::ReadyProgram(
     (nearClip ? "#define NEAR_CLIP\n" : "") + (lengthScale ? "#define LENGTH_SCALE\n" : "") +
     (parallel ? "#define PARALLEL\n" : "") + (sceneDepth ? "#define SCENE_DEPTH\n" : "") +
     (directColor ? "#define DIRECT_COLOR\n" : "") + (twoFields ? "#define TWO_FIELDS\n" : "") +
-    (stepColors ? "#define STEP_COLORS\n" : "");
+    (stepColors ? "#define STEP_COLORS\n" : "") + (walkModel ? "#define WALK_MODEL\n" : "");
   vtkShaderProgram::Substitute(fs, "//VTK::System::Dec\n", header, false);
   std::string vs = Shaders::VertexShader;
   vtkShaderProgram::Substitute(vs, "//VTK::System::Dec\n",
@@ -408,6 +408,28 @@ void vtkPiecewiseProjectedTetrahedraGPU::Draw(
       program->SetUniform3f("stepAxis", axis);
       textures.emplace_back("stepColors", this->StepTexture.Get());
     }
+    if (frame.ModelIntervals)
+    {
+      // One texel column per interval: rows value, slope, (x0, lower, upper).
+      const std::vector<float>& intervals = *frame.ModelIntervals;
+      if (intervals != this->UploadedModelIntervals)
+      {
+        const int n = static_cast<int>(intervals.size() / 12);
+        std::vector<float> texels(intervals.size());
+        for (int i = 0; i < n; ++i)
+        {
+          for (int row = 0; row < 3; ++row)
+          {
+            std::copy_n(&intervals[12 * i + 4 * row], 4, &texels[4 * (row * n + i)]);
+          }
+        }
+        vtkTextureObject* t = this->ModelTexture;
+        ResetTexture(t, renWin, vtkTextureObject::Nearest);
+        t->Create2DFromRaw(n, 3, 4, VTK_FLOAT, texels.data());
+        this->UploadedModelIntervals = intervals;
+      }
+      textures.emplace_back("modelIntervals", this->ModelTexture.Get());
+    }
     if (this->FramePsiTexture)
     {
       textures.emplace_back("psiTable", this->FramePsiTexture);
@@ -523,12 +545,14 @@ void vtkPiecewiseProjectedTetrahedraGPU::ReleaseGraphicsResources(vtkWindow* win
   this->VAOProgram = nullptr;
   for (vtkTextureObject* t :
     { this->PsiTexture.Get(), this->PreTauTexture.Get(), this->PreColorTexture.Get(),
-      this->SceneDepth.Get(), this->SceneDepthColor.Get(), this->StepTexture.Get() })
+      this->SceneDepth.Get(), this->SceneDepthColor.Get(), this->StepTexture.Get(),
+      this->ModelTexture.Get() })
   {
     t->ReleaseGraphicsResources(window);
   }
   this->PsiTable.reset();
   this->UploadedStepColors.clear();
+  this->UploadedModelIntervals.clear();
   this->PreIntegrator = nullptr;
   this->PreKey = 0;
   this->FBO->ReleaseGraphicsResources(window);

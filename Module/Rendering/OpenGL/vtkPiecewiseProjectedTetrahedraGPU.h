@@ -98,6 +98,7 @@ public:
     bool DirectColor = false; // dependent components
     bool TwoFields = false;   // two dependent components
     bool StepColors = false;  // a discretized colour map walked per fragment
+    bool WalkModel = false;   // whole cells walking the model's intervals
   };
   /// The program of `variant`, its vertex attributes bound to the slabs'
   /// records of `vertexFloats` floats; nullptr if it did not compile.
@@ -114,6 +115,9 @@ public:
     /// A discretized colour map's bin colours (RGB) over StepRange, or nullptr.
     const std::vector<float>* StepColors = nullptr;
     double StepRange[2] = { 0.0, 1.0 };
+    /// The model's intervals for Variant::WalkModel: per interval (-1..n-1)
+    /// value, slope and (x0, lower, upper, 0), 12 floats, or nullptr.
+    const std::vector<float>* ModelIntervals = nullptr;
     bool SceneDepth = false;
   };
   /// Draw the frame's triangles into the float framebuffer (cleared).
@@ -162,6 +166,9 @@ private:
   // A discretized colour map's bins (the texture), as last uploaded.
   vtkNew<vtkTextureObject> StepTexture;
   std::vector<float> UploadedStepColors;
+  // The model's intervals (walked per fragment), as last uploaded.
+  vtkNew<vtkTextureObject> ModelTexture;
+  std::vector<float> UploadedModelIntervals;
 
   // The opaque geometry's depth, this frame. A multisampled depth buffer
   // cannot be copied into a texture: it is resolved by a blit into

@@ -50,6 +50,9 @@ namespace
 // Discretized maps up to this many values are walked in the shader (one
 // texel each); larger ones are cut into slabs like any other model.
 constexpr int MaximumStepColors = 4096;
+// Models up to this many intervals are walked in the shader (one texel
+// column each); larger ones are cut into slabs.
+constexpr int MaximumWalkedIntervals = 4096;
 
 /// Column-major float copy of a 4x4 matrix for glUniformMatrix4fv.
 void ColumnMajor(const vtkMatrix4x4* m, float out[16])
@@ -79,6 +82,8 @@ public:
   // were made from (the models' versions, the tolerance, L_max).
   vtkPiecewiseTransferFunction SlabModel, SlabColorModel;
   std::array<double, 4> SlabModelKey = { { -1.0, -1.0, -1.0, -1.0 } };
+  // SlabModel's intervals as the shader walks them (vtkPiecewiseProjectedTetrahedraGPU::Frame).
+  std::vector<float> ModelIntervals;
   bool WarnedSkipped = false;
   bool WarnedSceneDepth = false;
 };
@@ -98,6 +103,7 @@ struct vtkPiecewiseProjectedTetrahedraMapper::vtkRenderState
   const vtkPiecewiseTransferFunction* ColorModel = nullptr;
   bool StepColors = false;
   double StepRange[2] = { 0.0, 1.0 };
+  bool Walk = false; // whole cells, the fragments walking the model's intervals
   vtkPiecewiseProjectedTetrahedraGPU::View View;
   bool SceneDepth = false;
   vtkShaderProgram* Program = nullptr;
@@ -112,6 +118,8 @@ vtkCxxSetObjectMacro(
 vtkPiecewiseProjectedTetrahedraMapper::vtkPiecewiseProjectedTetrahedraMapper()
   : RayIntegrator(nullptr)
   , SlabTolerance(5e-4)
+  , SlabMode(SLAB_MODE_AUTOMATIC)
+  , LastWalked(false)
   , NumberOfSlabBreakpoints(0)
   , Kernel(KERNEL_NONE)
   , VisibilitySort(SORT_MPVO)
@@ -205,8 +213,11 @@ void vtkPiecewiseProjectedTetrahedraMapper::Render(vtkRenderer* renderer, vtkVol
   }
   // Cells cut into slabs (rebuilt when the models change), then the frame's
   // triangles in visibility order.
-  internals->Geometry.UpdateSlabs(
-    state.Model, state.Kernel != KERNEL_PRE_INTEGRATION, state.ColorModel);
+  internals->Geometry.UpdateSlabs(state.Model,
+    state.Walk ? vtkPiecewiseSlabGeometry::CUT_NONE_WALK
+               : (state.Kernel != KERNEL_PRE_INTEGRATION ? vtkPiecewiseSlabGeometry::CUT_AT_BREAKPOINTS
+                                                          : vtkPiecewiseSlabGeometry::CUT_NONE),
+    state.ColorModel);
   this->SortSlabs(state);
 
   vtkOpenGLClearErrorMacro();
@@ -228,6 +239,7 @@ void vtkPiecewiseProjectedTetrahedraMapper::Render(vtkRenderer* renderer, vtkVol
   vtkOpenGLCheckErrorMacro("failed after Render");
 
   this->Kernel = state.Kernel;
+  this->LastWalked = state.Walk;
   drawTimer->StopTimer();
   this->TimeToDraw = drawTimer->GetElapsedTime();
   this->NumberOfTetrahedra = static_cast<vtkIdType>(internals->Geometry.GetTets().size());
@@ -377,8 +389,34 @@ void vtkPiecewiseProjectedTetrahedraMapper::ChooseSlabModel(vtkRenderState& stat
         fullColorModel->Simplified(0.5 * tol, 0.25 * tol / std::max(lmax, 1e-300));
     }
     internals->SlabModelKey = key;
+    // The intervals the fragments walk: value, slope, (x0, lower, upper, 0).
+    const vtkPiecewiseTransferFunction& m = internals->SlabModel;
+    const int n = m.GetNumberOfBreakpoints();
+    internals->ModelIntervals.assign(12 * static_cast<size_t>(n + 1), 0.0f);
+    for (int j = -1; j < n; ++j)
+    {
+      float* iv = &internals->ModelIntervals[12 * static_cast<size_t>(j + 1)];
+      iv[8] = static_cast<float>(vtkPiecewiseSlabGeometry::IntervalOf(&m, j, iv, iv + 4));
+      iv[9] = static_cast<float>(j >= 0 ? m.GetBreakpoint(j) : -vtkPiecewiseSlabGeometry::Unbounded);
+      iv[10] = static_cast<float>(
+        j + 1 < n ? m.GetBreakpoint(j + 1) : vtkPiecewiseSlabGeometry::Unbounded);
+    }
   }
   state.Model = &internals->SlabModel;
+  // One component's cells drawn whole, their fragments walking the
+  // model's intervals, unless cutting is asked for (the pre-integration
+  // kernel's tables carry the breakpoints; discretized maps walk their
+  // steps; two fields are cut in both).
+  state.Walk = this->SlabMode != SLAB_MODE_CUT &&
+    state.Layout == vtkPiecewiseSlabGeometry::LAYOUT_SINGLE &&
+    state.Kernel != KERNEL_PRE_INTEGRATION && !stepColors &&
+    state.Model->GetNumberOfBreakpoints() < MaximumWalkedIntervals;
+  if (state.Walk && this->SlabMode == SLAB_MODE_AUTOMATIC)
+  {
+    const vtkIdType cells = internals->Geometry.CountSlabs(state.Model, false);
+    state.Walk = internals->Geometry.CountSlabs(state.Model, true) >
+      MaximumSlabsPerCell * static_cast<double>(cells);
+  }
   state.ColorModel = fullColorModel ? &internals->SlabColorModel : nullptr;
   this->NumberOfSlabBreakpoints = state.Model->GetNumberOfBreakpoints();
 }
@@ -569,6 +607,7 @@ bool vtkPiecewiseProjectedTetrahedraMapper::ReadyProgram(vtkRenderState& state)
   variant.DirectColor = state.Layout != vtkPiecewiseSlabGeometry::LAYOUT_SINGLE;
   variant.TwoFields = state.Layout == vtkPiecewiseSlabGeometry::LAYOUT_LA;
   variant.StepColors = state.StepColors;
+  variant.WalkModel = state.Walk;
   state.Program = this->Internals->GPU.ReadyProgram(
     state.Window, variant, this->Internals->Geometry.VertexFloats());
   if (!state.Program)
@@ -593,6 +632,7 @@ void vtkPiecewiseProjectedTetrahedraMapper::DrawSlabs(vtkRenderState& state)
     state.Model, state.Model->GetNumberOfBreakpoints() - 1, frame.Above, slope);
   frame.StepColors = state.StepColors ? this->Internals->Description.StepColors : nullptr;
   std::copy(state.StepRange, state.StepRange + 2, frame.StepRange);
+  frame.ModelIntervals = state.Walk ? &this->Internals->ModelIntervals : nullptr;
   frame.SceneDepth = state.SceneDepth;
   this->Internals->GPU.Draw(state.Window, state.View, frame);
 }
@@ -618,6 +658,11 @@ void vtkPiecewiseProjectedTetrahedraMapper::PrintSelf(ostream& os, vtkIndent ind
   {
     os << "(none: vtkPiecewiseLinearIntegrator at the first render)\n";
   }
+  os << indent << "SlabTolerance: " << this->SlabTolerance << "\n";
+  os << indent << "SlabMode: "
+     << (this->SlabMode == SLAB_MODE_CUT ? "Cut" : (this->SlabMode == SLAB_MODE_WALK ? "Walk" : "Automatic"))
+     << "\n";
+  os << indent << "LastWalked: " << this->LastWalked << "\n";
   os << indent << "VisibilitySort: " << (this->VisibilitySort == SORT_MPVO ? "MPVO" : "Centroid")
      << "\n";
   os << indent << "NumberOfTetrahedra: " << this->NumberOfTetrahedra << "\n";

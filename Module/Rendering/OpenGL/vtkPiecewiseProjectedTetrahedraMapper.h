@@ -19,8 +19,9 @@
  * (vtkPiecewiseRayIntegrator::GetTransferFunctionModel), simplified within
  * SlabTolerance, that fall inside its scalar range into convex slabs, each inside one interval of the model where
  * L and tau are linear; a fragment of a slab is then exactly one piece of the
- * C++ core's split, integrated in GLSL by the kernel of the integrator set
- * with SetRayIntegrator():
+ * C++ core's split (or, for dense maps, SlabMode: the cell is drawn whole and
+ * each fragment walks the same intervals in the shader), integrated in GLSL
+ * by the kernel of the integrator set with SetRayIntegrator():
  * - vtkPiecewiseHomogeneousIntegrator: Homogeneous;
  * - vtkPiecewiseLinearIntegrator: Linear, evaluated in the shader (power
  *   series, erfcx and Dawson as in vtkPiecewiseLinearKernel, in float, the
@@ -146,6 +147,45 @@ public:
   /// Breakpoints of the (simplified) model the last render cut the cells at.
   vtkGetMacro(NumberOfSlabBreakpoints, int);
 
+  enum
+  {
+    SLAB_MODE_AUTOMATIC = 0,
+    SLAB_MODE_CUT = 1,
+    SLAB_MODE_WALK = 2
+  };
+  ///@{
+  /**
+   * How a cell's fragments meet the (simplified) model's breakpoints with
+   * one scalar component:
+   * - SLAB_MODE_CUT: each cell is cut into slabs at the breakpoints, one
+   *   interval of the model each, one fragment per slab and pixel (built
+   *   once per model);
+   * - SLAB_MODE_WALK: each cell is drawn whole and each fragment walks the
+   *   intervals between its two scalars, the kernel once per interval
+   *   crossed, composited front to back in the shader: the same pieces as
+   *   the C++ core's split (the same image to float rounding, without the
+   *   slabs' seams), one fragment per cell and pixel, one slab per cell to
+   *   build whatever the map, but every cell drawn whole (its transparent
+   *   parts too) and a heavier fragment;
+   * - SLAB_MODE_AUTOMATIC (default): walk when cutting would make more than
+   *   MaximumSlabsPerCell (6) slabs per drawn cell on average (dense maps,
+   *   whose slabs cost more to build and draw than the walk), else cut.
+   * Discretized colour maps walk their steps, and the pre-integration
+   * kernel and two or four dependent components are cut (or whole), in
+   * every mode. GetSlabMode() is the setting; GetNumberOfSlabs() shows
+   * what the last render did.
+   */
+  vtkSetClampMacro(SlabMode, int, SLAB_MODE_AUTOMATIC, SLAB_MODE_WALK);
+  vtkGetMacro(SlabMode, int);
+  void SetSlabModeToAutomatic() { this->SetSlabMode(SLAB_MODE_AUTOMATIC); }
+  void SetSlabModeToCut() { this->SetSlabMode(SLAB_MODE_CUT); }
+  void SetSlabModeToWalk() { this->SetSlabMode(SLAB_MODE_WALK); }
+  ///@}
+  /// The automatic mode's threshold: cut slabs per drawn cell above which it walks.
+  static constexpr double MaximumSlabsPerCell = 6.0;
+  /// True when the last render walked the intervals (SlabMode), false when it cut.
+  vtkGetMacro(LastWalked, bool);
+
   /**
    * The kernel used for `integrator`, as the integrator declares it
    * (vtkPiecewiseRayIntegrator::GetKernel(); KERNEL_NONE: not a Piecewise
@@ -227,6 +267,8 @@ protected:
 
   vtkUnstructuredGridVolumeRayIntegrator* RayIntegrator;
   double SlabTolerance;
+  int SlabMode;
+  bool LastWalked;
   int NumberOfSlabBreakpoints;
   int Kernel;
   int VisibilitySort;

@@ -6,8 +6,9 @@
  * Homogeneous, Linear and PsiTable of vtkPiecewiseKernels.h (Linear after
  * vtkPiecewiseLinearKernel::Weights), and for the pre-integration kernel the
  * table path of vtkPiecewisePreIntegrator (PreSegment, PreInside, PreLookUp),
- * so the two can be read side by side. No kernel walks the transfer
- * function: each slab lies in one interval of the model, and the
+ * so the two can be read side by side. Either each slab lies in one
+ * interval of the model, or (WALK_MODEL) the fragment walks the intervals
+ * of its cell as vtkPiecewiseTransferFunction::ForEachPiece does, and the
  * pre-integration tables carry the breakpoints (see
  * vtkPiecewiseProjectedTetrahedraMapper). All arithmetic is float. The
  * kernel and the variants are chosen by #defines inserted after the version
@@ -168,6 +169,12 @@ uniform vec4 preBelow, preAbove; // the model's constant (L rgb, tau) outside [s
 #if defined(STEP_COLORS)
 uniform sampler2D stepColors; // a discretized map's bins: N x 1 RGB, nearest
 uniform vec3 stepAxis;        // range start, N / range width, N
+#endif
+#if defined(WALK_MODEL)
+// The model's intervals -1..n-1 in texel columns 0..n, nearest: row 0 the
+// value (L rgb, tau) at x0, row 1 the slope, row 2 (x0, lower, upper, 0).
+// The cell's value is (first, last, 0, 0): the intervals its range meets.
+uniform sampler2D modelIntervals;
 #endif
 //VTK::Output::Dec
 
@@ -368,6 +375,63 @@ vec4 Steps(float l, float sf, float sb, float tf, float tb)
 }
 #endif
 
+#if defined(WALK_MODEL)
+// The interval of [first, last] holding s (the ends open outwards, so that
+// scalars rounded past the cell's range still fall in one): bisection on
+// the intervals' lower bounds, at most 13 fetches for 4096 intervals.
+int FindInterval(float s, int first, int last)
+{
+  int lo = first, hi = last;
+  for (int it = 0; it < 13 && lo < hi; ++it)
+  {
+    int mid = (lo + hi + 1) / 2;
+    if (s >= texelFetch(modelIntervals, ivec2(mid + 1, 2), 0).y)
+    {
+      lo = mid;
+    }
+    else
+    {
+      hi = mid - 1;
+    }
+  }
+  return lo;
+}
+
+// vtkPiecewiseTransferFunction::ForEachPiece: the fragment's segment cut
+// where it crosses a breakpoint of its cell's intervals, front to back,
+// one kernel call per piece, composited under; the ends of a piece inside
+// the segment are the breakpoints themselves.
+vec4 Walk(float l, float sf, float sb)
+{
+  int first = int(cellValue.x), last = int(cellValue.y);
+  int jf = FindInterval(sf, first, last), jb = FindInterval(sb, first, last);
+  int dir = jb >= jf ? 1 : -1;
+  int count = abs(jb - jf) + 1;
+  float inv = count > 1 ? 1.0 / (sb - sf) : 0.0; // sf != sb when they differ
+  vec4 acc = vec4(0.0);
+  float u0 = 0.0, a = sf;
+  for (int k = 0; k < count; ++k)
+  {
+    int column = jf + dir * k + 1;
+    float u1 = 1.0, b = sb;
+    if (k + 1 < count)
+    {
+      vec4 bounds = texelFetch(modelIntervals, ivec2(column, 2), 0);
+      b = dir > 0 ? bounds.z : bounds.y; // the breakpoint leaving the interval
+      u1 = clamp((b - sf) * inv, u0, 1.0);
+    }
+    vec4 value = texelFetch(modelIntervals, ivec2(column, 0), 0);
+    vec4 slope = texelFetch(modelIntervals, ivec2(column, 1), 0);
+    float x0 = texelFetch(modelIntervals, ivec2(column, 2), 0).x;
+    Under(acc, Kernel((u1 - u0) * l, max(value + (a - x0) * slope, 0.0),
+      max(value + (b - x0) * slope, 0.0)));
+    u0 = u1;
+    a = b;
+  }
+  return acc;
+}
+#endif
+
 #if defined(KERNEL_PRE_INTEGRATION)
 vec4 ConstantPiece(float l, vec4 v)
 {
@@ -563,6 +627,8 @@ void main()
   vec4 color = Kernel(l,
     vec4(max(colorFront, 0.0), cellValue.a + (sFront - cellInterval.x) * cellSlope.a),
     vec4(max(colorExit, 0.0), cellValue.a + (sBack - cellInterval.x) * cellSlope.a));
+#elif defined(WALK_MODEL)
+  vec4 color = Walk(l, sFront, sBack);
 #elif defined(STEP_COLORS)
   vec4 color = Steps(l, sFront, sBack, cellValue.a + (sFront - cellInterval.x) * cellSlope.a,
     cellValue.a + (sBack - cellInterval.x) * cellSlope.a);

@@ -257,6 +257,7 @@ int vtkPiecewiseSlabGeometry::UpdateMesh(
     this->LongestChord = std::max(this->LongestChord, std::sqrt(diagonal));
     this->Tets.push_back(tet);
   }
+  ++this->MeshVersion;
   return cells.empty() ? MESH_EMPTY : MESH_REBUILT;
 }
 
@@ -275,7 +276,14 @@ void vtkPiecewiseSlabGeometry::AppendSlab(
   extra[9] = static_cast<float>(piece.Whole ? -Unbounded : piece.A);
   extra[10] = static_cast<float>(piece.Whole ? Unbounded : piece.B);
   extra[11] = 0.0f;
-  if (tet.S[1][0] == tet.S[1][1] && tet.S[1][1] == tet.S[1][2] && tet.S[1][2] == tet.S[1][3])
+  if (piece.Last != -2)
+  {
+    // Walked: the fragment reads the intervals from the model's texture.
+    std::fill_n(extra, 9, 0.0f);
+    extra[0] = static_cast<float>(j);
+    extra[1] = static_cast<float>(piece.Last);
+  }
+  else if (tet.S[1][0] == tet.S[1][1] && tet.S[1][1] == tet.S[1][2] && tet.S[1][2] == tet.S[1][3])
   {
     // A constant cell (cell scalars among them): its exact value, which the
     // pre-integration kernel integrates as vtkPiecewisePreIntegrator does.
@@ -584,8 +592,64 @@ void vtkPiecewiseSlabGeometry::AppendSlab(
 }
 
 //------------------------------------------------------------------------------
+std::vector<vtkPiecewiseSlabGeometry::Piece> vtkPiecewiseSlabGeometry::PiecesOf(
+  const vtkPiecewiseTransferFunction* m, const double* values)
+{
+  const double lo = *std::min_element(values, values + 4);
+  const double hi = *std::max_element(values, values + 4);
+  const int n = m->GetNumberOfBreakpoints();
+  std::vector<double> cuts = { lo };
+  for (int j = m->Locate(lo) + 1; j < n && m->GetBreakpoint(j) < hi; ++j)
+  {
+    if (m->GetBreakpoint(j) > lo)
+    {
+      cuts.push_back(m->GetBreakpoint(j));
+    }
+  }
+  cuts.push_back(hi);
+  std::vector<Piece> pieces;
+  for (size_t i = 0; i + 1 < std::max<size_t>(2, cuts.size()); ++i)
+  {
+    const double a = cuts[i], b = cuts[std::min(i + 1, cuts.size() - 1)];
+    pieces.push_back({ m, m->Locate(0.5 * (a + b)), a, b, cuts.size() <= 2 });
+  }
+  return pieces;
+}
+
+//------------------------------------------------------------------------------
+bool vtkPiecewiseSlabGeometry::IsClear(const Piece& q)
+{
+  // tau is linear on an interval and not negative: zero at both ends of a
+  // range inside it means the range is transparent.
+  return q.Model->ValueIn(q.Interval, q.A).Tau == 0.0 &&
+    q.Model->ValueIn(q.Interval, q.B).Tau == 0.0;
+}
+
+//------------------------------------------------------------------------------
+vtkIdType vtkPiecewiseSlabGeometry::CountSlabs(
+  const vtkPiecewiseTransferFunction* model, bool split)
+{
+  if (this->CountedMesh != this->MeshVersion || this->CountedModel != model->GetVersion())
+  {
+    vtkIdType whole = 0, pieces = 0;
+    for (const Tet& tet : this->Tets)
+    {
+      const std::vector<Piece> p = PiecesOf(model, tet.S[1]);
+      const auto drawn = std::count_if(p.begin(), p.end(), [](const Piece& q) { return !IsClear(q); });
+      whole += drawn > 0 ? 1 : 0;
+      pieces += drawn;
+    }
+    this->CountedSlabs[0] = whole;
+    this->CountedSlabs[1] = pieces;
+    this->CountedMesh = this->MeshVersion;
+    this->CountedModel = model->GetVersion();
+  }
+  return this->CountedSlabs[split ? 1 : 0];
+}
+
+//------------------------------------------------------------------------------
 void vtkPiecewiseSlabGeometry::BuildSlabs(
-  const vtkPiecewiseTransferFunction* model, bool split,
+  const vtkPiecewiseTransferFunction* model, int cut,
   const vtkPiecewiseTransferFunction* colorModel)
 {
   this->Vertices.clear();
@@ -594,35 +658,8 @@ void vtkPiecewiseSlabGeometry::BuildSlabs(
   this->SlabRange.clear();
   this->TetSlabs.assign(1, 0);
   ++this->SlabVersion; // the vertex buffer is stale
-  // The pieces [a, b] of a cell's range of `values`, one per interval of
-  // `m` it meets.
-  auto piecesOf = [](const vtkPiecewiseTransferFunction* m, const double* values) {
-    const double lo = *std::min_element(values, values + 4);
-    const double hi = *std::max_element(values, values + 4);
-    const int n = m->GetNumberOfBreakpoints();
-    std::vector<double> cuts = { lo };
-    for (int j = m->Locate(lo) + 1; j < n && m->GetBreakpoint(j) < hi; ++j)
-    {
-      if (m->GetBreakpoint(j) > lo)
-      {
-        cuts.push_back(m->GetBreakpoint(j));
-      }
-    }
-    cuts.push_back(hi);
-    std::vector<Piece> pieces;
-    for (size_t i = 0; i + 1 < std::max<size_t>(2, cuts.size()); ++i)
-    {
-      const double a = cuts[i], b = cuts[std::min(i + 1, cuts.size() - 1)];
-      pieces.push_back({ m, m->Locate(0.5 * (a + b)), a, b, cuts.size() <= 2 });
-    }
-    return pieces;
-  };
-  // tau is linear on an interval and not negative: zero at both ends of a
-  // range inside it means the range is transparent.
-  auto clear = [](const Piece& q) {
-    return q.Model->ValueIn(q.Interval, q.A).Tau == 0.0 &&
-      q.Model->ValueIn(q.Interval, q.B).Tau == 0.0;
-  };
+  auto piecesOf = &PiecesOf;
+  auto clear = &IsClear;
   // Runs of cells built in parallel, each into its own buffers with local
   // indices, then joined in cell order: the same buffers, bit for bit, as
   // one serial pass, whatever the number of threads.
@@ -640,7 +677,15 @@ void vtkPiecewiseSlabGeometry::BuildSlabs(
         const std::vector<Piece> pieces = piecesOf(model, tet.S[1]);
         if (!std::all_of(pieces.begin(), pieces.end(), clear))
         {
-          if (!split)
+          if (cut == CUT_NONE_WALK)
+          {
+            // The whole cell, unbounded, walking its intervals.
+            this->AppendSlab(tet,
+              { model, pieces.front().Interval, -Unbounded, Unbounded, true,
+                pieces.back().Interval },
+              nullptr, out);
+          }
+          else if (cut == CUT_NONE)
           {
             // The whole cell, unbounded: the kernel integrates across breakpoints.
             this->AppendSlab(
@@ -748,12 +793,12 @@ void vtkPiecewiseSlabGeometry::BuildSlabs(
 }
 
 //------------------------------------------------------------------------------
-bool vtkPiecewiseSlabGeometry::UpdateSlabs(const vtkPiecewiseTransferFunction* model, bool split,
+bool vtkPiecewiseSlabGeometry::UpdateSlabs(const vtkPiecewiseTransferFunction* model, int cut,
   const vtkPiecewiseTransferFunction* colorModel)
 {
   // The slabs are rebuilt when the models (each interval's start, value and
   // slope, as the slabs carry them) or the kernel's need to split change.
-  std::vector<float> signature = { split ? 1.0f : 0.0f };
+  std::vector<float> signature = { static_cast<float>(cut) };
   for (const vtkPiecewiseTransferFunction* m : { model, colorModel })
   {
     for (int j = -1; m && j < m->GetNumberOfBreakpoints(); ++j)
@@ -768,7 +813,7 @@ bool vtkPiecewiseSlabGeometry::UpdateSlabs(const vtkPiecewiseTransferFunction* m
   {
     return false;
   }
-  this->BuildSlabs(model, split, colorModel);
+  this->BuildSlabs(model, cut, colorModel);
   this->SlabSignature.swap(signature);
   return true;
 }

@@ -126,17 +126,37 @@ public:
   int UpdateMesh(
     vtkDataSet* input, vtkDataArray* scalars, int cellFlag, int layout, double colorScale);
 
+  /// How cells become slabs (UpdateSlabs).
+  enum Cut
+  {
+    /// Each cell one unbounded slab (the pre-integration kernel's tables
+    /// carry the breakpoints).
+    CUT_NONE = 0,
+    /// Cut at the breakpoints: one interval of the model per slab.
+    CUT_AT_BREAKPOINTS = 1,
+    /// Each cell one unbounded slab whose record's value carries the first
+    /// and last interval of the model in the cell's scalar range (value =
+    /// (first, last, 0, 0), intervals numbered from -1 as Locate() does,
+    /// slope 0): the fragment walks them (one component only).
+    CUT_NONE_WALK = 2
+  };
   /**
    * Build the slabs unless they were built for the same mesh and the same
    * intervals of `model` and `colorModel` (the colour's model of two
-   * dependent components, cut in field 0 too; else nullptr), and `split`
-   * (false: each cell one unbounded slab, for the pre-integration kernel).
-   * True if rebuilt.
+   * dependent components, cut in field 0 too; else nullptr), and `cut`
+   * (a Cut). True if rebuilt.
    */
-  bool UpdateSlabs(const vtkPiecewiseTransferFunction* model, bool split,
+  bool UpdateSlabs(const vtkPiecewiseTransferFunction* model, int cut,
     const vtkPiecewiseTransferFunction* colorModel);
+  /**
+   * The slabs BuildSlabs() would make from `model` for one component: with
+   * `split`, the cells' pieces in the intervals they meet, else the cells;
+   * transparent ones not counted. Cached until the mesh or the model
+   * (its version) changes.
+   */
+  vtkIdType CountSlabs(const vtkPiecewiseTransferFunction* model, bool split);
   /// Build the slabs unconditionally.
-  void BuildSlabs(const vtkPiecewiseTransferFunction* model, bool split,
+  void BuildSlabs(const vtkPiecewiseTransferFunction* model, int cut,
     const vtkPiecewiseTransferFunction* colorModel);
 
   /**
@@ -188,6 +208,7 @@ private:
     int Interval;
     double A, B;
     bool Whole;
+    int Last = -2; // CUT_NONE_WALK: the last interval the fragments walk
   };
   /// Slabs of a run of cells, indices local to the run (BuildSlabs builds
   /// runs in parallel and joins them in order).
@@ -199,6 +220,10 @@ private:
     std::vector<std::array<double, 4>> SlabRange;
     std::vector<std::uint32_t> TetSlabs; // per cell: slabs of the run up to it
   };
+  /// The pieces [a, b] of a cell's range of `values`, one per interval of
+  /// `m` it meets, and whether one is transparent.
+  static std::vector<Piece> PiecesOf(const vtkPiecewiseTransferFunction* m, const double* values);
+  static bool IsClear(const Piece& q);
   /// The cell's part in `piece` of field 1 and in `colorPiece` of field 0,
   /// appended to `out`.
   void AppendSlab(
@@ -214,6 +239,11 @@ private:
   int MeshLayout = -1;          // LAYOUT_*
   double Shift[3] = { 0.0, 0.0, 0.0 };
   std::vector<Tet> Tets;
+  std::uint64_t MeshVersion = 0; // changes at every rebuild of the mesh
+  // CountSlabs()'s last answer and what it was for.
+  std::uint64_t CountedMesh = 0;
+  unsigned long long CountedModel = 0;
+  vtkIdType CountedSlabs[2] = { 0, 0 }; // whole, split
   double LongestChord = 0.0;
   vtkIdType SkippedCells = 0;
   vtkPiecewiseTetraMesh Tetrahedra; // the input's 3-D cells as tetrahedra

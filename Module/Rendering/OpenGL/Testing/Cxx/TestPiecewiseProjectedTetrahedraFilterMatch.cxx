@@ -564,13 +564,36 @@ int TestPiecewiseProjectedTetrahedraFilterMatch(int, char*[])
     const vtkIdType twoSlabs = mapper->GetNumberOfSlabs();
     volume->SetProperty(property);
     mapper->SetInputConnection(source->GetOutputPort());
+    mapper->SetSlabModeToCut(); // as two components always are
     window->Render();
-    const Error e = Compare(twoImage, Pixels(mapper->GetFloatImage()));
+    const std::vector<float> cutImage = Pixels(mapper->GetFloatImage());
+    const Error e = Compare(twoImage, cutImage);
     std::cout << "dependent LA, both components the scalar: " << twoSlabs << " slabs (one component: "
               << mapper->GetNumberOfSlabs() << "), image max " << e.Max << ", RMS " << e.Rms
               << " against one component\n";
     Check(twoSlabs == mapper->GetNumberOfSlabs() && e.Max < 1e-5,
       "two dependent components that are one scalar draw as one component");
+    // Walking the intervals per fragment integrates the same pieces as the
+    // slabs, from one slab per cell, without the slabs' seams: against the
+    // filter, no pixel above the outlier level (the cut slabs have a few).
+    mapper->SetSlabModeToWalk();
+    window->Render();
+    filter->SetVolumeProperty(property);
+    filter->SetInputConnection(source->GetOutputPort());
+    filter->Update();
+    const Error walk = Compare(Pixels(mapper->GetFloatImage()), Pixels(filter->GetOutput()));
+    const Error cut = Compare(cutImage, Pixels(filter->GetOutput()));
+    std::cout << "one component walked: " << mapper->GetNumberOfSlabs() << " slabs, max " << walk.Max
+              << ", RMS " << walk.Rms << ", " << walk.Outliers << " pixels above " << OutlierLevel
+              << " against the filter (cut slabs: max " << cut.Max << ", " << cut.Outliers
+              << " above)\n";
+    Check(within(walk) && walk.Outliers == 0 && walk.Rms > 0.0,
+      "the walk matches the filter without outliers");
+    Check(mapper->GetLastWalked() &&
+        mapper->GetNumberOfSlabs() <= static_cast<vtkIdType>(source->GetOutput()->GetNumberOfCells()),
+      "the walk draws at most one slab per cell");
+    mapper->SetSlabModeToAutomatic();
+    Check(walk.Max < 1e-5, "the walk draws the cut slabs' image");
     volume->SetProperty(property);
     mapper->SetInputConnection(source->GetOutputPort());
     filter->SetInputConnection(source->GetOutputPort());

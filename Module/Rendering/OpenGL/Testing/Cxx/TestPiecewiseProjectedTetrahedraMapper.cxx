@@ -7,7 +7,7 @@
 // MPVO order needed no fallback on the convex generated mesh.
 //
 // With --benchmark [--data-dir DIR] [--size N] [--frames F] [--only SCENE]
-// [--kernel NAME] [--colormap LIST] [--slab-tolerance T]: ms per frame (median of F renders, default 11, the camera
+// [--kernel NAME] [--colormap LIST] [--slab-tolerance T] [--slab-mode auto|cut|walk]: ms per frame (median of F renders, default 11, the camera
 // turning 1 degree per frame so every frame sorts) of VTK's
 // vtkProjectedTetrahedraMapper and of this mapper with each kernel (or only
 // NAME), on the generated scene (resolution 16) and the real scenes (or only
@@ -169,6 +169,7 @@ int Benchmark(int argc, char* argv[])
   int size = 512, frames = 11;
   std::string only, onlyKernel, maps = "default";
   double slabTolerance = -1.0; // the mapper's default
+  int slabMode = vtkPiecewiseProjectedTetrahedraMapper::SLAB_MODE_AUTOMATIC;
   for (int i = 1; i + 1 < argc; ++i)
   {
     if (!std::strcmp(argv[i], "--only"))
@@ -194,6 +195,13 @@ int Benchmark(int argc, char* argv[])
     else if (!std::strcmp(argv[i], "--slab-tolerance"))
     {
       slabTolerance = std::atof(argv[i + 1]);
+    }
+    else if (!std::strcmp(argv[i], "--slab-mode"))
+    {
+      const std::string m = argv[i + 1];
+      slabMode = m == "cut" ? vtkPiecewiseProjectedTetrahedraMapper::SLAB_MODE_CUT
+                            : (m == "walk" ? vtkPiecewiseProjectedTetrahedraMapper::SLAB_MODE_WALK
+                                           : vtkPiecewiseProjectedTetrahedraMapper::SLAB_MODE_AUTOMATIC);
     }
   }
   vtkNew<vtkRenderWindow> window;
@@ -311,6 +319,7 @@ int Benchmark(int argc, char* argv[])
       {
         mapper->SetSlabTolerance(slabTolerance);
       }
+      mapper->SetSlabMode(slabMode);
       mappers.push_back(mapper);
       readBack.push_back(k == 4);
       columns.push_back(1 + k);

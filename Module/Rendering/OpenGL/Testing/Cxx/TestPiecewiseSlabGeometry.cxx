@@ -343,6 +343,23 @@ void OneTetrahedron()
   const float* first = &g.GetVertices()[0];
   Check(first[r.Interval + 9] <= -1e38f && first[r.Interval + 10] >= 1e38f,
     "an unsplit slab is unbounded", first[r.Interval + 9], -Geometry::Unbounded);
+
+  // Walked: one unbounded slab whose record names the first and last
+  // intervals of the cell's range; the counts are the two builds' slabs.
+  const vtkIdType cut = g.CountSlabs(&model, true), whole = g.CountSlabs(&model, false);
+  Check(g.UpdateSlabs(&model, Geometry::CUT_NONE_WALK, nullptr), "the walked slabs are built");
+  Check(g.GetNumberOfSlabs() == 1 && whole == 1, "one slab walked, as counted",
+    static_cast<double>(whole), 1);
+  const double* sv = g.GetTets()[0].S[1];
+  const int lo = model.Locate(*std::min_element(sv, sv + 4));
+  const int hi = model.Locate(*std::max_element(sv, sv + 4));
+  const float* walked = &g.GetVertices()[0];
+  Check(walked[r.Interval] == static_cast<float>(lo) && walked[r.Interval + 1] == static_cast<float>(hi),
+    "the walked record names the cell's first and last intervals", walked[r.Interval], lo);
+  Check(walked[r.Interval + 9] <= -1e38f && walked[r.Interval + 10] >= 1e38f,
+    "a walked slab is unbounded", walked[r.Interval + 9], -Geometry::Unbounded);
+  Check(static_cast<double>(cut) == static_cast<double>(hi - lo + 1),
+    "cutting makes one slab per interval the cell meets", static_cast<double>(cut), hi - lo + 1);
 }
 
 //------------------------------------------------------------------------------
