@@ -13,8 +13,9 @@
 #include "vtkSMPTools.h"
 
 #include <algorithm>
-#include <cstdint>
 #include <cmath>
+#include <cstdint>
+#include <type_traits>
 
 namespace vtkPiecewiseRayTraversal
 {
@@ -33,9 +34,11 @@ using vtkPiecewiseExactPredicates::VertexEdges;
 namespace
 {
 // Keep the part of a tetrahedron's crossing (entry and exit hits) in
-// [tMin, tMax], if not empty.
+// [tMin, tMax], if not empty. `shared`: `first` is the last hit stored (a
+// walk's chain enters each cell where the last one left it, the same hit
+// bit for bit): stored once, so that Fill() interpolates it once.
 bool Emit(const FaceHit& first, const FaceHit& second, vtkIdType t, double tMin, double tMax,
-  RaySegments& out)
+  RaySegments& out, bool shared)
 {
   const double tIn = first.T, tOut = second.T;
   if (!(tOut > tIn) || !(tOut > tMin) || !(tIn < tMax))
@@ -47,8 +50,15 @@ bool Emit(const FaceHit& first, const FaceHit& second, vtkIdType t, double tMin,
   {
     return false;
   }
-  out.Segments.push_back(Segment{ a, b, t, out.Hits.size() });
-  out.Hits.push_back(first);
+  if (shared)
+  {
+    out.Segments.push_back(Segment{ a, b, t, out.Hits.size() - 1 });
+  }
+  else
+  {
+    out.Segments.push_back(Segment{ a, b, t, out.Hits.size() });
+    out.Hits.push_back(first);
+  }
   out.Hits.push_back(second);
   return true;
 }
@@ -457,7 +467,7 @@ bool AddSegment(const vtkPiecewiseTetraMesh& mesh, const RayFrame& ray, vtkIdTyp
   {
     return false;
   }
-  return Emit(hits[0], hits[1], t, tMin, tMax, out);
+  return Emit(hits[0], hits[1], t, tMin, tMax, out, false);
 }
 
 //------------------------------------------------------------------------------
@@ -548,6 +558,7 @@ int WalkSegments(const vtkPiecewiseTetraMesh& mesh, Walk& walk, int count, RaySe
   // Consistent meshes cannot loop; inconsistent ones (duplicated cells) are
   // cut off after as many steps as there are cells.
   const vtkIdType maxSteps = mesh.GetNumberOfTetrahedra() + 1;
+  const FaceHit* last = nullptr; // the hit this batch stored last (in walk.Exits)
   while (n < count)
   {
     if (walk.Tetra < 0)
@@ -587,7 +598,18 @@ int WalkSegments(const vtkPiecewiseTetraMesh& mesh, Walk& walk, int count, RaySe
       walk.Tetra = -1; // not entered where expected (inconsistent mesh)
       continue;
     }
-    n += Emit(*c.First, *c.Second, t, walk.TMin, walk.TMax, out) ? 1 : 0;
+    // A carried step enters through the last step's exit hit (walk.Exits),
+    // which that step stored last unless its crossing was reversed.
+    const bool shared = walk.Steps > 1 && c.First == last;
+    if (Emit(*c.First, *c.Second, t, walk.TMin, walk.TMax, out, shared))
+    {
+      last = c.Second;
+      ++n;
+    }
+    else
+    {
+      last = nullptr;
+    }
     const vtkIdType next = mesh.GetNeighbor(t, c.ExitFace);
     if (next < 0 || !(walk.Exits[walk.Current].T < walk.TMax))
     {
@@ -695,6 +717,53 @@ void Fill(const vtkPiecewiseTetraMesh& mesh, const RaySegments& ray, std::size_t
     }
   };
   const double* vals = scalars.Values;
+  auto at = [vals, ncomp](const FaceHit& h, int c) {
+    return ((h.W[0] * vals[h.V[0] * ncomp + c] + h.W[1] * vals[h.V[1] * ncomp + c]) +
+             h.W[2] * vals[h.V[2] * ncomp + c]) /
+      h.Sum;
+  };
+  // The usual case: one point scalar into doubles or floats. A hit shared
+  // with the previous segment (a walk's chain) is interpolated once.
+  auto fast = [&](auto* nearP, auto* farP) {
+    using T = typename std::remove_pointer<decltype(nearP)>::type;
+    std::size_t lastHit = ~std::size_t(0);
+    double lastScalar = 0.0;
+    for (int k = 0; k < count; ++k)
+    {
+      const Segment& seg = segments[k];
+      const FaceHit& hn = ray.Hits[seg.Hit];
+      const FaceHit& hf = ray.Hits[seg.Hit + 1];
+      const double t0 = hn.T, t1 = hf.T;
+      double sn = seg.Hit == lastHit ? lastScalar : at(hn, 0);
+      double sf = at(hf, 0);
+      lastHit = seg.Hit + 1;
+      lastScalar = sf;
+      // A clipped end: the field is linear along the ray.
+      const double n0 = sn;
+      if (seg.TIn > t0)
+      {
+        const double u = (seg.TIn - t0) / (t1 - t0);
+        sn += u * (sf - sn);
+      }
+      if (seg.TOut < t1)
+      {
+        const double u = (seg.TOut - t0) / (t1 - t0);
+        sf = n0 + u * (sf - n0);
+      }
+      nearP[k] = static_cast<T>(sn);
+      farP[k] = static_cast<T>(sf);
+    }
+  };
+  if (ncomp == 1 && !scalars.Cells && nearD && farD)
+  {
+    fast(nearD, farD);
+    return;
+  }
+  if (ncomp == 1 && !scalars.Cells && nearF && farF)
+  {
+    fast(nearF, farF);
+    return;
+  }
   for (int k = 0; k < count; ++k)
   {
     const Segment& seg = segments[k];
@@ -710,12 +779,8 @@ void Fill(const vtkPiecewiseTetraMesh& mesh, const RaySegments& ray, std::size_t
       }
       else
       {
-        sn = ((hn.W[0] * vals[hn.V[0] * ncomp + c] + hn.W[1] * vals[hn.V[1] * ncomp + c]) +
-               hn.W[2] * vals[hn.V[2] * ncomp + c]) /
-          hn.Sum;
-        sf = ((hf.W[0] * vals[hf.V[0] * ncomp + c] + hf.W[1] * vals[hf.V[1] * ncomp + c]) +
-               hf.W[2] * vals[hf.V[2] * ncomp + c]) /
-          hf.Sum;
+        sn = at(hn, c);
+        sf = at(hf, c);
         // A clipped end: the field is linear along the ray.
         const double n0 = sn;
         if (seg.TIn > t0)

@@ -6,14 +6,19 @@
 // (every cell whose box covers the pixel, tested whole, then sorted), the
 // same cells with the same bits, and each cell must start at the hit the
 // last one left through. A boundary face culled wrongly, or an entry test that differs
-// from the cell test, loses or changes a chain.
+// from the cell test, loses or changes a chain. Fill() must give both
+// paths' segments the same scalars, bit for bit, though a walk's chain
+// stores each hit it shares once.
 #include "PiecewiseTestSupport.h"
 #include "vtkCamera.h"
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
 #include "vtkNew.h"
 #include "vtkPiecewiseCameraRays.h"
 #include "vtkPiecewiseRayTraversal.h"
 #include "vtkPiecewiseSceneSource.h"
 #include "vtkPiecewiseTetraMesh.h"
+#include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkTransform.h"
 #include "vtkTransformFilter.h"
@@ -35,9 +40,34 @@ using PiecewiseTest::Check;
 // where they differ add to `mismatches`, consecutive segments of the walk
 // that share no hit to `broken`, those that share the start to `reversed`;
 // `culled` counts the boundary cells the start bins leave out.
+struct Filled
+{
+  vtkIdType Tetra;
+  double TIn, TOut, Near, Far;
+  bool operator<(const Filled& o) const
+  {
+    return this->TIn != o.TIn ? this->TIn < o.TIn
+                              : (this->TOut != o.TOut ? this->TOut < o.TOut : this->Tetra < o.Tetra);
+  }
+};
+
+// The segments [0, n) of `ray` with their scalars from Fill(), appended.
+void AppendFilled(const vtkPiecewiseTetraMesh& mesh, const Traversal::RaySegments& ray, int n,
+  const Traversal::Scalars& scalars, std::vector<Filled>& out)
+{
+  vtkNew<vtkDoubleArray> nearValues, farValues;
+  Traversal::Fill(mesh, ray, 0, n, scalars, nullptr, nearValues, farValues, nullptr);
+  for (int k = 0; k < n; ++k)
+  {
+    const Traversal::Segment& s = ray.Segments[k];
+    out.push_back({ s.Tetra, s.TIn, s.TOut, nearValues->GetValue(k), farValues->GetValue(k) });
+  }
+}
+
 void ComparePaths(const vtkPiecewiseTetraMesh& mesh, const vtkPiecewiseCameraRays& view,
-  long long& segments, long long& mismatches, long long& broken, long long& reversed,
-  long long& culled)
+  const Traversal::Scalars& scalars, long long& segments, long long& mismatches,
+  long long& broken, long long& reversed, long long& culled, long long& fillMismatches,
+  long long& sharedHits)
 {
   constexpr double tMax = std::numeric_limits<double>::infinity();
   Traversal::Bins starts, all;
@@ -58,9 +88,13 @@ void ComparePaths(const vtkPiecewiseTetraMesh& mesh, const vtkPiecewiseCameraRay
       Traversal::StartWalk(mesh, view, starts, i, j, 0.0, 0.0, tMax, walk);
       Traversal::RaySegments chain;
       walked.Clear();
-      while (Traversal::WalkSegments(mesh, walk, 64, chain) > 0)
+      std::vector<Filled> walkedFill, binnedFill;
+      int n = 0;
+      while ((n = Traversal::WalkSegments(mesh, walk, 64, chain)) > 0)
       {
         walked.Segments.insert(walked.Segments.end(), chain.Segments.begin(), chain.Segments.end());
+        AppendFilled(mesh, chain, n, scalars, walkedFill);
+        sharedHits += 2 * n - static_cast<long long>(chain.Hits.size());
       }
       binned.Clear();
       const int tile = (j / all.TileSize) * all.TilesX + i / all.TileSize;
@@ -105,6 +139,14 @@ void ComparePaths(const vtkPiecewiseTetraMesh& mesh, const vtkPiecewiseCameraRay
       }
       segments += static_cast<long long>(binned.Segments.size());
       mismatches += same ? 0 : 1;
+      AppendFilled(mesh, binned, static_cast<int>(binned.Segments.size()), scalars, binnedFill);
+      std::sort(walkedFill.begin(), walkedFill.end());
+      bool sameFill = walkedFill.size() == binnedFill.size();
+      for (size_t k = 0; sameFill && k < walkedFill.size(); ++k)
+      {
+        sameFill = walkedFill[k].Near == binnedFill[k].Near && walkedFill[k].Far == binnedFill[k].Far;
+      }
+      fillMismatches += same && !sameFill ? 1 : 0;
     }
   }
 }
@@ -124,10 +166,16 @@ int TestPiecewiseRayTraversal(int, char*[])
     move->Update();
     vtkPiecewiseTetraMesh mesh;
     Check(mesh.Update(vtkDataSet::SafeDownCast(move->GetOutput())), "the mesh is prepared");
+    std::vector<double> values;
+    Traversal::ToDoubles(
+      vtkDataSet::SafeDownCast(move->GetOutput())->GetPointData()->GetScalars(), values);
+    Traversal::Scalars scalars;
+    scalars.Values = values.data();
     const double c[3] = { offset, -0.5 * offset, 0.25 * offset };
     for (int parallel = 0; parallel < 2; ++parallel)
     {
       long long segments = 0, mismatches = 0, broken = 0, reversed = 0, culled = 0;
+      long long fillMismatches = 0, sharedHits = 0;
       int views = 0;
       // Directions over the sphere, and ones along the grid's axes and
       // diagonals, where boundary faces are seen edge-on.
@@ -160,17 +208,22 @@ int TestPiecewiseRayTraversal(int, char*[])
           continue;
         }
         Check(Traversal::InFrontOf(mesh, view, 0.0), "the mesh is in front of the eye");
-        ComparePaths(mesh, view, segments, mismatches, broken, reversed, culled);
+        ComparePaths(mesh, view, scalars, segments, mismatches, broken, reversed, culled,
+          fillMismatches, sharedHits);
         ++views;
       }
       std::cout << "offset " << offset << (parallel ? ", parallel" : ", perspective") << ": "
                 << views << " views, " << segments << " segments, " << mismatches
                 << " pixels where the walk differs, " << broken << " breaks, " << reversed
-                << " reversed crossings, " << culled << " boundary cells culled\n";
+                << " reversed crossings, " << culled << " boundary cells culled, "
+                << sharedHits << " hits shared, " << fillMismatches
+                << " pixels where Fill() differs\n";
       Check(views == 14 && segments > 0, "every view cast");
       Check(mismatches == 0, "the walk gives the binned path's segments, bit for bit");
       Check(broken == 0, "each cell of the walk starts at the hit the last one left through");
       Check(culled > 0, "the start cull leaves out boundary cells that face away");
+      Check(fillMismatches == 0, "Fill() gives the walk the binned path's scalars, bit for bit");
+      Check(sharedHits > segments / 2, "a walk's chain stores a shared hit once");
     }
   }
   return PiecewiseTest::Result();
