@@ -413,18 +413,17 @@ vec4 Walk(float l, float sf, float sb)
   for (int k = 0; k < count; ++k)
   {
     int column = jf + dir * k + 1;
+    vec4 bounds = texelFetch(modelIntervals, ivec2(column, 2), 0);
     float u1 = 1.0, b = sb;
     if (k + 1 < count)
     {
-      vec4 bounds = texelFetch(modelIntervals, ivec2(column, 2), 0);
       b = dir > 0 ? bounds.z : bounds.y; // the breakpoint leaving the interval
       u1 = clamp((b - sf) * inv, u0, 1.0);
     }
     vec4 value = texelFetch(modelIntervals, ivec2(column, 0), 0);
     vec4 slope = texelFetch(modelIntervals, ivec2(column, 1), 0);
-    float x0 = texelFetch(modelIntervals, ivec2(column, 2), 0).x;
-    Under(acc, Kernel((u1 - u0) * l, max(value + (a - x0) * slope, 0.0),
-      max(value + (b - x0) * slope, 0.0)));
+    Under(acc, Kernel((u1 - u0) * l, max(value + (a - bounds.x) * slope, 0.0),
+      max(value + (b - bounds.x) * slope, 0.0)));
     u0 = u1;
     a = b;
   }
