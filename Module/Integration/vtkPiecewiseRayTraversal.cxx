@@ -722,6 +722,20 @@ void Fill(const vtkPiecewiseTetraMesh& mesh, const RaySegments& ray, std::size_t
              h.W[2] * vals[h.V[2] * ncomp + c]) /
       h.Sum;
   };
+  // A clipped end: the field is linear along the ray, sn at t0, sf at t1.
+  auto clip = [](const Segment& seg, double t0, double t1, double& sn, double& sf) {
+    const double n0 = sn;
+    if (seg.TIn > t0)
+    {
+      const double u = (seg.TIn - t0) / (t1 - t0);
+      sn += u * (sf - sn);
+    }
+    if (seg.TOut < t1)
+    {
+      const double u = (seg.TOut - t0) / (t1 - t0);
+      sf = n0 + u * (sf - n0);
+    }
+  };
   // The usual case: one point scalar into doubles or floats. A hit shared
   // with the previous segment (a walk's chain) is interpolated once.
   auto fast = [&](auto* nearP, auto* farP) {
@@ -738,18 +752,7 @@ void Fill(const vtkPiecewiseTetraMesh& mesh, const RaySegments& ray, std::size_t
       double sf = at(hf, 0);
       lastHit = seg.Hit + 1;
       lastScalar = sf;
-      // A clipped end: the field is linear along the ray.
-      const double n0 = sn;
-      if (seg.TIn > t0)
-      {
-        const double u = (seg.TIn - t0) / (t1 - t0);
-        sn += u * (sf - sn);
-      }
-      if (seg.TOut < t1)
-      {
-        const double u = (seg.TOut - t0) / (t1 - t0);
-        sf = n0 + u * (sf - n0);
-      }
+      clip(seg, t0, t1, sn, sf);
       nearP[k] = static_cast<T>(sn);
       farP[k] = static_cast<T>(sf);
     }
@@ -781,18 +784,7 @@ void Fill(const vtkPiecewiseTetraMesh& mesh, const RaySegments& ray, std::size_t
       {
         sn = at(hn, c);
         sf = at(hf, c);
-        // A clipped end: the field is linear along the ray.
-        const double n0 = sn;
-        if (seg.TIn > t0)
-        {
-          const double u = (seg.TIn - t0) / (t1 - t0);
-          sn += u * (sf - sn);
-        }
-        if (seg.TOut < t1)
-        {
-          const double u = (seg.TOut - t0) / (t1 - t0);
-          sf = n0 + u * (sf - n0);
-        }
+        clip(seg, t0, t1, sn, sf);
       }
       put(nearValues, nearD, nearF, k, c, sn);
       put(farValues, farD, farF, k, c, sf);
