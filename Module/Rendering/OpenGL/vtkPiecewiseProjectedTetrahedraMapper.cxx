@@ -392,8 +392,8 @@ void vtkPiecewiseProjectedTetrahedraMapper::ChooseSlabModel(vtkRenderState& stat
     // The intervals the fragments walk: value, slope, (x0, lower, upper, 0).
     const vtkPiecewiseTransferFunction& m = internals->SlabModel;
     const int n = m.GetNumberOfBreakpoints();
-    internals->ModelIntervals.assign(12 * static_cast<size_t>(n + 1), 0.0f);
-    for (int j = -1; j < n; ++j)
+    internals->ModelIntervals.assign(n > 0 ? 12 * static_cast<size_t>(n + 1) : 0, 0.0f);
+    for (int j = -1; n > 0 && j < n; ++j)
     {
       float* iv = &internals->ModelIntervals[12 * static_cast<size_t>(j + 1)];
       iv[8] = static_cast<float>(vtkPiecewiseSlabGeometry::IntervalOf(&m, j, iv, iv + 4));
@@ -410,6 +410,7 @@ void vtkPiecewiseProjectedTetrahedraMapper::ChooseSlabModel(vtkRenderState& stat
   state.Walk = this->SlabMode != SLAB_MODE_CUT &&
     state.Layout == vtkPiecewiseSlabGeometry::LAYOUT_SINGLE &&
     state.Kernel != KERNEL_PRE_INTEGRATION && !stepColors &&
+    state.Model->GetNumberOfBreakpoints() > 0 &&
     state.Model->GetNumberOfBreakpoints() < MaximumWalkedIntervals;
   if (state.Walk && this->SlabMode == SLAB_MODE_AUTOMATIC)
   {
