@@ -234,10 +234,20 @@ int TestPiecewiseProjectedTetrahedraFilterMatch(int, char*[])
     {
       inside();
     }
+    // Cut at the breakpoints (the automatic choice for this map), then
+    // walked per fragment (never for Pre, whose tables carry them).
+    for (int walked = 0; walked < 2; ++walked)
     for (const char* name : kernels)
     {
+      if (walked && std::string(name) == "Pre")
+      {
+        continue;
+      }
+      mapper->SetSlabMode(walked ? vtkPiecewiseProjectedTetrahedraMapper::SLAB_MODE_WALK
+                                 : vtkPiecewiseProjectedTetrahedraMapper::SLAB_MODE_AUTOMATIC);
       mapper->SetRayIntegrator(Make(name));
       window->Render();
+      Check(mapper->GetLastWalked() == (walked != 0), "the slab mode is the one asked for");
       const std::vector<float> gpu = Pixels(mapper->GetFloatImage());
       filter->SetRayIntegrator(Make(name));
       filter->Update();
@@ -248,7 +258,8 @@ int TestPiecewiseProjectedTetrahedraFilterMatch(int, char*[])
       {
         peak = std::max(peak, static_cast<double>(exact[i]));
       }
-      std::cout << views[view] << " " << name << ": max " << e.Max << ", RMS " << e.Rms << ", "
+      std::cout << views[view] << " " << name << (walked ? " walked" : "") << ": max " << e.Max
+                << ", RMS " << e.Rms << ", "
                 << e.Outliers << " pixels above " << OutlierLevel << " (peak alpha " << peak
                 << ", " << mapper->GetNumberOfSlabs() << " slabs of "
                 << mapper->GetNumberOfTetrahedra() << " cells, "
@@ -261,6 +272,7 @@ int TestPiecewiseProjectedTetrahedraFilterMatch(int, char*[])
       }
     }
   }
+  mapper->SetSlabModeToAutomatic();
 
   // The window through our mapper, for the 8-bit comparison below.
   outside(false);
@@ -440,6 +452,18 @@ int TestPiecewiseProjectedTetrahedraFilterMatch(int, char*[])
               << "unclipped image: max " << d.Max << ")\n";
     Check(within(e), "opaque geometry ends the rays: the image of the clipped mesh");
     Check(d.Max > 0.05, "the opaque quad changes the image");
+    // The same with the cells walked per fragment.
+    renderer->AddActor(wallActor);
+    mapper->SetSlabModeToWalk();
+    window->Render();
+    const Error walkedCut = Compare(Pixels(mapper->GetFloatImage()), clipped);
+    std::cout << "opaque quad through the mesh, walked: max " << walkedCut.Max << ", RMS "
+              << walkedCut.Rms << ", " << walkedCut.Outliers << " pixels above " << OutlierLevel
+              << "\n";
+    Check(mapper->GetLastWalked() && within(walkedCut),
+      "opaque geometry ends the walked rays too");
+    mapper->SetSlabModeToAutomatic();
+    renderer->RemoveActor(wallActor);
   }
 
   // Refused input: an integrator without a GPU kernel (VTK's own) and
