@@ -1,7 +1,10 @@
 """Frame times of the ray-cast paths of the frame-speed issue, in one run.
 
-  PYTHONPATH=build/lib/python3/site-packages xvfb-run -a \\
+  PYTHONPATH=build/lib/python3/site-packages xvfb-run -a -s "-noreset -screen 0 1024x1024x24" \\
       /usr/bin/python3 Documentation/profile/frame_ratios.py Testing/Data [SIZE] [FRAMES]
+
+(-noreset: each scene's windows close before the next scene's open, and an
+Xvfb that resets when its last client leaves can refuse the next one.)
 
 For the generated scene (vtkPiecewiseSceneSource, 24 576 tetrahedra, its own
 transfer functions), post.vtk and disk_out_ref.ex2 (tetrahedralised), from one camera position
