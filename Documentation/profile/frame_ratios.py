@@ -16,13 +16,15 @@ ratio printed is the median of the rounds' ratios:
   the same mapper with Bunyk's function and Piecewise's Adaptive integrator,
   the same mapper with vtkPiecewiseRayCastFunction and Adaptive,
   vtkPiecewiseRayCastImageFilter with Adaptive;
-ratios against the first.
+ratios against the first; then the filter's frame on one thread and on all
+of them, alternating, and the speed-up.
 """
 import os
 import statistics
 import sys
 import time
 
+from vtkmodules.vtkCommonCore import vtkSMPTools
 from vtkmodules.vtkFiltersCore import vtkAppendFilter
 from vtkmodules.vtkFiltersGeneral import vtkDataSetTriangleFilter
 from vtkmodules.vtkIOExodus import vtkExodusIIReader
@@ -146,3 +148,17 @@ for name in ["generated", "post.vtk", "disk_out_ref.ex2"]:
         ratio = statistics.median(r[p] / r[0] for r in rounds)
         print("  %-44s first %7.1f ms  frame %7.1f ms  %5.2fx" % (label, 1e3 * firsts[p],
                                                                   1e3 * frame, ratio))
+    # The filter on one thread and on all of them, alternating frame by frame.
+    threads = vtkSMPTools.GetEstimatedNumberOfThreads()
+    pairs = []
+    for _ in range(frames):
+        pair = []
+        for n in (1, threads):
+            vtkSMPTools.Initialize(n)
+            pair.append(timed(render_filter, True))
+        pairs.append(pair)
+    vtkSMPTools.Initialize(threads)
+    print("  filter on 1 and %d threads: %.1f and %.1f ms, %.2fx" % (
+        threads, 1e3 * statistics.median(p[0] for p in pairs),
+        1e3 * statistics.median(p[1] for p in pairs),
+        statistics.median(p[0] / p[1] for p in pairs)))
