@@ -97,21 +97,23 @@ void vtkPiecewiseAdaptiveIntegrator::Integrate(
   // when (t^4 max(1, L_max))^2 T <= 6.25 tol^2.
   const double light = std::max(1.0, this->MaximumLuminance);
   const double seriesLimit = 6.25 * tol2 / (light * light);
-  // Most pieces are thin enough for the series kernel with |L_b - L_f| at
-  // its largest, L_max (+ the simplified model's Tol/16): one test on
-  // u = s^4 T then decides both bounds without computing dl,
-  // thinConstant u L^2 <= tol^2 and (s/2)^8 T = u s^4 / 256 <= seriesLimit.
+  // Both tests on u = s^4 T: the thin kernel's, thinConstant u dl^2 <= tol^2,
+  // and the series alpha's, (s/2)^8 T = u s^4 / 256 <= seriesLimit. Most
+  // pieces pass the first with dl at its largest, L_max (+ the simplified
+  // model's Tol/16), so they skip computing dl.
   const double coarseLight = this->MaximumLuminance + tol / 16.0;
   const double fastThin = tol2 / (thinConstant * coarseLight * coarseLight);
   const double fastSeries = 256.0 * seriesLimit;
-  auto piece = [tol2, tableConstant, thinConstant, seriesLimit, fastThin, fastSeries, &table](
+  auto piece = [tol2, tableConstant, thinConstant, fastThin, fastSeries, &table](
                  double l, const Value& f, const Value& b, double acc[4])
                  VTK_PIECEWISE_ALWAYS_INLINE {
     const double s = (f.Tau + b.Tau) * l;
     const double T = 1.0 - acc[3];
     const double s2 = s * s, u = s2 * s2 * T;
+    // The series alpha's test, (s/2)^8 T <= seriesLimit, on u.
+    const bool seriesAlpha = s <= 2.0 * ThinSeries::MaximumDepth && u * s2 * s2 <= fastSeries;
     double rgba[4];
-    if (s <= 2.0 * ThinSeries::MaximumDepth && u <= fastThin && u * s2 * s2 <= fastSeries)
+    if (seriesAlpha && u <= fastThin)
     {
       ThinSeries()(l, f, b, rgba);
       vtkPiecewiseCompositing::Under(acc, rgba);
@@ -122,10 +124,9 @@ void vtkPiecewiseAdaptiveIntegrator::Integrate(
     {
       dl = std::max(dl, std::abs(b.L[c] - f.L[c]));
     }
-    if (s <= Thin::MaximumDepth && thinConstant * s * s * s * s * dl * dl * T <= tol2)
+    if (s <= Thin::MaximumDepth && thinConstant * u * dl * dl <= tol2)
     {
-      const double t = 0.5 * s, t4 = t * t * t * t;
-      if (t <= ThinSeries::MaximumDepth && t4 * t4 * T <= seriesLimit)
+      if (seriesAlpha)
       {
         ThinSeries()(l, f, b, rgba); // no exponential
       }

@@ -71,19 +71,13 @@ struct Thin
 
   void operator()(double l, const Value& f, const Value& b, double rgba[4]) const
   {
-    Apply(l, f, b, rgba, [](double t) { return -std::expm1(-t); });
-  }
-  /// The kernel with alpha = alphaOf(t) for the optical depth t = s / 2.
-  template <typename AlphaOf>
-  static void Apply(double l, const Value& f, const Value& b, double rgba[4], AlphaOf alphaOf)
-  {
     const double a = std::max(f.Tau * l, 0.0), c = std::max(b.Tau * l, 0.0), s = a + c;
     if (!(s > 0.0))
     {
       rgba[0] = rgba[1] = rgba[2] = rgba[3] = 0.0;
       return;
     }
-    const double alpha = alphaOf(0.5 * s);
+    const double alpha = -std::expm1(-0.5 * s);
     const double r = a / s;
     const double beta = (2.0 - r) / 3.0 + s * (r * r - r - 1.0) / 30.0;
     Emit(f, b, alpha * (1.0 - beta), alpha * beta, alpha, rgba);
@@ -114,16 +108,19 @@ struct ThinSeries
    */
   void operator()(double l, const Value& f, const Value& b, double rgba[4]) const
   {
-    const double a = f.Tau * l, s = a + b.Tau * l, t = 0.5 * s;
-    const double q = 0.5 * (1.0 - t * (0.5 - t * (1.0 / 6.0 - t * (1.0 / 24.0))));
+    const double a = f.Tau * l, s = a + b.Tau * l;
+    const double q = AlphaOverDepth(0.5 * s);
     const double alpha = s * q;
     const double wb = (2.0 * alpha - q * a) * (1.0 / 3.0) + (q * a * a - alpha * (a + s)) * (1.0 / 30.0);
     Emit(f, b, alpha - wb, wb, alpha, rgba);
   }
-  static double Alpha(double t)
+  /// alpha / s from the series (s = 2 t): (1 - t (1/2 - t (1/6 - t/24))) / 2.
+  static double AlphaOverDepth(double t)
   {
-    return t * (1.0 - t * (0.5 - t * (1.0 / 6.0 - t * (1.0 / 24.0))));
+    return 0.5 * (1.0 - t * (0.5 - t * (1.0 / 6.0 - t * (1.0 / 24.0))));
   }
+  /// alpha = 2 t AlphaOverDepth(t) (the same bits: the factors 2 and 1/2 are exact).
+  static double Alpha(double t) { return (2.0 * t) * AlphaOverDepth(t); }
 };
 
 /// Exact for linear L and tau: Psi through erfcx/Dawson with stable branches.

@@ -159,7 +159,8 @@ public:
    * within K h^2/8, so the budget follows any K up to 32 768 (the densest
    * preset, Diverging Viridis, needs about 130); only a function rough at
    * the tolerance's scale reaches it, and then at a cost proportional to
-   * it (65 536 samples at the default 1e-6, about 0.15 s, not 1.2 s).
+   * it (64 000 samples at the default 1e-6: the fuzzer's noisy Diverging map
+   * builds in 0.13 s, where the fixed 2^19 took 1.2 s).
    */
   static int GetRefinementBudget(double tolerance);
   /// Largest tau anywhere (for table ranges and adaptive choices).

@@ -410,22 +410,13 @@ void vtkPiecewiseProjectedTetrahedraGPU::Draw(
     }
     if (frame.ModelIntervals)
     {
-      // One texel column per interval: rows value, slope, (x0, lower, upper).
       const std::vector<float>& intervals = *frame.ModelIntervals;
       if (intervals != this->UploadedModelIntervals)
       {
-        const int n = static_cast<int>(intervals.size() / 12);
-        std::vector<float> texels(intervals.size());
-        for (int i = 0; i < n; ++i)
-        {
-          for (int row = 0; row < 3; ++row)
-          {
-            std::copy_n(&intervals[12 * i + 4 * row], 4, &texels[4 * (row * n + i)]);
-          }
-        }
         vtkTextureObject* t = this->ModelTexture;
         ResetTexture(t, renWin, vtkTextureObject::Nearest);
-        t->Create2DFromRaw(n, 3, 4, VTK_FLOAT, texels.data());
+        t->Create2DFromRaw(static_cast<unsigned int>(intervals.size() / 12), 3, 4, VTK_FLOAT,
+          const_cast<float*>(intervals.data()));
         this->UploadedModelIntervals = intervals;
       }
       textures.emplace_back("modelIntervals", this->ModelTexture.Get());

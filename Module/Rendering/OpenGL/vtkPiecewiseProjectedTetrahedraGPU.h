@@ -115,8 +115,9 @@ public:
     /// A discretized colour map's bin colours (RGB) over StepRange, or nullptr.
     const std::vector<float>* StepColors = nullptr;
     double StepRange[2] = { 0.0, 1.0 };
-    /// The model's intervals for Variant::WalkModel: per interval (-1..n-1)
-    /// value, slope and (x0, lower, upper, 0), 12 floats, or nullptr.
+    /// The model's intervals for Variant::WalkModel as a 3-row RGBA texture
+    /// (intervals -1..n-1 in columns 0..n; rows: value, slope, (x0, lower,
+    /// upper, 0)), or nullptr.
     const std::vector<float>* ModelIntervals = nullptr;
     bool SceneDepth = false;
   };

@@ -389,16 +389,21 @@ void vtkPiecewiseProjectedTetrahedraMapper::ChooseSlabModel(vtkRenderState& stat
         fullColorModel->Simplified(0.5 * tol, 0.25 * tol / std::max(lmax, 1e-300));
     }
     internals->SlabModelKey = key;
-    // The intervals the fragments walk: value, slope, (x0, lower, upper, 0).
+    // The intervals the fragments walk, as the texture's rows: intervals
+    // -1..n-1 in columns 0..n; the value, the slope, (x0, lower, upper, 0).
     const vtkPiecewiseTransferFunction& m = internals->SlabModel;
     const int n = m.GetNumberOfBreakpoints();
-    internals->ModelIntervals.assign(n > 0 ? 12 * static_cast<size_t>(n + 1) : 0, 0.0f);
+    const size_t columns = static_cast<size_t>(n + 1);
+    internals->ModelIntervals.assign(n > 0 ? 12 * columns : 0, 0.0f);
     for (int j = -1; n > 0 && j < n; ++j)
     {
-      float* iv = &internals->ModelIntervals[12 * static_cast<size_t>(j + 1)];
-      iv[8] = static_cast<float>(vtkPiecewiseSlabGeometry::IntervalOf(&m, j, iv, iv + 4));
-      iv[9] = static_cast<float>(j >= 0 ? m.GetBreakpoint(j) : -vtkPiecewiseSlabGeometry::Unbounded);
-      iv[10] = static_cast<float>(
+      float* value = &internals->ModelIntervals[4 * static_cast<size_t>(j + 1)];
+      float* slope = value + 4 * columns;
+      float* bounds = slope + 4 * columns;
+      bounds[0] = static_cast<float>(vtkPiecewiseSlabGeometry::IntervalOf(&m, j, value, slope));
+      bounds[1] =
+        static_cast<float>(j >= 0 ? m.GetBreakpoint(j) : -vtkPiecewiseSlabGeometry::Unbounded);
+      bounds[2] = static_cast<float>(
         j + 1 < n ? m.GetBreakpoint(j + 1) : vtkPiecewiseSlabGeometry::Unbounded);
     }
   }

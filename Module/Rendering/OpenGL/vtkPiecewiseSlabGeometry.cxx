@@ -276,7 +276,7 @@ void vtkPiecewiseSlabGeometry::AppendSlab(
   extra[9] = static_cast<float>(piece.Whole ? -Unbounded : piece.A);
   extra[10] = static_cast<float>(piece.Whole ? Unbounded : piece.B);
   extra[11] = 0.0f;
-  if (piece.Last != -2)
+  if (piece.Walked)
   {
     // Walked: the fragment reads the intervals from the model's texture.
     std::fill_n(extra, 9, 0.0f);
@@ -658,8 +658,6 @@ void vtkPiecewiseSlabGeometry::BuildSlabs(
   this->SlabRange.clear();
   this->TetSlabs.assign(1, 0);
   ++this->SlabVersion; // the vertex buffer is stale
-  auto piecesOf = &PiecesOf;
-  auto clear = &IsClear;
   // Runs of cells built in parallel, each into its own buffers with local
   // indices, then joined in cell order: the same buffers, bit for bit, as
   // one serial pass, whatever the number of threads.
@@ -674,30 +672,26 @@ void vtkPiecewiseSlabGeometry::BuildSlabs(
       for (size_t c = first; c < std::min(numTets, first + RunLength); ++c)
       {
         const Tet& tet = this->Tets[c];
-        const std::vector<Piece> pieces = piecesOf(model, tet.S[1]);
-        if (!std::all_of(pieces.begin(), pieces.end(), clear))
+        const std::vector<Piece> pieces = PiecesOf(model, tet.S[1]);
+        if (!std::all_of(pieces.begin(), pieces.end(), IsClear))
         {
-          if (cut == CUT_NONE_WALK)
+          if (cut != CUT_AT_BREAKPOINTS)
           {
-            // The whole cell, unbounded, walking its intervals.
+            // The whole cell, unbounded: the kernel integrates across the
+            // breakpoints (CUT_NONE), or its fragments walk the intervals
+            // from the first to the last (CUT_NONE_WALK).
             this->AppendSlab(tet,
               { model, pieces.front().Interval, -Unbounded, Unbounded, true,
-                pieces.back().Interval },
+                cut == CUT_NONE_WALK, pieces.back().Interval },
               nullptr, out);
-          }
-          else if (cut == CUT_NONE)
-          {
-            // The whole cell, unbounded: the kernel integrates across breakpoints.
-            this->AppendSlab(
-              tet, { model, pieces[0].Interval, -Unbounded, Unbounded, true }, nullptr, out);
           }
           else
           {
             const std::vector<Piece> colors =
-              colorModel ? piecesOf(colorModel, tet.S[0]) : std::vector<Piece>();
+              colorModel ? PiecesOf(colorModel, tet.S[0]) : std::vector<Piece>();
             for (const Piece& piece : pieces)
             {
-              if (clear(piece))
+              if (IsClear(piece))
               {
                 continue;
               }

@@ -208,7 +208,8 @@ private:
     int Interval;
     double A, B;
     bool Whole;
-    int Last = -2; // CUT_NONE_WALK: the last interval the fragments walk
+    bool Walked = false; // CUT_NONE_WALK: the fragments walk Interval..Last
+    int Last = 0;
   };
   /// Slabs of a run of cells, indices local to the run (BuildSlabs builds
   /// runs in parallel and joins them in order).

@@ -197,8 +197,9 @@ void CheckThinKernel()
   }
   std::cout << "very-thin kernel: max (alpha - series - t^5/120) / alpha = " << worstSeries
             << "\n";
-  // Its division-free weights are the thin-piece expansion's with that
-  // alpha, to rounding, over the depths it is used at; nothing at s = 0.
+  // Its division-free weights are the thin-piece expansion's (beta with
+  // r = a / s, as above) with that alpha, to rounding, over the depths it is
+  // used at; nothing at s = 0.
   double worstWeights = 0.0;
   for (int i = 0; i <= 100; ++i)
   {
@@ -209,8 +210,10 @@ void CheckThinKernel()
         b2{ { 0, 1, 0.25 }, sd * (20 - k) / 20.0 };
       double fast[4], expansion[4];
       Series()(1.0, f2, b2, fast);
-      vtkPiecewiseKernels::Thin::Apply(
-        1.0, f2, b2, expansion, [](double t) { return Series::Alpha(t); });
+      const double a = f2.Tau, s = a + b2.Tau, r = a / s;
+      const double alpha = Series::Alpha(0.5 * s);
+      const double beta = (2.0 - r) / 3.0 + s * (r * r - r - 1.0) / 30.0;
+      vtkPiecewiseKernels::Emit(f2, b2, alpha * (1.0 - beta), alpha * beta, alpha, expansion);
       for (int c = 0; c < 4; ++c)
       {
         worstWeights = std::max(worstWeights, std::abs(fast[c] - expansion[c]) / expansion[3]);
