@@ -19,6 +19,7 @@ set(nowrap_sources
   vtkPiecewiseLinearKernelFits.cxx)
 set(nowrap_headers
   vtkPiecewiseCompositing.h
+  vtkPiecewiseInline.h
   vtkPiecewiseIntegratorDescription.h
   vtkPiecewiseKernels.h
   vtkPiecewiseLinearKernel.h

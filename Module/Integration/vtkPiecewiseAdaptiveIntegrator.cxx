@@ -10,14 +10,6 @@
 
 vtkStandardNewMacro(vtkPiecewiseAdaptiveIntegrator);
 
-// The per-piece choice must be inlined into the piece loop, as the single
-// kernel of the other integrators is: out of line it costs a call per piece.
-#if defined(__GNUC__)
-#define VTK_PIECEWISE_ALWAYS_INLINE __attribute__((always_inline))
-#else
-#define VTK_PIECEWISE_ALWAYS_INLINE
-#endif
-
 //------------------------------------------------------------------------------
 vtkPiecewiseAdaptiveIntegrator::vtkPiecewiseAdaptiveIntegrator()
   : Tolerance(1.0 / 1024.0)
@@ -100,25 +92,28 @@ void vtkPiecewiseAdaptiveIntegrator::Integrate(
   // Both tests on u = s^4 T: the thin kernel's, thinConstant u dl^2 <= tol^2,
   // and the series alpha's, (s/2)^8 T = u s^4 / 256 <= seriesLimit. Most
   // pieces pass the first with dl at its largest, L_max (+ the simplified
-  // model's Tol/16), so they skip computing dl.
+  // model's Tol/16), so they skip computing dl; and for s <= 2 MaximumDepth
+  // (s^4 <= 1/16), u <= 16 fastSeries implies the second: one test of u
+  // against the smaller bound decides them.
   const double coarseLight = this->MaximumLuminance + tol / 16.0;
-  const double fastThin = tol2 / (thinConstant * coarseLight * coarseLight);
   const double fastSeries = 256.0 * seriesLimit;
-  auto piece = [tol2, tableConstant, thinConstant, fastThin, fastSeries, &table](
+  const double fast =
+    std::min(tol2 / (thinConstant * coarseLight * coarseLight), 16.0 * fastSeries);
+  auto piece = [tol2, tableConstant, thinConstant, fast, fastSeries, &table](
                  double l, const Value& f, const Value& b, double acc[4])
                  VTK_PIECEWISE_ALWAYS_INLINE {
     const double s = (f.Tau + b.Tau) * l;
     const double T = 1.0 - acc[3];
     const double s2 = s * s, u = s2 * s2 * T;
-    // The series alpha's test, (s/2)^8 T <= seriesLimit, on u.
-    const bool seriesAlpha = s <= 2.0 * ThinSeries::MaximumDepth && u * s2 * s2 <= fastSeries;
     double rgba[4];
-    if (seriesAlpha && u <= fastThin)
+    if (s <= 2.0 * ThinSeries::MaximumDepth && u <= fast)
     {
       ThinSeries()(l, f, b, rgba);
       vtkPiecewiseCompositing::Under(acc, rgba);
       return;
     }
+    // The series alpha's test, (s/2)^8 T <= seriesLimit, on u.
+    const bool seriesAlpha = s <= 2.0 * ThinSeries::MaximumDepth && u * s2 * s2 <= fastSeries;
     double dl = 0.0;
     for (int c = 0; c < 3; ++c)
     {
@@ -145,11 +140,8 @@ void vtkPiecewiseAdaptiveIntegrator::Integrate(
     }
     vtkPiecewiseCompositing::Under(acc, rgba);
   };
-  auto segment = [&](double length, const double* sf, const double* sb, int nc, double acc[4]) {
-    if (1.0 - acc[3] < tailT)
-    {
-      return; // the rest of the ray cannot change the pixel by more than tol / 2
-    }
+  auto segment = [&](double length, const double* sf, const double* sb, int nc, double acc[4])
+                   VTK_PIECEWISE_ALWAYS_INLINE {
     auto withAcc = [&piece, acc](double l, const Value& f, const Value& b)
                      VTK_PIECEWISE_ALWAYS_INLINE { piece(l, f, b, acc); };
     if (nc == 1 || this->DataLayout == SINGLE)
@@ -161,7 +153,9 @@ void vtkPiecewiseAdaptiveIntegrator::Integrate(
       this->ForEachPiece(length, sf, sb, nc, withAcc);
     }
   };
-  this->IntegrateWith(segment, lengths, nearScalars, farScalars, color);
+  // Once T < tailT the rest of the ray cannot change the pixel by more than
+  // tol / 2: stop there.
+  this->IntegrateWith(segment, lengths, nearScalars, farScalars, color, 1.0 - tailT);
 }
 
 //------------------------------------------------------------------------------

@@ -13,11 +13,13 @@
 #ifndef vtkPiecewiseCompositing_h
 #define vtkPiecewiseCompositing_h
 
+#include "vtkPiecewiseInline.h"
+
 namespace vtkPiecewiseCompositing
 {
 /// Put `piece` behind `accumulated` (front-to-back traversal).
 template <typename A, typename P>
-inline void Under(A accumulated[4], const P piece[4])
+VTK_PIECEWISE_ALWAYS_INLINE inline void Under(A accumulated[4], const P piece[4])
 {
   const A t = A(1) - accumulated[3];
   accumulated[0] += t * piece[0];
@@ -28,7 +30,7 @@ inline void Under(A accumulated[4], const P piece[4])
 
 /// Put `piece` in front of `accumulated` (back-to-front traversal).
 template <typename A, typename P>
-inline void Over(A accumulated[4], const P piece[4])
+VTK_PIECEWISE_ALWAYS_INLINE inline void Over(A accumulated[4], const P piece[4])
 {
   const A t = A(1) - piece[3];
   accumulated[0] = piece[0] + t * accumulated[0];

@@ -58,11 +58,9 @@
 #include <cmath>
 #include <utility>
 
-#if defined(__GNUC__)
-#define PIECEWISE_ALWAYS_INLINE inline __attribute__((always_inline))
-#else
-#define PIECEWISE_ALWAYS_INLINE inline
-#endif
+#include "vtkPiecewiseInline.h"
+
+#define PIECEWISE_ALWAYS_INLINE VTK_PIECEWISE_ALWAYS_INLINE inline
 
 namespace vtkPiecewiseExactPredicates
 {

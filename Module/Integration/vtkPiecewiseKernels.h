@@ -22,7 +22,7 @@ namespace vtkPiecewiseKernels
 {
 using Value = vtkPiecewiseTransferFunction::Value;
 
-inline void Emit(const Value& f, const Value& b, double wf, double wb, double alpha, double rgba[4])
+VTK_PIECEWISE_ALWAYS_INLINE inline void Emit(const Value& f, const Value& b, double wf, double wb, double alpha, double rgba[4])
 {
   rgba[0] = wf * f.L[0] + wb * b.L[0];
   rgba[1] = wf * f.L[1] + wb * b.L[1];
@@ -37,9 +37,10 @@ inline void Emit(const Value& f, const Value& b, double wf, double wb, double al
  */
 struct Homogeneous
 {
-  void operator()(double l, const Value& f, const Value& b, double rgba[4]) const
+  VTK_PIECEWISE_ALWAYS_INLINE void operator()(
+    double l, const Value& f, const Value& b, double rgba[4]) const
   {
-    const double a = std::max(f.Tau * l, 0.0), c = std::max(b.Tau * l, 0.0), s = a + c;
+    const double a = vtkPiecewiseNonNegative(f.Tau * l), c = vtkPiecewiseNonNegative(b.Tau * l), s = a + c;
     if (!(s > 0.0))
     {
       rgba[0] = rgba[1] = rgba[2] = rgba[3] = 0.0;
@@ -69,9 +70,10 @@ struct Thin
   static constexpr double MaximumDepth = 2.0;
   static constexpr double RemainderConstant = 1e-3;
 
-  void operator()(double l, const Value& f, const Value& b, double rgba[4]) const
+  VTK_PIECEWISE_ALWAYS_INLINE void operator()(
+    double l, const Value& f, const Value& b, double rgba[4]) const
   {
-    const double a = std::max(f.Tau * l, 0.0), c = std::max(b.Tau * l, 0.0), s = a + c;
+    const double a = vtkPiecewiseNonNegative(f.Tau * l), c = vtkPiecewiseNonNegative(b.Tau * l), s = a + c;
     if (!(s > 0.0))
     {
       rgba[0] = rgba[1] = rgba[2] = rgba[3] = 0.0;
@@ -106,7 +108,8 @@ struct ThinSeries
    * (alpha r = q a, alpha s r^2 = q a^2): the same expansion, and for s = 0
    * the weights vanish by themselves. Ends must be >= 0 (the model's are).
    */
-  void operator()(double l, const Value& f, const Value& b, double rgba[4]) const
+  VTK_PIECEWISE_ALWAYS_INLINE void operator()(
+    double l, const Value& f, const Value& b, double rgba[4]) const
   {
     const double a = f.Tau * l, s = a + b.Tau * l;
     const double q = AlphaOverDepth(0.5 * s);
@@ -115,7 +118,7 @@ struct ThinSeries
     Emit(f, b, alpha - wb, wb, alpha, rgba);
   }
   /// alpha / s from the series (s = 2 t): (1 - t (1/2 - t (1/6 - t/24))) / 2.
-  static double AlphaOverDepth(double t)
+  VTK_PIECEWISE_ALWAYS_INLINE static double AlphaOverDepth(double t)
   {
     return 0.5 * (1.0 - t * (0.5 - t * (1.0 / 6.0 - t * (1.0 / 24.0))));
   }
@@ -126,7 +129,8 @@ struct ThinSeries
 /// Exact for linear L and tau: Psi through erfcx/Dawson with stable branches.
 struct Linear
 {
-  void operator()(double l, const Value& f, const Value& b, double rgba[4]) const
+  VTK_PIECEWISE_ALWAYS_INLINE void operator()(
+    double l, const Value& f, const Value& b, double rgba[4]) const
   {
     double wf, wb;
     const double alpha = vtkPiecewiseLinearKernel::Weights(f.Tau * l, b.Tau * l, wf, wb);
@@ -145,7 +149,7 @@ struct PsiTable
   const float* Beta;
   int NG, NR;
 
-  double BetaAt(double a, double b, double& alpha) const
+  VTK_PIECEWISE_ALWAYS_INLINE double BetaAt(double a, double b, double& alpha) const
   {
     const double s = a + b, t = 0.5 * s;
     if (!(t < HUGE_VAL))
@@ -167,10 +171,10 @@ struct PsiTable
     return lo + fg * (hi - lo);
   }
 
-  void operator()(
+  VTK_PIECEWISE_ALWAYS_INLINE void operator()(
     double l, const vtkPiecewiseKernels::Value& f, const vtkPiecewiseKernels::Value& b, double rgba[4]) const
   {
-    const double a = std::max(f.Tau * l, 0.0), c = std::max(b.Tau * l, 0.0);
+    const double a = vtkPiecewiseNonNegative(f.Tau * l), c = vtkPiecewiseNonNegative(b.Tau * l);
     if (!(a + c > 0.0))
     {
       rgba[0] = rgba[1] = rgba[2] = rgba[3] = 0.0;

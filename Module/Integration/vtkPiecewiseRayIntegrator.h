@@ -230,11 +230,13 @@ protected:
    * reads the arrays in their own type, drops invalid segments, and calls
    * `segment(length, frontScalars, backScalars, nc, rgba)` per valid segment,
    * where rgba is the premultiplied colour accumulated in front, updated by
-   * the call with *under*; stops once the ray is opaque.
+   * the call with *under*; stops once the ray is opaque, or once its alpha
+   * reaches `stopAlpha` (an integrator whose tolerance makes the rest of the
+   * ray negligible: one test per segment either way).
    */
   template <typename SegmentFunction>
   void IntegrateWith(SegmentFunction& segment, vtkDoubleArray* lengths, vtkDataArray* nearScalars,
-    vtkDataArray* farScalars, float color[4]);
+    vtkDataArray* farScalars, float color[4], double stopAlpha = 1.0);
 
   /**
    * The standard segment function: split at the breakpoints of every model

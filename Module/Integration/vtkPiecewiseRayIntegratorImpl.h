@@ -54,7 +54,7 @@ inline bool SanitizeScalars(double& sf, double& sb)
 /// most common: one scalar, or the ZSweep mapper's reduction); 0: use nc.
 template <int NC, typename T, typename SegmentFunction>
 bool IntegrateTyped(SegmentFunction& segment, const double* lengths, vtkIdType n, const T* nearP,
-  const T* farP, int ncRuntime, int stride, double acc[4])
+  const T* farP, int ncRuntime, int stride, double stop, double acc[4])
 {
   const int nc = NC > 0 ? NC : ncRuntime;
   bool sawNaN = false;
@@ -87,7 +87,7 @@ bool IntegrateTyped(SegmentFunction& segment, const double* lengths, vtkIdType n
       }
     }
     segment(length, sf, sb, nc, acc);
-    if (acc[3] >= OpaqueAlpha)
+    if (acc[3] >= stop)
     {
       break;
     }
@@ -99,7 +99,7 @@ bool IntegrateTyped(SegmentFunction& segment, const double* lengths, vtkIdType n
 //------------------------------------------------------------------------------
 template <typename SegmentFunction>
 void vtkPiecewiseRayIntegrator::IntegrateWith(SegmentFunction& segment, vtkDoubleArray* lengths,
-  vtkDataArray* nearScalars, vtkDataArray* farScalars, float color[4])
+  vtkDataArray* nearScalars, vtkDataArray* farScalars, float color[4], double stopAlpha)
 {
   if (!this->Valid || !lengths || !nearScalars || !farScalars)
   {
@@ -114,7 +114,8 @@ void vtkPiecewiseRayIntegrator::IntegrateWith(SegmentFunction& segment, vtkDoubl
   }
   const int nc = std::min(stride, 4);
   double acc[4] = { color[0], color[1], color[2], color[3] };
-  if (acc[3] >= vtkPiecewiseDetail::OpaqueAlpha)
+  const double stop = std::min(stopAlpha, vtkPiecewiseDetail::OpaqueAlpha);
+  if (acc[3] >= stop)
   {
     return;
   }
@@ -128,9 +129,9 @@ void vtkPiecewiseRayIntegrator::IntegrateWith(SegmentFunction& segment, vtkDoubl
         const VTK_TT* farP = static_cast<const VTK_TT*>(farScalars->GetVoidPointer(0));
         sawNaN = nc == 1
           ? vtkPiecewiseDetail::IntegrateTyped<1>(
-              segment, lengths->GetPointer(0), n, nearP, farP, 1, stride, acc)
+              segment, lengths->GetPointer(0), n, nearP, farP, 1, stride, stop, acc)
           : vtkPiecewiseDetail::IntegrateTyped<0>(
-              segment, lengths->GetPointer(0), n, nearP, farP, nc, stride, acc));
+              segment, lengths->GetPointer(0), n, nearP, farP, nc, stride, stop, acc));
       default:
         return;
     }
@@ -145,7 +146,7 @@ void vtkPiecewiseRayIntegrator::IntegrateWith(SegmentFunction& segment, vtkDoubl
       farScalars->GetTuple(i, fd.data() + i * stride);
     }
     sawNaN = vtkPiecewiseDetail::IntegrateTyped<0>(
-      segment, lengths->GetPointer(0), n, nd.data(), fd.data(), nc, stride, acc);
+      segment, lengths->GetPointer(0), n, nd.data(), fd.data(), nc, stride, stop, acc);
   }
   if (sawNaN)
   {
@@ -255,7 +256,7 @@ inline vtkPiecewiseTransferFunction::Value vtkPiecewiseRayIntegrator::EvaluatePo
 
 //------------------------------------------------------------------------------
 template <typename PieceFunction>
-inline void vtkPiecewiseRayIntegrator::ForEachPiece(
+VTK_PIECEWISE_ALWAYS_INLINE inline void vtkPiecewiseRayIntegrator::ForEachPiece(
   double length, const double* sf, const double* sb, int nc, PieceFunction&& piece) const
 {
   using Value = vtkPiecewiseTransferFunction::Value;
@@ -324,10 +325,10 @@ void vtkPiecewiseRayIntegrator::IntegratePieces(const PieceKernel& kernel,
   vtkDoubleArray* lengths, vtkDataArray* nearScalars, vtkDataArray* farScalars, float color[4])
 {
   using Value = vtkPiecewiseTransferFunction::Value;
-  auto segment = [this, &kernel](
-                   double length, const double* sf, const double* sb, int nc, double acc[4]) {
-    this->ForEachPiece(
-      length, sf, sb, nc, [&kernel, acc](double l, const Value& front, const Value& back) {
+  auto segment = [this, &kernel](double length, const double* sf, const double* sb, int nc,
+                   double acc[4]) VTK_PIECEWISE_ALWAYS_INLINE {
+    this->ForEachPiece(length, sf, sb, nc,
+      [&kernel, acc](double l, const Value& front, const Value& back) VTK_PIECEWISE_ALWAYS_INLINE {
         double rgba[4];
         kernel(l, front, back, rgba);
         vtkPiecewiseCompositing::Under(acc, rgba);

@@ -537,21 +537,25 @@ void vtkPiecewiseTransferFunction::Finish()
     iv.Clear = iv.V0.Tau == 0.0 && iv.Slope.Tau == 0.0;
   }
   // Uniform cells over the breakpoint range, eight per breakpoint, each
-  // remembering the last breakpoint at or below its start: Locate() then
-  // rarely needs a step, so its branches predict well.
+  // holding the last breakpoint in an earlier cell. As CellOf() is monotone,
+  // such a breakpoint is below every s of the cell: Locate() only steps
+  // forward from it, and rarely more than once, so its branches predict
+  // well.
   const int cells = std::max(64, 8 * n);
   this->Grid.assign(cells, 0);
   this->GridScale = 0.0;
   this->GridMax = cells - 1;
   if (n > 1)
   {
-    const double x0 = this->X[0], width = this->X[n - 1] - x0;
-    this->GridScale = cells / width;
+    this->GridScale = cells / (this->X[n - 1] - this->X[0]);
+    if (!(this->GridScale < HUGE_VAL))
+    {
+      this->GridScale = 0.0; // a subnormal range: one cell, a linear search
+    }
     int j = 0;
     for (int k = 0; k < cells; ++k)
     {
-      const double start = x0 + width * k / cells;
-      while (j + 1 < n - 1 && this->X[j + 1] <= start)
+      while (j + 1 < n - 1 && this->CellOf(this->X[j + 1]) < k)
       {
         ++j;
       }

@@ -48,6 +48,7 @@
 #define vtkPiecewiseTransferFunction_h
 
 #include "PiecewiseIntegrationModule.h" // For export macro
+#include "vtkPiecewiseInline.h"          // For the piece loop's inlining
 
 #include <algorithm> // For std::upper_bound
 #include <string>    // For error messages
@@ -185,11 +186,15 @@ public:
    */
   template <typename F>
   void ForEachPiece(double sf, double sb, double length, F&& piece) const;
+  /// ForEachPiece() where the segment crosses breakpoints, from the
+  /// interval j of min(sf, sb).
+  template <typename F>
+  void ForEachCrossedPiece(int j, double sf, double sb, double length, F& piece) const;
 
   /// Index of the last breakpoint <= s, in [-1, n-1] (for multi-function
   /// splitting: locate once at a piece's midpoint, then ValueIn at its ends).
   /// O(1): a uniform grid over the breakpoint range gives the start.
-  int Locate(double s) const
+  VTK_PIECEWISE_ALWAYS_INLINE int Locate(double s) const
   {
     const int n = static_cast<int>(this->X.size());
     if (n == 0 || !(s >= this->X[0]))
@@ -202,12 +207,9 @@ public:
       // evaluates it (matters when clamping is off).
       return (s == this->X[n - 1] && n > 1) ? n - 2 : n - 1;
     }
-    const double g = (s - this->X[0]) * this->GridScale;
-    int j = this->Grid[g < this->GridMax ? static_cast<int>(g) : static_cast<int>(this->GridMax)];
-    while (j > 0 && this->X[j] > s) // a cell start rounded above s
-    {
-      --j;
-    }
+    // The cell's entry is never above the answer (see Finish()): only
+    // forward steps.
+    int j = this->Grid[this->CellOf(s)];
     while (this->X[j + 1] <= s)
     {
       ++j;
@@ -266,19 +268,26 @@ private:
     bool Clear; // tau = 0 on the whole interval: pieces there emit and absorb nothing
   };
   std::vector<Interval> P;
-  Value At(int j, double s) const
+  VTK_PIECEWISE_ALWAYS_INLINE Value At(int j, double s) const
   {
     // Every breakpoint value is >= 0, but V0 + d * slope at an interval's
     // far end rounds below zero when that end is 0 (about one time in
     // five): clamped, so no kernel sees a negative emission or attenuation.
     const Interval& iv = this->P[j + 1];
     const double d = s - iv.X0;
-    return Value{ { std::max(0.0, iv.V0.L[0] + d * iv.Slope.L[0]),
-                    std::max(0.0, iv.V0.L[1] + d * iv.Slope.L[1]),
-                    std::max(0.0, iv.V0.L[2] + d * iv.Slope.L[2]) },
-      std::max(0.0, iv.V0.Tau + d * iv.Slope.Tau) };
+    return Value{ { vtkPiecewiseNonNegative(iv.V0.L[0] + d * iv.Slope.L[0]),
+                    vtkPiecewiseNonNegative(iv.V0.L[1] + d * iv.Slope.L[1]),
+                    vtkPiecewiseNonNegative(iv.V0.L[2] + d * iv.Slope.L[2]) },
+      vtkPiecewiseNonNegative(iv.V0.Tau + d * iv.Slope.Tau) };
   }
-  std::vector<int> Grid;    // last breakpoint <= start of each uniform cell
+  /// The uniform cell of s >= X[0]: monotone in s (a rounded difference
+  /// times a positive constant), which Finish() relies on.
+  int CellOf(double s) const
+  {
+    const double g = (s - this->X[0]) * this->GridScale;
+    return g < this->GridMax ? static_cast<int>(g) : static_cast<int>(this->GridMax);
+  }
+  std::vector<int> Grid;    // per uniform cell: a breakpoint index <= Locate() there
   double GridScale = 0.0;   // cells per unit scalar
   double GridMax = 0.0;     // last cell index
   double MaxTau = 0.0;
@@ -314,20 +323,20 @@ inline vtkPiecewiseTransferFunction::Value vtkPiecewiseTransferFunction::Evaluat
 
 //------------------------------------------------------------------------------
 template <typename F>
-void vtkPiecewiseTransferFunction::ForEachPiece(
+VTK_PIECEWISE_ALWAYS_INLINE inline void vtkPiecewiseTransferFunction::ForEachPiece(
   double sf, double sb, double length, F&& piece) const
 {
-  const int n = static_cast<int>(this->X.size());
-  if (n == 0 || this->Transparent)
+  if (this->Transparent) // also when there are no breakpoints
   {
     return;
   }
-  const double* x = this->X.data();
   // Most segments cross no breakpoint: one piece from the interval holding
   // both ends, whichever the direction (no branch on it to mispredict), and
-  // nothing at all where tau = 0 on that interval.
-  int j = this->Locate(std::min(sf, sb));
-  if (j + 1 >= n || !(x[j + 1] < std::max(sf, sb)))
+  // nothing at all where tau = 0 on that interval. This part is inlined
+  // into the caller's loop; the crossings are not.
+  const int n = static_cast<int>(this->X.size());
+  const int j = this->Locate(std::min(sf, sb));
+  if (j + 1 >= n || !(this->X[j + 1] < std::max(sf, sb)))
   {
     if (!this->P[j + 1].Clear)
     {
@@ -335,6 +344,16 @@ void vtkPiecewiseTransferFunction::ForEachPiece(
     }
     return;
   }
+  this->ForEachCrossedPiece(j, sf, sb, length, piece);
+}
+
+//------------------------------------------------------------------------------
+template <typename F>
+VTK_PIECEWISE_NOINLINE void vtkPiecewiseTransferFunction::ForEachCrossedPiece(
+  int j, double sf, double sb, double length, F& piece) const
+{
+  const int n = static_cast<int>(this->X.size());
+  const double* x = this->X.data();
   if (sb > sf)
   {
     // j is the interval leaving sf upwards.

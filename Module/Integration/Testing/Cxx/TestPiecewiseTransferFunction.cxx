@@ -7,6 +7,7 @@
 #include "vtkPiecewiseFunction.h"
 #include "vtkPiecewiseTransferFunction.h"
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <random>
@@ -241,6 +242,64 @@ int TestPiecewiseTransferFunction(int, char*[])
     }
     Check(negative == 0, "the model is never negative at an interval's end, got " +
         std::to_string(negative) + " of 20000");
+  }
+
+  // Locate() against a binary search: at every breakpoint, the doubles on
+  // either side of it and random scalars, for clustered breakpoints (many
+  // in one grid cell, cells with none) and for a subnormal range. Its grid
+  // only gives a start never above the answer, from which it steps forward.
+  {
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    auto expected = [](const std::vector<double>& x, double s) {
+      const int n = static_cast<int>(x.size());
+      if (!(s >= x[0]))
+      {
+        return -1;
+      }
+      if (s == x[n - 1] && n > 1)
+      {
+        return n - 2; // the last node belongs to the interval below
+      }
+      return static_cast<int>(std::upper_bound(x.begin(), x.end(), s) - x.begin()) - 1;
+    };
+    std::vector<std::vector<double>> sets;
+    std::vector<double> clustered;
+    double at = -3.0;
+    for (int j = 0; j < 600; ++j)
+    {
+      // Runs of near-coincident breakpoints between wide gaps.
+      at += (j % 50 < 40) ? 1e-13 * (1.0 + u(rng)) : 0.5 * u(rng) + 1e-9;
+      clustered.push_back(at);
+    }
+    sets.push_back(clustered);
+    sets.push_back({ 0.0, 5e-324, 1e-323, 2e-323 }); // cells / width overflows
+    sets.push_back({ 1.0, 2.0 });
+    int wrong = 0, probes = 0;
+    for (const std::vector<double>& x : sets)
+    {
+      std::vector<Value> v(x.size(), Value{ { 0.5, 0.5, 0.5 }, 1.0 });
+      vtkPiecewiseTransferFunction linear;
+      linear.BuildLinear(x, v);
+      std::vector<double> probe;
+      for (double xj : x)
+      {
+        probe.push_back(xj);
+        probe.push_back(std::nextafter(xj, -HUGE_VAL));
+        probe.push_back(std::nextafter(xj, HUGE_VAL));
+      }
+      for (int i = 0; i < 20000; ++i)
+      {
+        probe.push_back(x.front() - 1.0 + (x.back() - x.front() + 2.0) * u(rng));
+      }
+      for (double s : probe)
+      {
+        wrong += linear.Locate(s) != expected(x, s) ? 1 : 0;
+        ++probes;
+      }
+    }
+    Check(wrong == 0, "Locate() agrees with a binary search, wrong at " + std::to_string(wrong) +
+        " of " + std::to_string(probes) + " scalars");
   }
 
   return PiecewiseTest::Result();
