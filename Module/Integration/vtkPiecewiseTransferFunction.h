@@ -186,10 +186,6 @@ public:
    */
   template <typename F>
   void ForEachPiece(double sf, double sb, double length, F&& piece) const;
-  /// ForEachPiece() where the segment crosses breakpoints, from the
-  /// interval j of min(sf, sb).
-  template <typename F>
-  void ForEachCrossedPiece(int j, double sf, double sb, double length, F& piece) const;
 
   /// Index of the last breakpoint <= s, in [-1, n-1] (for multi-function
   /// splitting: locate once at a piece's midpoint, then ValueIn at its ends).
@@ -248,6 +244,11 @@ public:
   }
 
 private:
+  /// ForEachPiece() where the segment crosses breakpoints, from the
+  /// interval j of min(sf, sb): out of line, so that the single-interval
+  /// case stays small enough to inline into the caller's segment loop.
+  template <typename F>
+  void ForEachCrossedPiece(int j, double sf, double sb, double length, F& piece) const;
   void Finish();
   /// Drop breakpoints while the chords stay within `bounds(value, lo, hi)`
   /// (per-channel limits of L rgb and tau) at every dropped breakpoint.
