@@ -60,8 +60,6 @@
 
 #include "vtkPiecewiseInline.h"
 
-#define PIECEWISE_ALWAYS_INLINE VTK_PIECEWISE_ALWAYS_INLINE inline
-
 namespace vtkPiecewiseExactPredicates
 {
 //------------------------------------------------------------------------------
@@ -116,7 +114,8 @@ int SignOfSum(const double (&v)[4]);
 /// value a x b in double, returned in `value`, and its sign, exact, with an
 /// exact zero resolved by moving the ray to (eps, eps^2):
 /// (a - p) x (b - p) = a x b - p x (b - a) = -eps dy + eps^2 dx.
-PIECEWISE_ALWAYS_INLINE int EdgeSign(double ax, double ay, double bx, double by, double& value)
+VTK_PIECEWISE_ALWAYS_INLINE inline int EdgeSign(
+  double ax, double ay, double bx, double by, double& value)
 {
   const double p = ax * by;
   const double q = ay * bx;
@@ -154,7 +153,7 @@ PIECEWISE_ALWAYS_INLINE int EdgeSign(double ax, double ay, double bx, double by,
 }
 
 /// The ray-frame coordinates of a point.
-PIECEWISE_ALWAYS_INLINE void ToFrame(
+VTK_PIECEWISE_ALWAYS_INLINE inline void ToFrame(
   const RayFrame& r, const double* p, double& x, double& y, double& z)
 {
   const double a[3] = { p[0] - r.O[0], p[1] - r.O[1], p[2] - r.O[2] };
@@ -167,7 +166,7 @@ PIECEWISE_ALWAYS_INLINE void ToFrame(
 /// coordinates x, y: value and sign in the canonical order by point id, so
 /// the shared edge of two cells gives the same bits; the other orientation
 /// is the exact negation.
-PIECEWISE_ALWAYS_INLINE void OrientedEdge(
+VTK_PIECEWISE_ALWAYS_INLINE inline void OrientedEdge(
   int e, const vtkIdType* ids, const double* x, const double* y, double& value, int& sign)
 {
   const int i = EdgeEnds[e][0], j = EdgeEnds[e][1];
@@ -184,7 +183,7 @@ PIECEWISE_ALWAYS_INLINE void OrientedEdge(
 
 /// Face k crossed? The common sign of its three oriented edge functions
 /// when they agree and are not 0, else 0.
-PIECEWISE_ALWAYS_INLINE int FaceSign(int k, const int sign[6])
+VTK_PIECEWISE_ALWAYS_INLINE inline int FaceSign(int k, const int sign[6])
 {
   const int(&f)[3] = Faces[k];
   auto oriented = [&](int i, int j) {
@@ -198,7 +197,7 @@ PIECEWISE_ALWAYS_INLINE int FaceSign(int k, const int sign[6])
 }
 
 /// The hit `h` of a crossed face k (depths z of the vertices in the frame).
-PIECEWISE_ALWAYS_INLINE void FaceHitOf(
+VTK_PIECEWISE_ALWAYS_INLINE inline void FaceHitOf(
   int k, const double value[6], const vtkIdType* ids, const double z[4], FaceHit& h)
 {
   const int(&f)[3] = Faces[k];
@@ -240,8 +239,8 @@ PIECEWISE_ALWAYS_INLINE void FaceHitOf(
 
 /// Face k crossed (its three oriented edge signs agree)? Then its hit `h`
 /// and the common sign.
-PIECEWISE_ALWAYS_INLINE bool CrossedFace(int k, const double value[6], const int sign[6],
-  const vtkIdType* ids, const double z[4], FaceHit& h, int& common)
+VTK_PIECEWISE_ALWAYS_INLINE inline bool CrossedFace(int k, const double value[6],
+  const int sign[6], const vtkIdType* ids, const double z[4], FaceHit& h, int& common)
 {
   common = FaceSign(k, sign);
   if (common == 0)

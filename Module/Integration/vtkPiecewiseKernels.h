@@ -22,7 +22,8 @@ namespace vtkPiecewiseKernels
 {
 using Value = vtkPiecewiseTransferFunction::Value;
 
-VTK_PIECEWISE_ALWAYS_INLINE inline void Emit(const Value& f, const Value& b, double wf, double wb, double alpha, double rgba[4])
+VTK_PIECEWISE_ALWAYS_INLINE inline void Emit(
+  const Value& f, const Value& b, double wf, double wb, double alpha, double rgba[4])
 {
   rgba[0] = wf * f.L[0] + wb * b.L[0];
   rgba[1] = wf * f.L[1] + wb * b.L[1];
@@ -40,7 +41,8 @@ struct Homogeneous
   VTK_PIECEWISE_ALWAYS_INLINE void operator()(
     double l, const Value& f, const Value& b, double rgba[4]) const
   {
-    const double a = vtkPiecewiseNonNegative(f.Tau * l), c = vtkPiecewiseNonNegative(b.Tau * l), s = a + c;
+    const double a = vtkPiecewiseNonNegative(f.Tau * l);
+    const double c = vtkPiecewiseNonNegative(b.Tau * l), s = a + c;
     if (!(s > 0.0))
     {
       rgba[0] = rgba[1] = rgba[2] = rgba[3] = 0.0;
@@ -73,7 +75,8 @@ struct Thin
   VTK_PIECEWISE_ALWAYS_INLINE void operator()(
     double l, const Value& f, const Value& b, double rgba[4]) const
   {
-    const double a = vtkPiecewiseNonNegative(f.Tau * l), c = vtkPiecewiseNonNegative(b.Tau * l), s = a + c;
+    const double a = vtkPiecewiseNonNegative(f.Tau * l);
+    const double c = vtkPiecewiseNonNegative(b.Tau * l), s = a + c;
     if (!(s > 0.0))
     {
       rgba[0] = rgba[1] = rgba[2] = rgba[3] = 0.0;
@@ -174,7 +177,8 @@ struct PsiTable
   VTK_PIECEWISE_ALWAYS_INLINE void operator()(
     double l, const vtkPiecewiseKernels::Value& f, const vtkPiecewiseKernels::Value& b, double rgba[4]) const
   {
-    const double a = vtkPiecewiseNonNegative(f.Tau * l), c = vtkPiecewiseNonNegative(b.Tau * l);
+    const double a = vtkPiecewiseNonNegative(f.Tau * l);
+    const double c = vtkPiecewiseNonNegative(b.Tau * l);
     if (!(a + c > 0.0))
     {
       rgba[0] = rgba[1] = rgba[2] = rgba[3] = 0.0;
