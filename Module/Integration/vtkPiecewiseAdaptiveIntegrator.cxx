@@ -140,13 +140,14 @@ void vtkPiecewiseAdaptiveIntegrator::Integrate(
     }
     vtkPiecewiseCompositing::Under(acc, rgba);
   };
+  vtkPiecewiseTransferFunction::Cursor cursor; // this call's
   auto segment = [&](double length, const double* sf, const double* sb, int nc, double acc[4])
                    VTK_PIECEWISE_ALWAYS_INLINE {
     auto withAcc = [&piece, acc](double l, const Value& f, const Value& b)
                      VTK_PIECEWISE_ALWAYS_INLINE { piece(l, f, b, acc); };
     if (nc == 1 || this->DataLayout == SINGLE)
     {
-      this->Coarse.ForEachPiece(sf[0], sb[0], length, withAcc);
+      this->Coarse.ForEachPiece(sf[0], sb[0], length, withAcc, cursor);
     }
     else
     {

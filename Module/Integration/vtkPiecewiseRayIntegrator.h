@@ -254,6 +254,11 @@ protected:
   template <typename PieceFunction>
   void ForEachPiece(double length, const double* sf, const double* sb, int nc,
     PieceFunction&& piece) const;
+  /// The same, with a segment loop's cursor for the single-model case
+  /// (vtkPiecewiseTransferFunction::Cursor; the same pieces and bits).
+  template <typename PieceFunction>
+  void ForEachPiece(double length, const double* sf, const double* sb, int nc,
+    PieceFunction&& piece, vtkPiecewiseTransferFunction::Cursor& cursor) const;
 
   /// ForEachPiece for several components (out of line: the rare case).
   template <typename PieceFunction>

@@ -259,10 +259,19 @@ template <typename PieceFunction>
 VTK_PIECEWISE_ALWAYS_INLINE inline void vtkPiecewiseRayIntegrator::ForEachPiece(
   double length, const double* sf, const double* sb, int nc, PieceFunction&& piece) const
 {
-  using Value = vtkPiecewiseTransferFunction::Value;
+  vtkPiecewiseTransferFunction::Cursor cursor;
+  this->ForEachPiece(length, sf, sb, nc, piece, cursor);
+}
+
+//------------------------------------------------------------------------------
+template <typename PieceFunction>
+VTK_PIECEWISE_ALWAYS_INLINE inline void vtkPiecewiseRayIntegrator::ForEachPiece(double length,
+  const double* sf, const double* sb, int nc, PieceFunction&& piece,
+  vtkPiecewiseTransferFunction::Cursor& cursor) const
+{
   if (nc == 1 || this->DataLayout == SINGLE)
   {
-    this->Functions[0].ForEachPiece(sf[0], sb[0], length, piece);
+    this->Functions[0].ForEachPiece(sf[0], sb[0], length, piece, cursor);
     return;
   }
   this->ForEachPieceMulti(length, sf, sb, nc, piece);
@@ -325,14 +334,17 @@ void vtkPiecewiseRayIntegrator::IntegratePieces(const PieceKernel& kernel,
   vtkDoubleArray* lengths, vtkDataArray* nearScalars, vtkDataArray* farScalars, float color[4])
 {
   using Value = vtkPiecewiseTransferFunction::Value;
-  auto segment = [this, &kernel](double length, const double* sf, const double* sb, int nc,
-                   double acc[4]) VTK_PIECEWISE_ALWAYS_INLINE {
-    this->ForEachPiece(length, sf, sb, nc,
+  vtkPiecewiseTransferFunction::Cursor cursor; // this call's
+  auto segment = [this, &kernel, &cursor](double length, const double* sf, const double* sb,
+                   int nc, double acc[4]) VTK_PIECEWISE_ALWAYS_INLINE {
+    this->ForEachPiece(
+      length, sf, sb, nc,
       [&kernel, acc](double l, const Value& front, const Value& back) VTK_PIECEWISE_ALWAYS_INLINE {
         double rgba[4];
         kernel(l, front, back, rgba);
         vtkPiecewiseCompositing::Under(acc, rgba);
-      });
+      },
+      cursor);
   };
   this->IntegrateWith(segment, lengths, nearScalars, farScalars, color);
 }

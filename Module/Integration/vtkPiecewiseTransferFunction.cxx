@@ -515,11 +515,15 @@ void vtkPiecewiseTransferFunction::Finish()
   this->P.clear();
   if (n > 0)
   {
-    this->P.push_back({ this->X[0], this->Left[0], Value{ { 0, 0, 0 }, 0 }, false });
+    this->P.push_back(
+      { this->X[0], this->Left[0], Value{ { 0, 0, 0 }, 0 }, -HUGE_VAL, this->X[0], false });
   }
   for (int j = 0; j < n; ++j)
   {
-    Interval iv{ this->X[j], this->Right[j], Value{ { 0, 0, 0 }, 0 }, false };
+    // See Locate(): the last node is in the interval below it (n > 1).
+    const double lo = j + 1 < n || n == 1 ? this->X[j] : std::nextafter(this->X[j], HUGE_VAL);
+    const double hi = j + 1 < n ? this->X[j + 1] : HUGE_VAL;
+    Interval iv{ this->X[j], this->Right[j], Value{ { 0, 0, 0 }, 0 }, lo, hi, false };
     if (j + 1 < n)
     {
       const double inv = 1.0 / (this->X[j + 1] - this->X[j]);

@@ -51,6 +51,7 @@
 #include "vtkPiecewiseInline.h"          // For the piece loop's inlining
 
 #include <algorithm> // For std::upper_bound
+#include <cmath>     // For std::nan
 #include <string>    // For error messages
 #include <vector>    // For the breakpoints
 
@@ -187,6 +188,27 @@ public:
   template <typename F>
   void ForEachPiece(double sf, double sb, double length, F&& piece) const;
 
+  /**
+   * A segment loop's memory of its last segment, for ForEachPiece(): the
+   * interval it lay in and the model's value at its back end. Consecutive
+   * segments of a ray usually share that interval, and a walk's next
+   * segment starts at the same scalar: the interval is then tested in three
+   * comparisons instead of located, and the front value is the last back
+   * value (the same bits as evaluating it). Any state is valid, so a
+   * default-constructed cursor starts a loop; one cursor per loop and
+   * model, never shared between threads.
+   */
+  struct Cursor
+  {
+    int J = -1;              // an interval index in [-1, n-1]
+    double S = std::nan(""); // the scalar V was evaluated at in J (NaN: none)
+    Value V{ { 0.0, 0.0, 0.0 }, 0.0 };
+  };
+  /// ForEachPiece() remembering the last segment in `cursor` (same pieces,
+  /// same bits).
+  template <typename F>
+  void ForEachPiece(double sf, double sb, double length, F&& piece, Cursor& cursor) const;
+
   /// Index of the last breakpoint <= s, in [-1, n-1] (for multi-function
   /// splitting: locate once at a piece's midpoint, then ValueIn at its ends).
   /// O(1): a uniform grid over the breakpoint range gives the start.
@@ -247,8 +269,10 @@ private:
   /// ForEachPiece() where the segment crosses breakpoints, from the
   /// interval j of min(sf, sb): out of line, so that the single-interval
   /// case stays small enough to inline into the caller's segment loop.
+  /// Leaves `cursor` at the interval of the back end.
   template <typename F>
-  void ForEachCrossedPiece(int j, double sf, double sb, double length, F& piece) const;
+  void ForEachCrossedPiece(
+    int j, double sf, double sb, double length, F& piece, Cursor& cursor) const;
   void Finish();
   /// Drop breakpoints while the chords stay within `bounds(value, lo, hi)`
   /// (per-channel limits of L rgb and tau) at every dropped breakpoint.
@@ -262,10 +286,15 @@ private:
   // Interval j (from X[j] up) as P[j + 1] = {X[j], Right[j], slope}; P[0] is
   // the constant region below X[0] and the last one has slope 0, so any
   // j in [-1, n-1] from Locate() evaluates without a branch.
+  // Lo <= lo < Hi and hi <= Hi for a segment's lower and higher scalar
+  // mean Locate(lo) is this interval and the segment crosses no breakpoint
+  // (Lo and Hi are -inf and +inf beyond the ends; the last node belongs to
+  // the interval below it, so the last interval's Lo is just above it).
   struct Interval
   {
     double X0;
     Value V0, Slope;
+    double Lo, Hi;
     bool Clear; // tau = 0 on the whole interval: pieces there emit and absorb nothing
   };
   std::vector<Interval> P;
@@ -327,38 +356,67 @@ template <typename F>
 VTK_PIECEWISE_ALWAYS_INLINE inline void vtkPiecewiseTransferFunction::ForEachPiece(
   double sf, double sb, double length, F&& piece) const
 {
+  Cursor cursor;
+  this->ForEachPiece(sf, sb, length, piece, cursor);
+}
+
+//------------------------------------------------------------------------------
+template <typename F>
+VTK_PIECEWISE_ALWAYS_INLINE inline void vtkPiecewiseTransferFunction::ForEachPiece(
+  double sf, double sb, double length, F&& piece, Cursor& cursor) const
+{
   if (this->Transparent) // also when there are no breakpoints
   {
     return;
   }
   // Most segments cross no breakpoint: one piece from the interval holding
   // both ends, whichever the direction (no branch on it to mispredict), and
-  // nothing at all where tau = 0 on that interval. This part is inlined
-  // into the caller's loop; the crossings are not.
-  const int n = static_cast<int>(this->X.size());
-  const int j = this->Locate(std::min(sf, sb));
-  if (j + 1 >= n || !(this->X[j + 1] < std::max(sf, sb)))
+  // nothing at all where tau = 0 on that interval. Most also lie in the
+  // last segment's interval. This part is inlined into the caller's loop;
+  // the crossings are not.
+  const double lo = std::min(sf, sb), hi = std::max(sf, sb);
+  int j = cursor.J;
+  const Interval* iv = &this->P[j + 1];
+  if (!(iv->Lo <= lo && lo < iv->Hi && hi <= iv->Hi))
   {
-    if (!this->P[j + 1].Clear)
+    j = this->Locate(lo);
+    iv = &this->P[j + 1];
+    if (j != cursor.J)
     {
-      piece(length, this->At(j, sf), this->At(j, sb));
+      cursor.J = j;
+      cursor.S = std::nan(""); // V is another interval's
     }
+    if (!(hi <= iv->Hi))
+    {
+      this->ForEachCrossedPiece(j, sf, sb, length, piece, cursor);
+      return;
+    }
+  }
+  if (iv->Clear)
+  {
     return;
   }
-  this->ForEachCrossedPiece(j, sf, sb, length, piece);
+  const Value front = sf == cursor.S ? cursor.V : this->At(j, sf);
+  cursor.V = this->At(j, sb);
+  cursor.S = sb;
+  piece(length, front, cursor.V);
 }
 
 //------------------------------------------------------------------------------
 template <typename F>
 VTK_PIECEWISE_NOINLINE void vtkPiecewiseTransferFunction::ForEachCrossedPiece(
-  int j, double sf, double sb, double length, F& piece) const
+  int j, double sf, double sb, double length, F& piece, Cursor& cursor) const
 {
   const int n = static_cast<int>(this->X.size());
   const double* x = this->X.data();
+  // The cursor's value serves the front where it is this interval's at sf.
+  auto frontAt = [this, &cursor, sf](int i) {
+    return i == cursor.J && sf == cursor.S ? cursor.V : this->At(i, sf);
+  };
   if (sb > sf)
   {
     // j is the interval leaving sf upwards.
-    Value front = this->At(j, sf);
+    Value front = frontAt(j);
     const double scale = length / (sb - sf);
     double prev = sf;
     do
@@ -368,7 +426,8 @@ VTK_PIECEWISE_NOINLINE void vtkPiecewiseTransferFunction::ForEachCrossedPiece(
       front = this->Right[j];
       prev = x[j];
     } while (j + 1 < n && x[j + 1] < sb);
-    piece((sb - prev) * scale, front, this->At(j, sb));
+    cursor = Cursor{ j, sb, this->At(j, sb) };
+    piece((sb - prev) * scale, front, cursor.V);
   }
   else
   {
@@ -378,7 +437,7 @@ VTK_PIECEWISE_NOINLINE void vtkPiecewiseTransferFunction::ForEachCrossedPiece(
     {
       --j;
     }
-    Value front = this->At(j, sf);
+    Value front = frontAt(j);
     const double scale = length / (sf - sb);
     double prev = sf;
     do
@@ -388,7 +447,8 @@ VTK_PIECEWISE_NOINLINE void vtkPiecewiseTransferFunction::ForEachCrossedPiece(
       prev = x[j];
       --j;
     } while (j >= 0 && x[j] > sb);
-    piece((prev - sb) * scale, front, this->At(j, sb));
+    cursor = Cursor{ j, sb, this->At(j, sb) };
+    piece((prev - sb) * scale, front, cursor.V);
   }
 }
 

@@ -3,12 +3,14 @@
 // ones, clamping, jumps, piece splitting in both directions, bad input.
 #include "PiecewiseTestSupport.h"
 #include "vtkColorTransferFunction.h"
+#include "vtkDiscretizableColorTransferFunction.h"
 #include "vtkNew.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPiecewiseTransferFunction.h"
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <iostream>
 #include <random>
 #include <string>
@@ -300,6 +302,92 @@ int TestPiecewiseTransferFunction(int, char*[])
     }
     Check(wrong == 0, "Locate() agrees with a binary search, wrong at " + std::to_string(wrong) +
         " of " + std::to_string(probes) + " scalars");
+  }
+
+  // ForEachPiece() with a segment loop's cursor gives the pieces it gives
+  // without one, bit for bit: on chains of segments (each starting where the
+  // last ended, as a walk's do) and jumps, ascending, descending and flat,
+  // ending on breakpoints, on the last node, outside the range; on a
+  // discretized map (steps: the side of a breakpoint matters), a clamped-off
+  // opacity (jumps at the range's ends) and clustered breakpoints.
+  {
+    vtkNew<vtkDiscretizableColorTransferFunction> steps;
+    steps->AddRGBPoint(0.0, 0.2, 0.3, 0.8);
+    steps->AddRGBPoint(0.5, 0.9, 0.9, 0.9);
+    steps->AddRGBPoint(1.0, 0.7, 0.0, 0.1);
+    steps->DiscretizeOn();
+    steps->SetNumberOfValues(16);
+    steps->Build();
+    vtkNew<vtkPiecewiseFunction> ramp;
+    ramp->AddPoint(0.1, 0.0);
+    ramp->AddPoint(0.8, 1.0);
+    ramp->ClampingOff();
+    std::vector<vtkPiecewiseTransferFunction> models(2);
+    Check(models[0].Build(steps, nullptr, ramp, 1.0, 0, 1e-6, &error), "build steps: " + error);
+    std::vector<double> x;
+    std::vector<Value> v;
+    for (int j = 0; j < 40; ++j)
+    {
+      x.push_back(j < 20 ? j * 1e-13 : 0.05 * j);
+      v.push_back(Value{ { 0.1 * (j % 3), 0.5, 0.2 }, (j % 4 == 0) ? 0.0 : 1.0 + j });
+    }
+    models[1].BuildLinear(x, v);
+    struct Piece
+    {
+      double L;
+      Value F, B;
+    };
+    auto same = [](const std::vector<Piece>& a, const std::vector<Piece>& b) {
+      return a.size() == b.size() &&
+        (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(Piece)) == 0);
+    };
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    int wrong = 0, segments = 0;
+    for (const vtkPiecewiseTransferFunction& m : models)
+    {
+      const double lo = m.GetMinimumScalar(), hi = m.GetMaximumScalar();
+      std::vector<double> special = { lo, hi, std::nextafter(hi, HUGE_VAL),
+        std::nextafter(lo, -HUGE_VAL), lo - 1.0, hi + 1.0 };
+      auto scalar = [&]() {
+        const double r = u(rng);
+        if (r < 0.3)
+        {
+          return special[static_cast<size_t>(u(rng) * special.size()) % special.size()];
+        }
+        if (r < 0.5)
+        {
+          // A breakpoint (where the value may jump) or a double beside it.
+          const int n = m.GetNumberOfBreakpoints();
+          const double b = m.GetBreakpoint(static_cast<int>(u(rng) * n) % n);
+          const double side = u(rng);
+          return side < 0.6 ? b : std::nextafter(b, side < 0.8 ? -HUGE_VAL : HUGE_VAL);
+        }
+        return lo - 0.1 + (hi - lo + 0.2) * u(rng);
+      };
+      for (int chain = 0; chain < 400; ++chain)
+      {
+        vtkPiecewiseTransferFunction::Cursor cursor;
+        double sf = scalar();
+        for (int k = 0; k < 50; ++k)
+        {
+          const double r = u(rng);
+          const double sb = r < 0.15 ? sf : (r < 0.3 ? special[k % special.size()] : scalar());
+          std::vector<Piece> with, without;
+          m.ForEachPiece(
+            sf, sb, 0.5,
+            [&](double l, const Value& f, const Value& b) { with.push_back(Piece{ l, f, b }); },
+            cursor);
+          m.ForEachPiece(sf, sb, 0.5,
+            [&](double l, const Value& f, const Value& b) { without.push_back(Piece{ l, f, b }); });
+          wrong += same(with, without) ? 0 : 1;
+          ++segments;
+          sf = u(rng) < 0.8 ? sb : scalar(); // mostly a chain, as a walk's
+        }
+      }
+    }
+    Check(wrong == 0, "ForEachPiece() with a cursor gives the pieces without one, wrong in " +
+        std::to_string(wrong) + " of " + std::to_string(segments) + " segments");
   }
 
   return PiecewiseTest::Result();
