@@ -647,9 +647,21 @@ void Fill(const vtkPiecewiseTetraMesh& mesh, const RaySegments& ray, std::size_t
 {
   const Segment* segments = ray.Segments.data() + first;
   const vtkIdType* tetraCell = mesh.GetTetraCell();
+  // The arrays are reused batch after batch, mostly at the same size:
+  // resized only when it changes (VTK's resize is ~80 instructions a call).
+  auto resize = [count](vtkDataArray* a, int ncomp) {
+    if (a->GetNumberOfComponents() != ncomp)
+    {
+      a->SetNumberOfComponents(ncomp);
+    }
+    if (a->GetMaxId() + 1 != static_cast<vtkIdType>(count) * ncomp)
+    {
+      a->SetNumberOfTuples(count);
+    }
+  };
   if (lengths)
   {
-    lengths->SetNumberOfTuples(count);
+    resize(lengths, lengths->GetNumberOfComponents());
     double* l = lengths->GetPointer(0);
     for (int k = 0; k < count; ++k)
     {
@@ -682,8 +694,7 @@ void Fill(const vtkPiecewiseTetraMesh& mesh, const RaySegments& ray, std::size_t
   {
     if (a)
     {
-      a->SetNumberOfComponents(ncomp);
-      a->SetNumberOfTuples(count);
+      resize(a, ncomp);
     }
   }
   if (vtkDoubleArray* a = vtkDoubleArray::FastDownCast(nearValues))
