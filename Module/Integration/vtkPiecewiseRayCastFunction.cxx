@@ -178,7 +178,9 @@ vtkIdType vtkPiecewiseRayCastFunctionIterator::GetNextIntersections(vtkIdList* i
     }
     if (intersectionLengths)
     {
-      intersectionLengths->SetNumberOfTuples(0);
+      // Reset(), not SetNumberOfTuples(0), which frees the memory that the
+      // next ray's first batch would then allocate again.
+      intersectionLengths->Reset();
     }
     return 0;
   }
