@@ -649,19 +649,15 @@ void Fill(const vtkPiecewiseTetraMesh& mesh, const RaySegments& ray, std::size_t
   const vtkIdType* tetraCell = mesh.GetTetraCell();
   // The arrays are reused batch after batch, mostly at the same size:
   // resized only when it changes (VTK's resize is ~80 instructions a call).
-  auto resize = [count](vtkDataArray* a, int ncomp) {
-    if (a->GetNumberOfComponents() != ncomp)
-    {
-      a->SetNumberOfComponents(ncomp);
-    }
-    if (a->GetMaxId() + 1 != static_cast<vtkIdType>(count) * ncomp)
+  auto setTuples = [count](vtkDataArray* a) {
+    if (a->GetMaxId() + 1 != static_cast<vtkIdType>(count) * a->GetNumberOfComponents())
     {
       a->SetNumberOfTuples(count);
     }
   };
   if (lengths)
   {
-    resize(lengths, lengths->GetNumberOfComponents());
+    setTuples(lengths);
     double* l = lengths->GetPointer(0);
     for (int k = 0; k < count; ++k)
     {
@@ -694,7 +690,11 @@ void Fill(const vtkPiecewiseTetraMesh& mesh, const RaySegments& ray, std::size_t
   {
     if (a)
     {
-      resize(a, ncomp);
+      if (a->GetNumberOfComponents() != ncomp)
+      {
+        a->SetNumberOfComponents(ncomp);
+      }
+      setTuples(a);
     }
   }
   if (vtkDoubleArray* a = vtkDoubleArray::FastDownCast(nearValues))
