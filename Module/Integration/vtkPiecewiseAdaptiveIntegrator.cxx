@@ -6,6 +6,7 @@
 #include "vtkPiecewiseRayIntegratorImpl.h"
 
 #include <algorithm>
+#include <cfloat>
 #include <cmath>
 
 vtkStandardNewMacro(vtkPiecewiseAdaptiveIntegrator);
@@ -30,6 +31,7 @@ bool vtkPiecewiseAdaptiveIntegrator::InitializeKernel(vtkVolume* volume, bool mo
     this->MaximumLuminance = lmax;
     const double tol = this->Tolerance / 16.0;
     this->Coarse = this->Functions[0].Simplified(tol, tol / std::max(lmax, 1e-300));
+    this->Coarse.BuildIntegrals();
     this->CoarseTolerance = this->Tolerance;
   }
   // The table: accurate enough that any piece may use it (|L_b - L_f| <=
@@ -140,6 +142,47 @@ void vtkPiecewiseAdaptiveIntegrator::Integrate(
     }
     vtkPiecewiseCompositing::Under(acc, rgba);
   };
+  // A segment crossing breakpoints, whole (vtkPiecewiseKernels::Whole, error
+  // <= dl D^3 / 20 per channel for D <= 1, dl <= dVariation the change of
+  // L along it): taken where that is within tol alpha / (16 sqrt T), i.e.
+  // 16 dl^2 D^6 T <= 25 tol^2 alpha^2, and the differences' rounding
+  // (about 8 eps light (|Tau_lo| + |Tau_hi|) relative to dTau, and
+  // 8 eps light g (|Tau_lo| + |Tau_hi|)^2 in the moment's) within
+  // tol alpha / (48 sqrt T), which dTau tol >= 1024 eps light Ts (1 + g Ts)
+  // ensures (Ts = |Tau_lo| + |Tau_hi|); alpha from the same series and test
+  // as a piece's (Documentation/adaptive.md).
+  using Integral = vtkPiecewiseTransferFunction::Integral;
+  using Whole = vtkPiecewiseKernels::Whole;
+  const double roundingConstant = 1024.0 * DBL_EPSILON * light;
+  const double wholeConstant = 256.0 * Whole::ErrorConstant * Whole::ErrorConstant;
+  auto whole = [tol, tol2, fastSeries, roundingConstant, wholeConstant](double length, double lo,
+                 double hi, double sigma, const Integral& a, const Integral& b, double acc[4])
+                 VTK_PIECEWISE_ALWAYS_INLINE {
+    const double dTau = b.Tau - a.Tau;
+    const double g = length / (hi - lo);
+    const double D = g * dTau; // NaN or infinite fail every test below
+    const double ts = std::abs(a.Tau) + std::abs(b.Tau);
+    if (!(D <= 1.0) || !(dTau * tol >= roundingConstant * ts * (1.0 + g * ts)))
+    {
+      return false;
+    }
+    const double T = 1.0 - acc[3];
+    const double s = 2.0 * D, s2 = s * s, u = s2 * s2 * T;
+    const double q = s <= 2.0 * ThinSeries::MaximumDepth && u * s2 * s2 <= fastSeries
+      ? 2.0 * ThinSeries::AlphaOverDepth(D)
+      : (D > 0.0 ? -std::expm1(-D) / D : 1.0); // alpha / D
+    const double alpha = q * D, dl = b.Variation - a.Variation;
+    const double D3 = D * D * D;
+    // (dl D^3 / 20) sqrt(T) <= tol alpha / 16, squared.
+    if (!(wholeConstant * dl * dl * D3 * D3 * T <= tol2 * alpha * alpha))
+    {
+      return false;
+    }
+    double rgba[4];
+    Whole::Emission(a, b, g, sigma, D, q, rgba);
+    vtkPiecewiseCompositing::Under(acc, rgba);
+    return true;
+  };
   vtkPiecewiseTransferFunction::Cursor cursor; // this call's
   auto segment = [&](double length, const double* sf, const double* sb, int nc, double acc[4])
                    VTK_PIECEWISE_ALWAYS_INLINE {
@@ -147,7 +190,9 @@ void vtkPiecewiseAdaptiveIntegrator::Integrate(
                      VTK_PIECEWISE_ALWAYS_INLINE { piece(l, f, b, acc); };
     if (nc == 1 || this->DataLayout == SINGLE)
     {
-      this->Coarse.ForEachPiece(sf[0], sb[0], length, withAcc, cursor);
+      this->Coarse.ForEachPiece(sf[0], sb[0], length, withAcc, cursor,
+        [&whole, acc](double l, double lo, double hi, bool frontIsLo, const Integral& a,
+          const Integral& b) { return whole(l, lo, hi, frontIsLo ? 1.0 : -1.0, a, b, acc); });
     }
     else
     {

@@ -28,6 +28,13 @@
  *   The table is the smallest with e <= Tolerance / (12 L_max) over the
  *   scene's optical depths, so the exact kernel is needed only where no
  *   table up to 512 x 128 is that accurate over them;
+ * - a segment crossing two or more breakpoints is first tried whole, from the
+ *   simplified model's integrals (vtkPiecewiseKernels::Whole, error at most
+ *   dl D^3 / 20 per channel for optical depth D <= 1 and colour change dl):
+ *   taken where (dl D^3 / 20) sqrt(T) <= Tolerance alpha / 16 and the
+ *   integrals' rounding is within Tolerance alpha / (48 sqrt T), else walked
+ *   piece by piece as above; its cost does not grow with the breakpoints
+ *   it crosses (discretized maps, dense presets);
  * - transparent pieces are skipped without work (the shared core does that).
  * Multi-component layouts use the full model with the same kernel choice.
  *

@@ -189,6 +189,40 @@ struct PsiTable
     vtkPiecewiseKernels::Emit(f, b, alpha * (1.0 - beta), alpha * beta, alpha, rgba);
   }
 };
+/**
+ * A whole segment across breakpoints, from the model's integrals at its
+ * lower and higher scalar (vtkPiecewiseTransferFunction::IntegralTo), in
+ * O(1) however many pieces it crosses. With g = length / (hi - lo):
+ * optical depth D = g dTau, emission E = g dEmission and
+ *   colour = E alpha / D - sigma e^(-D/2) g^2 H,  H = dMoment - Tmid dEmission,
+ * Tmid the mean of the two Tau, sigma = +1 when the front (eye side) is the
+ * lower scalar, else -1: the attenuation expanded about the segment's middle
+ * to first order (Documentation/adaptive.md derives it), e^(-D/2) from its
+ * series to D^2. For D <= 1 every channel errs by at most
+ * ErrorConstant dl D^3, dl the largest change of L along the segment
+ * (at most dVariation), plus rounding and the error of the given
+ * q = alpha / D; TestPiecewiseAdaptiveIntegrator asserts the bound against
+ * the exact pieces. Returns alpha = q D in rgba[3].
+ */
+struct Whole
+{
+  static constexpr double ErrorConstant = 1.0 / 20.0; // >= 1/24 + 1/192
+  using Integral = vtkPiecewiseTransferFunction::Integral;
+
+  VTK_PIECEWISE_ALWAYS_INLINE static void Emission(const Integral& lo, const Integral& hi, double g,
+    double sigma, double D, double q, double rgba[4])
+  {
+    const double tmid = 0.5 * (lo.Tau + hi.Tau);
+    const double w0 = g * q, w1 = sigma * g * g * (1.0 - D * (0.5 - D * 0.125));
+    for (int c = 0; c < 3; ++c)
+    {
+      const double dE = hi.Emission[c] - lo.Emission[c];
+      const double H = (hi.Moment[c] - lo.Moment[c]) - tmid * dE;
+      rgba[c] = w0 * dE - w1 * H;
+    }
+    rgba[3] = q * D;
+  }
+};
 } // namespace vtkPiecewiseKernels
 
 #endif

@@ -540,6 +540,7 @@ void vtkPiecewiseTransferFunction::Finish()
   {
     iv.Clear = iv.V0.Tau == 0.0 && iv.Slope.Tau == 0.0;
   }
+  this->A.clear(); // BuildIntegrals() is asked for separately
   // Uniform cells over the breakpoint range, eight per breakpoint, each
   // holding the last breakpoint in an earlier cell. As CellOf() is monotone,
   // such a breakpoint is below every s of the cell: Locate() only steps
@@ -572,6 +573,62 @@ void vtkPiecewiseTransferFunction::Finish()
     this->MaxTau = std::max(this->MaxTau, std::max(this->Left[j].Tau, this->Right[j].Tau));
   }
   this->Transparent = !(this->MaxTau > 0.0);
+}
+
+//------------------------------------------------------------------------------
+void vtkPiecewiseTransferFunction::BuildIntegrals()
+{
+  // Anchored at X[0] and accumulated interval by interval (each starts at
+  // the last one's end values; its variation with the jump at its X0).
+  this->A.assign(this->P.size(), Antiderivative{});
+  for (size_t k = 0; k < this->P.size(); ++k)
+  {
+    const Interval& iv = this->P[k];
+    Antiderivative& a = this->A[k];
+    if (k > 1)
+    {
+      const Integral end = this->IntegralTo(static_cast<int>(k) - 2, iv.X0);
+      a.Tau0 = end.Tau;
+      std::copy(end.Emission, end.Emission + 3, a.E0);
+      std::copy(end.Moment, end.Moment + 3, a.Q[0]);
+      a.V0 = end.Variation;
+    }
+    if (k > 0)
+    {
+      const int j = static_cast<int>(k) - 1;
+      for (int c = 0; c < 3; ++c)
+      {
+        a.V0 += std::abs(this->Right[j].L[c] - this->Left[j].L[c]);
+      }
+    }
+    const Value& v = iv.V0;
+    const Value& m = iv.Slope;
+    a.Tau1 = v.Tau;
+    a.Tau2 = 0.5 * m.Tau;
+    a.V1 = 0.0;
+    for (int c = 0; c < 3; ++c)
+    {
+      a.E1[c] = v.L[c] * v.Tau;
+      a.E2[c] = 0.5 * (v.L[c] * m.Tau + m.L[c] * v.Tau);
+      a.E3[c] = m.L[c] * m.Tau / 3.0;
+      a.V1 += std::abs(m.L[c]);
+      // L tau T = (E1 + 2 E2 d + 3 E3 d^2)(Tau0 + Tau1 d + Tau2 d^2), integrated.
+      const double e[3] = { a.E1[c], 2.0 * a.E2[c], 3.0 * a.E3[c] };
+      const double t[3] = { a.Tau0, a.Tau1, a.Tau2 };
+      for (int p = 0; p < 5; ++p)
+      {
+        double sum = 0.0;
+        for (int u = 0; u < 3; ++u)
+        {
+          if (p - u >= 0 && p - u < 3)
+          {
+            sum += e[u] * t[p - u];
+          }
+        }
+        a.Q[p + 1][c] = sum / (p + 1);
+      }
+    }
+  }
 }
 
 //------------------------------------------------------------------------------

@@ -53,6 +53,7 @@
 #include <algorithm> // For std::upper_bound
 #include <cmath>     // For std::nan
 #include <string>    // For error messages
+#include <type_traits> // For the plain ForEachPiece
 #include <vector>    // For the breakpoints
 
 class vtkColorTransferFunction;
@@ -209,6 +210,62 @@ public:
   template <typename F>
   void ForEachPiece(double sf, double sb, double length, F&& piece, Cursor& cursor) const;
 
+  /**
+   * The model's integrals from the first breakpoint X[0] to a scalar s, in
+   * scalar units (negative below X[0]), with T(s) = int tau ds:
+   * - Tau = T(s), Emission[c] = int L_c tau ds;
+   * - Moment[c] = int L_c tau T ds, which with the others gives a segment's
+   *   attenuation-weighted emission to first order (its ordering: the
+   *   emission at higher scalars behind the attenuation at lower ones);
+   * - Variation = the total variation of L summed over the three channels,
+   *   jumps included.
+   * Differences at a segment's two ends give its optical depth, emission and
+   * first moment without walking its pieces (times length / |sb - sf|), and
+   * a bound on how much L changes along it (vtkPiecewiseAdaptiveIntegrator).
+   * Available after BuildIntegrals().
+   */
+  struct Integral
+  {
+    double Tau;
+    double Emission[3];
+    double Moment[3];
+    double Variation;
+  };
+  /// Make IntegralTo() available (about 300 bytes per breakpoint; models are
+  /// built without it). Copies keep it; Simplified() does not.
+  void BuildIntegrals();
+  bool HasIntegrals() const { return !this->A.empty(); }
+  /// The integrals to s on interval j (from Locate(s)): polynomials in
+  /// s - X[j] (degree 3, and 5 for the moment), exact for the linear model.
+  VTK_PIECEWISE_ALWAYS_INLINE Integral IntegralTo(int j, double s) const
+  {
+    const Antiderivative& a = this->A[j + 1];
+    const double d = s - this->P[j + 1].X0;
+    Integral r;
+    r.Tau = a.Tau0 + d * (a.Tau1 + d * a.Tau2);
+    for (int c = 0; c < 3; ++c)
+    {
+      r.Emission[c] = a.E0[c] + d * (a.E1[c] + d * (a.E2[c] + d * a.E3[c]));
+      r.Moment[c] = a.Q[0][c] +
+        d * (a.Q[1][c] + d * (a.Q[2][c] + d * (a.Q[3][c] + d * (a.Q[4][c] + d * a.Q[5][c]))));
+    }
+    r.Variation = a.V0 + d * a.V1;
+    return r;
+  }
+
+  /**
+   * ForEachPiece() that first offers a segment crossing two or more
+   * breakpoints to `whole(length, lo, hi, frontIsLo, a, b)`: its lower and
+   * higher scalar, whether the front is the lower, and the integrals
+   * (IntegralTo) at lo and hi. When `whole` returns true it has integrated the
+   * segment itself and no pieces are made; else the pieces follow as usual.
+   * Segments within one interval go to `piece` as always. Needs
+   * BuildIntegrals() (without it, this is the plain ForEachPiece()).
+   */
+  template <typename F, typename W>
+  void ForEachPiece(
+    double sf, double sb, double length, F&& piece, Cursor& cursor, W&& whole) const;
+
   /// Index of the last breakpoint <= s, in [-1, n-1] (for multi-function
   /// splitting: locate once at a piece's midpoint, then ValueIn at its ends).
   /// O(1): a uniform grid over the breakpoint range gives the start.
@@ -273,6 +330,17 @@ private:
   template <typename F>
   void ForEachCrossedPiece(
     int j, double sf, double sb, double length, F& piece, Cursor& cursor) const;
+  /// The plain ForEachPiece()'s `whole`: crossings always make pieces.
+  struct NoWhole
+  {
+  };
+  /// ForEachCrossedPiece()'s body, inlined into both out-of-line callers.
+  template <typename F>
+  void CrossedPieces(int j, double sf, double sb, double length, F& piece, Cursor& cursor) const;
+  /// The same, first offering the segment to `whole` (ForEachPiece's).
+  template <typename F, typename W>
+  void ForEachCrossedPieceOrWhole(
+    int j, double sf, double sb, double length, F& piece, Cursor& cursor, W whole) const;
   void Finish();
   /// Drop breakpoints while the chords stay within `bounds(value, lo, hi)`
   /// (per-channel limits of L rgb and tau) at every dropped breakpoint.
@@ -298,6 +366,17 @@ private:
     bool Clear; // tau = 0 on the whole interval: pieces there emit and absorb nothing
   };
   std::vector<Interval> P;
+  // IntegralTo()'s coefficients, per interval as P: the integrals at X0 and
+  // the polynomials in d = s - X0 (tau = t0 + t1 d: Tau1 = t0, Tau2 = t1/2;
+  // L tau to d^3 likewise, L tau T to d^5 in Q[1..5]; V1 = sum |dL/ds|).
+  struct Antiderivative
+  {
+    double Tau0, Tau1, Tau2;
+    double E0[3], E1[3], E2[3], E3[3];
+    double Q[6][3];
+    double V0, V1;
+  };
+  std::vector<Antiderivative> A;
   VTK_PIECEWISE_ALWAYS_INLINE Value At(int j, double s) const
   {
     // Every breakpoint value is >= 0, but V0 + d * slope at an interval's
@@ -365,6 +444,14 @@ template <typename F>
 VTK_PIECEWISE_ALWAYS_INLINE inline void vtkPiecewiseTransferFunction::ForEachPiece(
   double sf, double sb, double length, F&& piece, Cursor& cursor) const
 {
+  this->ForEachPiece(sf, sb, length, piece, cursor, NoWhole{});
+}
+
+//------------------------------------------------------------------------------
+template <typename F, typename W>
+VTK_PIECEWISE_ALWAYS_INLINE inline void vtkPiecewiseTransferFunction::ForEachPiece(
+  double sf, double sb, double length, F&& piece, Cursor& cursor, W&& whole) const
+{
   if (this->Transparent) // also when there are no breakpoints
   {
     return;
@@ -388,7 +475,14 @@ VTK_PIECEWISE_ALWAYS_INLINE inline void vtkPiecewiseTransferFunction::ForEachPie
     }
     if (!(hi <= iv->Hi))
     {
-      this->ForEachCrossedPiece(j, sf, sb, length, piece, cursor);
+      if constexpr (std::is_same<typename std::decay<W>::type, NoWhole>::value)
+      {
+        this->ForEachCrossedPiece(j, sf, sb, length, piece, cursor);
+      }
+      else
+      {
+        this->ForEachCrossedPieceOrWhole(j, sf, sb, length, piece, cursor, whole);
+      }
       return;
     }
   }
@@ -403,8 +497,37 @@ VTK_PIECEWISE_ALWAYS_INLINE inline void vtkPiecewiseTransferFunction::ForEachPie
 }
 
 //------------------------------------------------------------------------------
+template <typename F, typename W>
+VTK_PIECEWISE_NOINLINE void vtkPiecewiseTransferFunction::ForEachCrossedPieceOrWhole(
+  int j, double sf, double sb, double length, F& piece, Cursor& cursor, W whole) const
+{
+  const double lo = std::min(sf, sb), hi = std::max(sf, sb);
+  // One breakpoint crossed (hi within the next interval): its two pieces
+  // cost less than the integrals.
+  if (hi > this->P[j + 2].Hi && !this->A.empty())
+  {
+    const int jh = this->Locate(hi);
+    if (whole(length, lo, hi, sb > sf, this->IntegralTo(j, lo), this->IntegralTo(jh, hi)))
+    {
+      const int jb = sb > sf ? jh : j;
+      cursor = Cursor{ jb, sb, this->At(jb, sb) };
+      return;
+    }
+  }
+  this->CrossedPieces(j, sf, sb, length, piece, cursor);
+}
+
+//------------------------------------------------------------------------------
 template <typename F>
 VTK_PIECEWISE_NOINLINE void vtkPiecewiseTransferFunction::ForEachCrossedPiece(
+  int j, double sf, double sb, double length, F& piece, Cursor& cursor) const
+{
+  this->CrossedPieces(j, sf, sb, length, piece, cursor);
+}
+
+//------------------------------------------------------------------------------
+template <typename F>
+VTK_PIECEWISE_ALWAYS_INLINE inline void vtkPiecewiseTransferFunction::CrossedPieces(
   int j, double sf, double sb, double length, F& piece, Cursor& cursor) const
 {
   const int n = static_cast<int>(this->X.size());

@@ -16,8 +16,13 @@
 #include "PiecewiseTestSupport.h"
 #include "vtkUnstructuredGridVolumeRayIntegrator.h"
 
+#include "PiecewiseColorMaps.h"
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
+#include "vtkDiscretizableColorTransferFunction.h"
+#include "vtkPiecewiseCompositing.h"
+#include "vtkSmartPointer.h"
+#include "vtkPiecewiseTransferFunction.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
@@ -36,6 +41,8 @@
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
 
+#include <algorithm>
+#include <cfloat>
 #include <cmath>
 #include <cstring>
 #include <fstream>
@@ -276,6 +283,155 @@ void CheckTableChooser(vtkDataSet* data, vtkVolumeProperty* property)
   Check(a->GetTableError() <= 1.0 / 1024, "the table error is reported");
 }
 //------------------------------------------------------------------------------
+// Whole segments (vtkPiecewiseKernels::Whole from the model's integrals)
+// against their exact pieces (the linear kernel, composited): the integrals'
+// Tau and Emission differences match the pieces' sums, Variation bounds the
+// change of L, and each channel is within ErrorConstant dl D^3 of the exact
+// colour for D <= 1 (plus the rounding the adaptive integrator budgets),
+// in both directions, for random segments crossing 1 to ~100 breakpoints.
+void CheckWholeSegments(const char* name, vtkPiecewiseTransferFunction model, double gradientScale)
+{
+  using Integral = vtkPiecewiseTransferFunction::Integral;
+  using Value = vtkPiecewiseTransferFunction::Value;
+  using Whole = vtkPiecewiseKernels::Whole;
+  model.BuildIntegrals();
+  const double x0 = model.GetMinimumScalar(), x1 = model.GetMaximumScalar();
+  const double light = std::max(1.0, model.GetMaximumLuminance());
+  unsigned long long state = 12345;
+  auto uniform = [&state]() {
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    return static_cast<double>(state >> 11) * (1.0 / 9007199254740992.0);
+  };
+  double worstRatio = 0.0, worstIntegral = 0.0, worstFirstOrder = 0.0;
+  int crossing = 0, variationFails = 0, boundFails = 0, integralFails = 0;
+  for (int i = 0; i < 20000; ++i)
+  {
+    // Ends anywhere in (and a little beyond) the range, spans from tiny to all.
+    const double span = (x1 - x0) * std::pow(1e-4, uniform());
+    const double sf = x0 - 0.05 * (x1 - x0) + uniform() * 1.1 * (x1 - x0);
+    const double sb = sf + (uniform() < 0.5 ? -span : span);
+    const double lo = std::min(sf, sb), hi = std::max(sf, sb);
+    const int jlo = model.Locate(lo), jhi = model.Locate(hi);
+    if (jlo == jhi)
+    {
+      continue;
+    }
+    ++crossing;
+    const Integral a = model.IntegralTo(jlo, lo), b = model.IntegralTo(jhi, hi);
+    // A length giving a random depth in [1e-3, 1] (where tau allows).
+    const double dTau = b.Tau - a.Tau;
+    if (!(dTau > 0.0))
+    {
+      continue;
+    }
+    const double targetD = std::pow(1e-3, uniform()) * gradientScale;
+    const double length = targetD * (hi - lo) / dTau;
+    const double g = length / (hi - lo), D = g * dTau;
+    if (!(D <= 1.0))
+    {
+      continue;
+    }
+    // The exact pieces: their sums and the composite.
+    double exact[4] = { 0, 0, 0, 0 }, tauSum = 0.0, emission[3] = { 0, 0, 0 };
+    double lmin[3] = { HUGE_VAL, HUGE_VAL, HUGE_VAL }, lmax[3] = { -HUGE_VAL, -HUGE_VAL, -HUGE_VAL };
+    model.ForEachPiece(sf, sb, length, [&](double l, const Value& f, const Value& bk) {
+      double rgba[4];
+      vtkPiecewiseKernels::Linear()(l, f, bk, rgba);
+      vtkPiecewiseCompositing::Under(exact, rgba);
+      tauSum += 0.5 * (f.Tau + bk.Tau) * l;
+      for (int c = 0; c < 3; ++c)
+      {
+        emission[c] += l * (f.L[c] * f.Tau / 3.0 + (f.L[c] * bk.Tau + bk.L[c] * f.Tau) / 6.0 +
+                             bk.L[c] * bk.Tau / 3.0);
+        lmin[c] = std::min({ lmin[c], f.L[c], bk.L[c] });
+        lmax[c] = std::max({ lmax[c], f.L[c], bk.L[c] });
+      }
+    });
+    const double ts = std::abs(a.Tau) + std::abs(b.Tau);
+    const double rounding = 8.0 * DBL_EPSILON * light * ts * (1.0 + g * ts) * g;
+    double integralError = std::abs(tauSum - D) / (D + 1e-300);
+    for (int c = 0; c < 3; ++c)
+    {
+      integralError = std::max(integralError,
+        std::abs(emission[c] - g * (b.Emission[c] - a.Emission[c])) / (D * light));
+    }
+    worstIntegral = std::max(worstIntegral, integralError);
+    integralFails += !(integralError <= 1e-9);
+    double dl = 0.0;
+    for (int c = 0; c < 3; ++c)
+    {
+      dl = std::max(dl, lmax[c] - lmin[c]);
+    }
+    const double variation = b.Variation - a.Variation;
+    variationFails += !(dl <= variation * (1.0 + 1e-12) + 1e-15);
+    const double q = -std::expm1(-D) / D;
+    double rgba[4];
+    Whole::Emission(a, b, g, sf < sb ? 1.0 : -1.0, D, q, rgba);
+    const double bound = Whole::ErrorConstant * variation * D * D * D + rounding;
+    for (int c = 0; c < 4; ++c)
+    {
+      const double err = std::abs(rgba[c] - exact[c]);
+      worstRatio = std::max(worstRatio, err / bound);
+      boundFails += !(err <= bound);
+    }
+    // Zeroth order alone (E alpha / D) errs by up to dl D^2 / 4: the first
+    // term matters, so the bound above tests it.
+    for (int c = 0; c < 3; ++c)
+    {
+      worstFirstOrder = std::max(
+        worstFirstOrder, std::abs(q * g * (b.Emission[c] - a.Emission[c]) - exact[c]) / bound);
+    }
+  }
+  std::cout << name << ": " << crossing << " crossing segments, worst error / bound "
+            << worstRatio << " (zeroth order alone: " << worstFirstOrder
+            << "), integrals' relative error " << worstIntegral << "\n";
+  Check(crossing > 1000, std::string(name) + ": the segments cross breakpoints");
+  Check(integralFails == 0, std::string(name) + ": the integrals' differences are the pieces' sums");
+  Check(variationFails == 0, std::string(name) + ": Variation bounds the change of L");
+  Check(boundFails == 0, std::string(name) + ": whole segments within ErrorConstant dl D^3");
+  Check(worstFirstOrder > 1.0, std::string(name) + ": the first-order term is needed");
+}
+
+vtkSmartPointer<vtkVolumeProperty> ParaViewDefault()
+{
+  auto property = vtkSmartPointer<vtkVolumeProperty>::New();
+  std::string error;
+  Check(PiecewiseColorMaps::Apply("paraview", 0.0, 1.0, property, error), "ParaView's map: " + error);
+  return property;
+}
+
+vtkPiecewiseTransferFunction BuildModel(vtkColorTransferFunction* color, vtkPiecewiseFunction* opacity)
+{
+  vtkPiecewiseTransferFunction model;
+  std::string error;
+  Check(model.Build(color, nullptr, opacity, 1.0, vtkPiecewiseTransferFunction::Extinction, 1e-6,
+          &error),
+    "the model builds: " + error);
+  return model;
+}
+
+void CheckWholeSegments()
+{
+  // ParaView's default: Cool to Warm, Diverging, discretized to 256 steps,
+  // with its opacity ramp.
+  const vtkSmartPointer<vtkVolumeProperty> paraview = ParaViewDefault();
+  CheckWholeSegments("whole segments, ParaView's default",
+    BuildModel(paraview->GetRGBTransferFunction(), paraview->GetScalarOpacity()), 1.0);
+  // A smooth dense map with jumps at the range's edges (no clamping).
+  vtkNew<vtkColorTransferFunction> smooth;
+  vtkNew<vtkPiecewiseFunction> opacity;
+  for (int i = 0; i <= 64; ++i)
+  {
+    const double s = i / 64.0;
+    smooth->AddRGBPoint(s, 0.5 + 0.5 * std::sin(7 * s), 0.5 + 0.4 * std::cos(9 * s), s * s);
+    opacity->AddPoint(s, 0.05 + std::abs(std::sin(4 * s)));
+  }
+  smooth->ClampingOff();
+  opacity->ClampingOff();
+  CheckWholeSegments("whole segments, a smooth 64-node map", BuildModel(smooth, opacity), 1.0);
+}
+
+//------------------------------------------------------------------------------
 // The base class's one accuracy control (user interfaces set it for any
 // integrator): the Adaptive integrator's Tolerance, ignored by the others.
 void CheckPixelTolerance()
@@ -318,6 +474,7 @@ int TestPiecewiseAdaptiveIntegrator(int argc, char* argv[])
   CheckScene("generated scene", scene->GetOutput(), property, camera, &fewer);
   CheckTableChooser(scene->GetOutput(), property);
   CheckThinKernel();
+  CheckWholeSegments();
   CheckPixelTolerance();
 
   // A densely noded, smooth transfer function (a preset sampled from smooth
@@ -337,6 +494,27 @@ int TestPiecewiseAdaptiveIntegrator(int argc, char* argv[])
   fewer = 0;
   CheckScene("dense transfer function", scene->GetOutput(), dense, camera, &fewer);
   Check(fewer >= 1, "loose tolerances simplify a densely noded transfer function");
+
+  // ParaView's default map (discretized: most segments cross steps, so the
+  // adaptive integrator takes many whole, from the model's integrals).
+  const vtkSmartPointer<vtkVolumeProperty> pv = ParaViewDefault();
+  pv->SetScalarOpacityUnitDistance(0.2);
+  CheckScene("generated scene, ParaView's default map", scene->GetOutput(), pv, camera, &fewer);
+  // Few, wide, contrasting steps (a rainbow in 12 bins) and dense material:
+  // crossings with large colour changes, where the whole-segment bound
+  // decides.
+  vtkNew<vtkDiscretizableColorTransferFunction> bands;
+  bands->SetColorSpaceToHSV();
+  bands->AddRGBPoint(0.0, 1.0, 0.0, 0.0);
+  bands->AddRGBPoint(0.5, 0.0, 1.0, 0.0);
+  bands->AddRGBPoint(1.0, 0.0, 0.0, 1.0);
+  bands->DiscretizeOn();
+  bands->SetNumberOfValues(12);
+  vtkNew<vtkVolumeProperty> banded;
+  banded->SetColor(bands);
+  banded->SetScalarOpacity(pv->GetScalarOpacity());
+  banded->SetScalarOpacityUnitDistance(0.05);
+  CheckScene("generated scene, 12 rainbow bands", scene->GetOutput(), banded, camera, &fewer);
 
   // The real scene, when present.
   const std::string dir = PiecewiseTest::DataDirectory(argc, argv);
