@@ -180,6 +180,11 @@ void vtkPiecewiseAdaptiveIntegrator::Integrate(
     }
     double rgba[4];
     Whole::Emission(a, b, g, sigma, D, q, rgba);
+    // Ends near DBL_MAX overflow the moments (NaN): walk those in pieces.
+    if (!(rgba[0] + rgba[1] + rgba[2] < HUGE_VAL))
+    {
+      return false;
+    }
     vtkPiecewiseCompositing::Under(acc, rgba);
     return true;
   };

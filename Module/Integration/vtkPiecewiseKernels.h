@@ -202,7 +202,10 @@ struct PsiTable
  * ErrorConstant dl D^3, dl the largest change of L along the segment
  * (at most dVariation), plus rounding and the error of the given
  * q = alpha / D; TestPiecewiseAdaptiveIntegrator asserts the bound against
- * the exact pieces. Returns alpha = q D in rgba[3].
+ * the exact pieces. Returns alpha = q D in rgba[3]; a channel is clamped at
+ * 0 (where L is nearly 0 the expansion may round just below). Callers must
+ * check the result is finite: integrals that overflow (ends near DBL_MAX)
+ * give NaN.
  */
 struct Whole
 {
@@ -218,7 +221,8 @@ struct Whole
     {
       const double dE = hi.Emission[c] - lo.Emission[c];
       const double H = (hi.Moment[c] - lo.Moment[c]) - tmid * dE;
-      rgba[c] = w0 * dE - w1 * H;
+      // The exact colour is >= 0: the clamp only brings it closer.
+      rgba[c] = std::max(w0 * dE - w1 * H, 0.0);
     }
     rgba[3] = q * D;
   }

@@ -23,6 +23,7 @@
 #include "vtkPiecewiseCompositing.h"
 #include "vtkSmartPointer.h"
 #include "vtkPiecewiseTransferFunction.h"
+#include "vtkDoubleArray.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
@@ -432,6 +433,48 @@ void CheckWholeSegments()
 }
 
 //------------------------------------------------------------------------------
+// Segments whose ends lie far beyond the range (a fuzzer finding: the
+// moments of a segment to -7.5e304 overflow) are walked in pieces, not taken
+// whole with a NaN: the colour stays finite and >= 0, alpha in [0, 1].
+void CheckHugeScalars()
+{
+  // Nearly transparent below the range (clamped): a segment reaching far
+  // below is thin, so it qualifies for the whole path, but its moments
+  // overflow.
+  const vtkSmartPointer<vtkVolumeProperty> property = ParaViewDefault();
+  vtkPiecewiseFunction* opacity = property->GetScalarOpacity();
+  opacity->RemoveAllPoints();
+  opacity->AddPoint(0.0, 1e-24);
+  opacity->AddPoint(1.0, 0.5);
+  vtkNew<vtkVolume> volume;
+  volume->SetProperty(property);
+  vtkNew<vtkDoubleArray> scalars;
+  scalars->InsertNextValue(0.0);
+  vtkNew<vtkPiecewiseAdaptiveIntegrator> adaptive;
+  adaptive->Initialize(volume, scalars);
+  const double segments[][3] = { { 5.96875, 5.53125, -7.4799571785902178e+304 },
+    { 1.0, 0.5, 1e300 }, { 1.0, -1e308, 0.7 }, { 2.0, 1e308, -1e308 }, { 1e-300, 0.2, 0.9 } };
+  for (const auto& seg : segments)
+  {
+    vtkNew<vtkDoubleArray> lengths, nearS, farS;
+    lengths->InsertNextValue(seg[0]);
+    nearS->InsertNextValue(seg[1]);
+    farS->InsertNextValue(seg[2]);
+    float rgba[4] = { 0, 0, 0, 0 };
+    adaptive->Integrate(lengths, nearS, farS, rgba);
+    bool ok = rgba[3] >= 0.0f && rgba[3] <= 1.0f;
+    for (int c = 0; c < 3; ++c)
+    {
+      ok = ok && std::isfinite(rgba[c]) && rgba[c] >= 0.0f;
+    }
+    Check(ok,
+      "a segment from " + PiecewiseTest::Num(seg[1]) + " to " + PiecewiseTest::Num(seg[2]) +
+        ": finite colour, alpha in [0, 1] (" + PiecewiseTest::Num(rgba[0]) + " " +
+        PiecewiseTest::Num(rgba[3]) + ")");
+  }
+}
+
+//------------------------------------------------------------------------------
 // The base class's one accuracy control (user interfaces set it for any
 // integrator): the Adaptive integrator's Tolerance, ignored by the others.
 void CheckPixelTolerance()
@@ -491,6 +534,7 @@ int TestPiecewiseAdaptiveIntegrator(int argc, char* argv[])
   dense->SetColor(color);
   dense->SetScalarOpacity(opacity);
   dense->SetScalarOpacityUnitDistance(0.3);
+  CheckHugeScalars();
   fewer = 0;
   CheckScene("dense transfer function", scene->GetOutput(), dense, camera, &fewer);
   Check(fewer >= 1, "loose tolerances simplify a densely noded transfer function");
