@@ -34,6 +34,31 @@ void LinearForm(const double plane[4][4], const double values[4], T out[4])
       values[2] * plane[2][k] + values[3] * plane[3][k]));
   }
 }
+
+/// A fixed-capacity list for AppendSlab's few corners, bounds and indices:
+/// no allocation per slab (they were half of the slab build's time). Pushing
+/// past the capacity drops the element; the capacities are the proven
+/// maxima (see AppendSlab).
+template <typename T, int Capacity>
+struct SmallList
+{
+  T Items[Capacity];
+  int N = 0;
+  void push_back(const T& item)
+  {
+    if (this->N < Capacity)
+    {
+      this->Items[this->N++] = item;
+    }
+  }
+  size_t size() const { return static_cast<size_t>(this->N); }
+  T& operator[](size_t i) { return this->Items[i]; }
+  const T& operator[](size_t i) const { return this->Items[i]; }
+  T* begin() { return this->Items; }
+  T* end() { return this->Items + this->N; }
+  const T* begin() const { return this->Items; }
+  const T* end() const { return this->Items + this->N; }
+};
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -326,7 +351,11 @@ void vtkPiecewiseSlabGeometry::AppendSlab(
   using Point = std::array<double, 3>;
   // The slab's faces share its corners (bit-identical by construction):
   // one vertex each, so llvmpipe shades each corner once.
-  std::vector<std::pair<Point, std::uint32_t>> shared;
+  // Reused by the thread's slabs (no allocation each); one TLS lookup.
+  thread_local std::vector<std::pair<Point, std::uint32_t>> sharedStore;
+  std::vector<std::pair<Point, std::uint32_t>>& shared = sharedStore;
+  shared.clear();
+  const size_t vertexFloats = this->VertexFloats();
   auto vertex = [&](const Point& x) {
     for (const auto& c : shared)
     {
@@ -335,18 +364,23 @@ void vtkPiecewiseSlabGeometry::AppendSlab(
         return c.second;
       }
     }
-    const auto index = static_cast<std::uint32_t>(out.Vertices.size() / this->VertexFloats());
+    const size_t base = out.Vertices.size();
+    const auto index = static_cast<std::uint32_t>(base / vertexFloats);
     shared.emplace_back(x, index);
+    // One resize and plain copies (three range inserts cost ~500
+    // instructions a vertex).
+    out.Vertices.resize(base + vertexFloats);
+    float* v = out.Vertices.data() + base;
     for (int k = 0; k < 3; ++k)
     {
-      out.Vertices.push_back(static_cast<float>(x[k]));
+      v[k] = static_cast<float>(x[k]);
     }
-    out.Vertices.push_back(0.0f);
-    out.Vertices.insert(out.Vertices.end(), data, data + dataFloats);
-    out.Vertices.insert(out.Vertices.end(), extra, extra + 12);
+    v[3] = 0.0f;
+    v = std::copy_n(data, dataFloats, v + 4);
+    v = std::copy_n(extra, 12, v);
     if (this->MeshLayout == LAYOUT_LA)
     {
-      out.Vertices.insert(out.Vertices.end(), tail, tail + 8);
+      std::copy_n(tail, 8, v);
     }
     return index;
   };
@@ -364,6 +398,10 @@ void vtkPiecewiseSlabGeometry::AppendSlab(
     int Span[3];
     int N;
   };
+  // A convex polygon of corners: a face (3) clipped by at most four bounds
+  // (each adds at most one corner) has at most 7, a cell's section (at most
+  // 4) clipped by the other field's two bounds at most 6.
+  using Polygon = SmallList<Corner, 8>;
   auto atVertex = [&tet](int v) {
     return Corner{ { { tet.P[v][0], tet.P[v][1], tet.P[v][2] } }, { tet.S[0][v], tet.S[1][v] },
       { v, -1, -1 }, 1 };
@@ -410,8 +448,8 @@ void vtkPiecewiseSlabGeometry::AppendSlab(
   // Sutherland-Hodgman: keep sign (V[f] - level) >= 0. A new corner lies on
   // the span of its segment's two ends: an edge, or a face (the segment then
   // runs along the other field's level line on it).
-  auto clip = [&](const std::vector<Corner>& in, int f, double level, double sign) {
-    std::vector<Corner> kept;
+  auto clip = [&](const Polygon& in, int f, double level, double sign) {
+    Polygon kept;
     for (size_t i = 0; i < in.size(); ++i)
     {
       const Corner& c0 = in[i];
@@ -469,7 +507,7 @@ void vtkPiecewiseSlabGeometry::AppendSlab(
     int F;
     double Level, Sign;
   };
-  std::vector<Bound> bounds;
+  SmallList<Bound, 4> bounds; // two per field at most
   const Piece* pieces[2] = { colorPiece, &piece };
   for (int f = 0; f < 2; ++f)
   {
@@ -479,7 +517,7 @@ void vtkPiecewiseSlabGeometry::AppendSlab(
       bounds.push_back({ f, pieces[f]->B, -1.0 });
     }
   }
-  auto clipAll = [&](std::vector<Corner> polygon, int skip) {
+  auto clipAll = [&](Polygon polygon, int skip) {
     for (const Bound& bound : bounds)
     {
       if (bound.F != skip && polygon.size() >= 3)
@@ -491,12 +529,12 @@ void vtkPiecewiseSlabGeometry::AppendSlab(
   };
   // A convex polygon, counter-clockwise seen from outside the slab: a fan.
   const size_t firstTriangle = out.SlabTriangles.size();
-  auto polygon = [&](const std::vector<Corner>& corners) {
+  auto polygon = [&](const Polygon& corners) {
     if (corners.size() < 3)
     {
       return;
     }
-    std::vector<std::uint32_t> ids;
+    SmallList<std::uint32_t, 8> ids;
     for (const Corner& c : corners)
     {
       ids.push_back(vertex(c.X));
@@ -510,7 +548,12 @@ void vtkPiecewiseSlabGeometry::AppendSlab(
   // The tetrahedron's faces clipped to the bounds.
   for (const auto& face : tet.Face)
   {
-    polygon(clipAll({ atVertex(face[0]), atVertex(face[1]), atVertex(face[2]) }, -1));
+    Polygon triangle;
+    for (int k = 0; k < 3; ++k)
+    {
+      triangle.push_back(atVertex(face[k]));
+    }
+    polygon(clipAll(triangle, -1));
   }
   // The iso-polygons that close it: the cell's section at each bound,
   // clipped to the other field's bounds.
@@ -527,7 +570,7 @@ void vtkPiecewiseSlabGeometry::AppendSlab(
       continue; // the slab reaches the cell's boundary on this side
     }
     // The section at the level: 3 or 4 points on the cell's edges.
-    std::vector<Corner> corners;
+    Polygon corners;
     for (int v = 0; v < 4; ++v)
     {
       for (int w = v + 1; w < 4; ++w)
@@ -561,17 +604,17 @@ void vtkPiecewiseSlabGeometry::AppendSlab(
     const double u[3] = { corners[0].X[0] - c[0], corners[0].X[1] - c[1], corners[0].X[2] - c[2] };
     const double w[3] = { nrm[1] * u[2] - nrm[2] * u[1], nrm[2] * u[0] - nrm[0] * u[2],
       nrm[0] * u[1] - nrm[1] * u[0] };
-    std::vector<std::pair<double, size_t>> sorted;
+    SmallList<std::pair<double, size_t>, 8> sorted;
     for (size_t i = 0; i < corners.size(); ++i)
     {
       const Point& x = corners[i].X;
       const double r[3] = { x[0] - c[0], x[1] - c[1], x[2] - c[2] };
-      sorted.emplace_back(std::atan2(r[0] * w[0] + r[1] * w[1] + r[2] * w[2],
-                            r[0] * u[0] + r[1] * u[1] + r[2] * u[2]),
-        i);
+      sorted.push_back({ std::atan2(r[0] * w[0] + r[1] * w[1] + r[2] * w[2],
+                           r[0] * u[0] + r[1] * u[1] + r[2] * u[2]),
+        i });
     }
     std::sort(sorted.begin(), sorted.end());
-    std::vector<Corner> ordered;
+    Polygon ordered;
     for (const auto& e : sorted)
     {
       ordered.push_back(corners[e.second]);

@@ -15,7 +15,6 @@ struct FaceRecord
   std::array<std::int64_t, 3> Key; // sorted point ids
   std::uint32_t Cell;
   std::uint8_t Local; // index of the opposite vertex
-  bool operator<(const FaceRecord& o) const { return this->Key < o.Key; }
 };
 } // namespace
 
@@ -30,6 +29,7 @@ void vtkPiecewiseVisibilitySort::Build(
 
   std::vector<FaceRecord> records;
   records.reserve(4 * n);
+  std::int64_t maxId = 0;
   for (std::size_t c = 0; c < n; ++c)
   {
     std::array<double, 3> centroid = { { 0.0, 0.0, 0.0 } };
@@ -49,24 +49,52 @@ void vtkPiecewiseVisibilitySort::Build(
         r.Key[k] = cells[c][FaceVertices[f][k]];
       }
       std::sort(r.Key.begin(), r.Key.end());
+      maxId = std::max(maxId, r.Key[2]);
       r.Cell = static_cast<std::uint32_t>(c);
       r.Local = static_cast<std::uint8_t>(f);
       records.push_back(r);
     }
   }
-  std::sort(records.begin(), records.end());
+  // Equal faces side by side: the records in order of (face, record), so
+  // that a face's first record is its lowest cell's. Where the point ids fit
+  // in 21 bits (two million points) a face is one 64-bit key, and sorting
+  // those (16-byte pairs, one integer compare) takes a fraction of the
+  // three-id records' time (disk_out_ref: 342 M instructions before).
+  std::vector<std::uint32_t> order(records.size());
+  if (maxId < (std::int64_t(1) << 21))
+  {
+    std::vector<std::pair<std::uint64_t, std::uint32_t>> packed(records.size());
+    for (std::size_t i = 0; i < records.size(); ++i)
+    {
+      const auto& k = records[i].Key;
+      packed[i] = { (std::uint64_t(k[0]) << 42) | (std::uint64_t(k[1]) << 21) | std::uint64_t(k[2]),
+        static_cast<std::uint32_t>(i) };
+    }
+    std::sort(packed.begin(), packed.end());
+    for (std::size_t i = 0; i < packed.size(); ++i)
+    {
+      order[i] = packed[i].second;
+    }
+  }
+  else
+  {
+    std::iota(order.begin(), order.end(), 0u);
+    std::sort(order.begin(), order.end(), [&records](std::uint32_t a, std::uint32_t b) {
+      return records[a].Key < records[b].Key || (records[a].Key == records[b].Key && a < b);
+    });
+  }
 
-  for (std::size_t i = 0; i + 1 < records.size();)
+  for (std::size_t i = 0; i + 1 < order.size();)
   {
     std::size_t j = i + 1;
-    while (j < records.size() && records[j].Key == records[i].Key)
+    while (j < order.size() && records[order[j]].Key == records[order[i]].Key)
     {
       ++j;
     }
     if (j - i >= 2)
     {
-      const FaceRecord& ra = records[i];
-      const FaceRecord& rb = records[i + 1];
+      const FaceRecord& ra = records[order[i]];
+      const FaceRecord& rb = records[order[i + 1]];
       Face face;
       face.A = ra.Cell;
       face.B = rb.Cell;
