@@ -27,10 +27,27 @@ void Source::Sample()
     // Just inside the nodes: at a node itself VTK reads the interval below.
     const double x0 = this->SampledNodes[i], x1 = this->SampledNodes[i + 1];
     const double a = std::nextafter(x0, x1), b = std::nextafter(x1, x0);
-    if (b > a)
+    if (!(b > a))
     {
-      this->Color->GetTable(a, b, SampledValues, this->Samples.data() + 3 * SampledValues * i);
+      continue;
     }
+    double* samples = this->Samples.data() + 3 * SampledValues * i;
+    double v[6], w[6];
+    this->Color->GetNodeValue(i, v);
+    this->Color->GetNodeValue(i + 1, w);
+    if (v[1] == w[1] && v[2] == w[2] && v[3] == w[3])
+    {
+      // Between two equal colours the path is that colour. VTK 9.1 does not
+      // reuse a zero-length path within GetTable: about 50 ms a sample, 50 s
+      // for this interval (a libFuzzer slow unit). One sample, copied.
+      this->Color->GetTable(0.5 * (a + b), 0.5 * (a + b), 1, samples);
+      for (int k = 1; k < SampledValues; ++k)
+      {
+        std::copy_n(samples, 3, samples + 3 * k);
+      }
+      continue;
+    }
+    this->Color->GetTable(a, b, SampledValues, samples);
   }
 }
 

@@ -251,6 +251,38 @@ void TestRefusalsAndLogScale()
   Check(dc <= 1.5e-4, "CIEDE2000 within tolerance + 1.5/255, deviation " + Str(dc));
   Check(m.GetNumberOfBreakpoints() < 400, "CIEDE2000: bounded breakpoints, " +
       std::to_string(m.GetNumberOfBreakpoints()));
+  // Two equal neighbouring colours (a flat stretch of a map): VTK 9.1's
+  // GetTable takes ~50 ms a sample there (a libFuzzer slow unit: 50 s for
+  // one interval), so the model asks it for one sample and copies it.
+  // The stretch must still be VTK's colour, constant.
+  {
+    vtkNew<vtkColorTransferFunction> flat;
+    flat->SetColorSpaceToLabCIEDE2000();
+    flat->AddRGBPoint(1.0, 0.8, 0.1, 0.1);
+    flat->AddRGBPoint(30.0, 0.3125, 0.3125, 0.3125);
+    flat->AddRGBPoint(60.0, 0.3125, 0.3125, 0.3125);
+    flat->AddRGBPoint(100.0, 0.1, 0.2, 0.9);
+    vtkNew<vtkVolumeProperty> fp;
+    fp->SetColor(flat);
+    fp->SetScalarOpacity(o);
+    vtkPiecewiseTransferFunction fm;
+    Check(Build(fm, fp, 1e-4, error), "CIEDE2000 with a flat stretch builds: " + error);
+    double vtkColor[9];
+    flat->GetTable(35.0, 55.0, 3, vtkColor); // three samples: ~0.15 s
+    double worst = 0.0;
+    for (int i = 0; i < 3; ++i)
+    {
+      const Value v = fm.Evaluate(35.0 + 10.0 * i);
+      for (int k = 0; k < 3; ++k)
+      {
+        worst = std::max(worst, std::abs(v.L[k] - vtkColor[3 * i + k]));
+      }
+    }
+    std::cout << "CIEDE2000 with a flat stretch: " << fm.GetNumberOfBreakpoints()
+              << " breakpoints, " << 1e3 * fm.GetBuildTime() << " ms, flat stretch off VTK by "
+              << worst << "\n";
+    Check(worst <= 1e-4, "CIEDE2000's flat stretch is VTK's colour, off by " + Str(worst));
+  }
   // The step colour space: constant intervals of the next node's colour.
   f->SetScaleToLinear();
   f->SetColorSpaceToStep();
