@@ -160,7 +160,7 @@ void vtkPiecewiseAdaptiveIntegrator::Integrate(
                  VTK_PIECEWISE_ALWAYS_INLINE {
     const double dTau = b.Tau - a.Tau;
     const double g = length / (hi - lo);
-    const double D = g * dTau; // NaN or infinite fail every test below
+    const double D = g * dTau; // a NaN or infinite D fails the first test
     const double ts = std::abs(a.Tau) + std::abs(b.Tau);
     if (!(D <= 1.0) || !(dTau * tol >= roundingConstant * ts * (1.0 + g * ts)))
     {

@@ -234,7 +234,6 @@ public:
   /// Make IntegralTo() available (about 300 bytes per breakpoint; models are
   /// built without it). Copies keep it; Simplified() does not.
   void BuildIntegrals();
-  bool HasIntegrals() const { return !this->A.empty(); }
   /// The integrals to s on interval j (from Locate(s)): polynomials in
   /// s - X[j] (degree 3, and 5 for the moment), exact for the linear model.
   VTK_PIECEWISE_ALWAYS_INLINE Integral IntegralTo(int j, double s) const
