@@ -24,6 +24,11 @@ vtk_add_test_cxx(PiecewiseRenderingOpenGLCxxTests pt_tests
 vtk_add_test_cxx(PiecewiseRenderingOpenGLCxxTests pt_tests
   NO_DATA NO_VALID NO_OUTPUT
   TestPiecewiseSlabGeometry.cxx)
+# The mapper's cell order (vtkPiecewiseVisibilitySort): MPVO on a grid, and
+# its two face-matching paths (packed keys, three ids past 2^21) alike.
+vtk_add_test_cxx(PiecewiseRenderingOpenGLCxxTests pt_tests
+  NO_DATA NO_VALID NO_OUTPUT
+  TestPiecewiseVisibilitySort.cxx)
 vtk_test_cxx_executable(PiecewiseRenderingOpenGLCxxTests pt_tests
   RENDERING_FACTORY DISABLE_FLOATING_POINT_EXCEPTIONS)
 target_link_libraries(PiecewiseRenderingOpenGLCxxTests PRIVATE PiecewiseTestSupport)
