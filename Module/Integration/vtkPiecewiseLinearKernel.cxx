@@ -1,6 +1,9 @@
 #include "vtkPiecewiseLinearKernel.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 
 namespace
@@ -30,6 +33,77 @@ constexpr double kInvSqrtPi = 0.56418958354775628695;
 // there buys no measurable speed on mixed input and triples the error.
 constexpr double kSeriesMax = 1.0;
 constexpr int kSeriesMaxTerms = 64;
+
+// Iterations of the series (two terms each) for a piece, chosen before it
+// starts from where the piece lies: its octave j, 2^-j <= s < 2^(1-j) (the
+// last row for all smaller s), and the front's share r = a/s in eighths k,
+// k/8 <= r <= (k+1)/8; enough that the terms left out are at most 2^-54 of
+// either weight. With C_n the coefficients of e^{A u + D u^2 / 2}, A and D
+// the largest a and |d| = s |1 - 2r| in the cell, |c_n| <= C_n and each term
+// of a weight is at most C_n s / (n+3), while the weights are at least
+// e^{-s/2} s (2 - r) / 6 and e^{-s/2} s (1 + r) / 6; N terms leave at most
+// sum_{n>=N} C_n s / (n+3) out. Fixed by the piece rather than found by
+// testing the terms: that test's branch, taken at a different term for every
+// piece and waiting on the sums, was mispredicted about once a piece and cost
+// a third of the Linear integrator's time (Documentation/integrators.md).
+constexpr int kSeriesOctaves = 40;
+constexpr int kSeriesShares = 8;
+struct SeriesCounts
+{
+  unsigned char Iterations[kSeriesShares][kSeriesOctaves];
+  SeriesCounts()
+  {
+    const double tol = std::ldexp(1.0, -54);
+    for (int k = 0; k < kSeriesShares; ++k)
+    {
+      const double r0 = double(k) / kSeriesShares, r1 = double(k + 1) / kSeriesShares;
+      for (int j = 0; j < kSeriesOctaves; ++j)
+      {
+        const double s = std::min(kSeriesMax, std::ldexp(1.0, 1 - j));
+        const double A = r1 * s;
+        const double D = s * std::max(std::abs(1.0 - 2.0 * r0), std::abs(1.0 - 2.0 * r1));
+        const double least = std::exp(-0.5 * s) * s * std::min(2.0 - r1, 1.0 + r0) / 6.0;
+        // C_n and the tails sum_{n>=N} C_n s / (n+3), far past where they vanish.
+        constexpr int Far = 160;
+        double c[Far + 1];
+        c[0] = 1.0;
+        c[1] = A;
+        for (int n = 1; n < Far; ++n)
+        {
+          c[n + 1] = (A * c[n] + D * c[n - 1]) / (n + 1);
+        }
+        double tail = 0.0;
+        int iterations = kSeriesMaxTerms / 2;
+        for (int n = Far; n >= 0; --n)
+        {
+          tail += c[n] * s / (n + 3);
+          if (n % 2 == 0 && n < kSeriesMaxTerms && tail <= tol * least)
+          {
+            iterations = std::max(n / 2, 2);
+          }
+        }
+        this->Iterations[k][j] = static_cast<unsigned char>(iterations);
+      }
+    }
+  }
+};
+const SeriesCounts kSeriesCounts; // built when the library loads
+
+/// The number of iterations for a piece with 0 < a + b = s <= kSeriesMax.
+inline int SeriesIterations(double a, double s)
+{
+  std::uint64_t bits;
+  std::memcpy(&bits, &s, sizeof bits);
+  const int j = 1023 - static_cast<int>(bits >> 52); // s in [2^-j, 2^(1-j))
+  // The share's eighth without a division: k = #{i in 1..7 : 8a > i s}.
+  const double a8 = kSeriesShares * a;
+  int k = 0;
+  for (int i = 1; i < kSeriesShares; ++i)
+  {
+    k += a8 > i * s;
+  }
+  return kSeriesCounts.Iterations[k][std::min(j, kSeriesOctaves - 1)];
+}
 
 /// Long double erfcx for x >= 0 (used to fit the tables only).
 long double ErfcxRef(long double x)
@@ -236,6 +310,15 @@ double Dawson(double x)
 }
 
 //------------------------------------------------------------------------------
+int SeriesTerms(double a, double b)
+{
+  a = a > 0.0 ? a : 0.0;
+  b = b > 0.0 ? b : 0.0;
+  const double s = a + b;
+  return s > 0.0 && s <= kSeriesMax ? 2 * SeriesIterations(a, s) : 0;
+}
+
+//------------------------------------------------------------------------------
 double Weights(double a, double b, double& wFront, double& wBack)
 {
   // Treat negative and NaN as transparent so callers never see NaN.
@@ -275,12 +358,12 @@ double Weights(double a, double b, double& wFront, double& wBack)
     // cancellation is at most e^{2s} <= e^2.
     // Two terms per iteration: c_{n+1} and c_{n+2} both follow directly from
     // (c_{n-1}, c_n), which halves the serial dependency chain.
-    const double tol = 1e-17;
     const double a2 = a * a, ad = a * d;
     double c0 = 1.0, cm = 0.0; // c_n, c_{n-1}
     double kB = a + 2.0 * b, kF = 2.0 * a + b;
     double sumB = 0.0, sumF = 0.0;
-    for (int n = 0; n + 1 < kSeriesMaxTerms; n += 2)
+    const int terms = 2 * SeriesIterations(a, s);
+    for (int n = 0; n < terms; n += 2)
     {
       const double r0 = kSeries.r1[n], r1 = kSeries.r1[n + 1], r01 = kSeries.r11[n];
       const double c1 = -((a * r0) * c0 + (d * r0) * cm);
@@ -295,13 +378,6 @@ double Weights(double a, double b, double& wFront, double& wBack)
       kF += b;
       sumB += tB0 + tB1;
       sumF += tF0 + tF1;
-      // For n >= 1 the wFront weights are <= the wBack ones and wFront >=
-      // wBack/2, so testing the wBack terms suffices. Two terms are tested
-      // because the odd c_n vanish when a == 0.
-      if (n >= 2 && std::fabs(tB0) + std::fabs(tB1) <= tol * sumB)
-      {
-        break;
-      }
       cm = c1;
       c0 = c2;
     }

@@ -52,6 +52,17 @@ PIECEWISEINTEGRATION_EXPORT double Dawson(double x);
  * NaN.
  */
 PIECEWISEINTEGRATION_EXPORT double Weights(double a, double b, double& wFront, double& wBack);
+
+/**
+ * @brief The number of power-series terms Weights() sums for (a, b), 0
+ * where it takes the closed forms (a + b > 1, zero or infinite pieces).
+ *
+ * Chosen before the sum from the piece's octave of a + b and share
+ * a / (a + b), so that the terms left out are at most 2^-54 of either
+ * weight (the bound is derived in Documentation/integrators.md and
+ * checked by TestPiecewiseLinearKernel).
+ */
+PIECEWISEINTEGRATION_EXPORT int SeriesTerms(double a, double b);
 }
 
 #endif

@@ -406,8 +406,92 @@ void CheckInfinite()
 }
 
 //------------------------------------------------------------------------------
+/// The series' truncation: the weights from the first `terms` terms and
+/// from all of them (to 200, far past where they vanish for a + b <= 1), in
+/// long double; the larger relative difference of the two weights.
+ld SeriesTruncation(double a, double b, int terms)
+{
+  const ld A = a, B = b, D = B - A;
+  ld c0 = 1, cm = 0, part[2] = { 0, 0 }, all[2] = { 0, 0 };
+  for (int n = 0; n < 200; ++n)
+  {
+    const ld wb = c0 * (A + (n + 2) * B) / ((n + 2) * (n + 3));
+    const ld wf = c0 * (2 * A + (n + 1) * B) / ((n + 1) * (n + 2) * (n + 3));
+    all[0] += wf;
+    all[1] += wb;
+    if (n < terms)
+    {
+      part[0] += wf;
+      part[1] += wb;
+    }
+    const ld c1 = -(A * c0 + D * cm) / (n + 1);
+    cm = c0;
+    c0 = c1;
+  }
+  return std::max(std::fabs(part[0] - all[0]) / all[0], std::fabs(part[1] - all[1]) / all[1]);
+}
+
+/// Weights() sums as many terms as SeriesTerms() says, chosen so that the
+/// rest is at most 2^-54 of either weight: checked at the corners of its
+/// table's cells (the top of every octave of a + b, every eighth of the
+/// front's share and either side of it) and at random pieces.
+void CheckSeriesTerms()
+{
+  const ld bound = std::ldexp(1.0L, -54);
+  ld worst = 0;
+  double worstA = 0, worstB = 0;
+  long count = 0, terms = 0;
+  auto check = [&](double a, double b) {
+    const int n = vtkPiecewiseLinearKernel::SeriesTerms(a, b);
+    if (n <= 0)
+    {
+      PiecewiseTest::Fail() << "SeriesTerms(" << a << ", " << b << ") = " << n
+                            << " for a piece the series takes";
+      return;
+    }
+    const ld e = SeriesTruncation(a, b, n);
+    ++count;
+    terms += n;
+    if (e > worst)
+    {
+      worst = e;
+      worstA = a;
+      worstB = b;
+    }
+    if (!(e <= bound))
+    {
+      PiecewiseTest::Fail() << std::setprecision(17) << "series truncated at " << n
+                            << " terms for a=" << a << " b=" << b << ": "
+                            << static_cast<double>(e / bound) << " x 2^-54";
+    }
+  };
+  for (int j = 0; j <= 45; ++j)
+  {
+    const double top = j <= 1 ? 1.0 : std::ldexp(1.0, 1 - j) * (1.0 - 1e-15);
+    for (int k = 0; k <= 8; ++k)
+    {
+      for (double e : { -1e-12, 0.0, 1e-12 })
+      {
+        const double r = std::min(1.0, std::max(0.0, k / 8.0 + e));
+        check(top * r, top - top * r);
+      }
+    }
+  }
+  std::mt19937_64 rng(20261222u);
+  std::uniform_real_distribution<double> ls(std::log(1e-14), 0.0), lr(0.0, 1.0);
+  for (int i = 0; i < 20000; ++i)
+  {
+    const double s = std::exp(ls(rng)), r = lr(rng);
+    check(s * r, s - s * r);
+  }
+  std::cout << "Series: " << count << " pieces, " << static_cast<double>(terms) / count
+            << " terms on average; largest truncation " << static_cast<double>(worst / bound)
+            << " x 2^-54 at a=" << worstA << " b=" << worstB << "\n";
+}
+
 int TestPiecewiseLinearKernel(int, char*[])
 {
+  CheckSeriesTerms();
   std::cout.precision(3);
 
   CheckReferences();
