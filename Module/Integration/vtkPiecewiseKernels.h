@@ -31,6 +31,20 @@ VTK_PIECEWISE_ALWAYS_INLINE inline void Emit(
   rgba[3] = alpha;
 }
 
+/// A piece of one colour (L_f == L_b: a discretized map's bins) is L alpha
+/// however a kernel splits alpha between its ends, and every kernel's alpha
+/// is exact: what each would give (to rounding), without its weights.
+VTK_PIECEWISE_ALWAYS_INLINE inline bool OneColour(const Value& f, const Value& b)
+{
+  return f.L[0] == b.L[0] && f.L[1] == b.L[1] && f.L[2] == b.L[2];
+}
+VTK_PIECEWISE_ALWAYS_INLINE inline void OneColourPiece(
+  double l, const Value& f, const Value& b, double rgba[4])
+{
+  const double alpha = vtkPiecewiseLinearKernel::Alpha(f.Tau * l, b.Tau * l);
+  Emit(f, b, alpha, 0.0, alpha, rgba);
+}
+
 /**
  * Homogeneous: tau and L constant at the piece's averages. alpha is exact
  * (the optical depth of a linear tau is (a+b)/2); L is the emission-weighted
@@ -48,7 +62,7 @@ struct Homogeneous
       rgba[0] = rgba[1] = rgba[2] = rgba[3] = 0.0;
       return;
     }
-    const double alpha = s < HUGE_VAL ? -std::expm1(-0.5 * s) : 1.0;
+    const double alpha = vtkPiecewiseLinearKernel::Alpha(a, c);
     const double wf = s < HUGE_VAL ? (2.0 * a + c) / (3.0 * s) : (a >= c ? 1.0 : 0.5);
     Emit(f, b, alpha * wf, alpha * (1.0 - wf), alpha, rgba);
   }
@@ -82,7 +96,7 @@ struct Thin
       rgba[0] = rgba[1] = rgba[2] = rgba[3] = 0.0;
       return;
     }
-    const double alpha = -std::expm1(-0.5 * s);
+    const double alpha = vtkPiecewiseLinearKernel::Alpha(a, c);
     const double r = a / s;
     const double beta = (2.0 - r) / 3.0 + s * (r * r - r - 1.0) / 30.0;
     Emit(f, b, alpha * (1.0 - beta), alpha * beta, alpha, rgba);
@@ -160,7 +174,7 @@ struct PsiTable
       alpha = 1.0;
       return 0.0;
     }
-    alpha = -std::expm1(-t);
+    alpha = vtkPiecewiseLinearKernel::Alpha(a, b);
     const double w = 1.0 - 1.0 / std::sqrt(1.0 + t);
     const double q = std::sqrt(a / s);
     const double gi = w * (this->NG - 1), qj = q * (this->NR - 1);

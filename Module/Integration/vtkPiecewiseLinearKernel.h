@@ -19,6 +19,8 @@
 
 #include "PiecewiseIntegrationModule.h"
 
+#include <cmath> // For Alpha()
+
 namespace vtkPiecewiseLinearKernel
 {
 /**
@@ -52,6 +54,34 @@ PIECEWISEINTEGRATION_EXPORT double Dawson(double x);
  * NaN.
  */
 PIECEWISEINTEGRATION_EXPORT double Weights(double a, double b, double& wFront, double& wBack);
+
+/**
+ * @brief alpha = 1 - exp(-(a + b)/2) alone, with Weights()'s treatment of
+ * its input (negative and NaN as 0, +inf opaque), to a few ulps.
+ *
+ * Inline: the integrators call it for every piece of one colour. For
+ * x = (a + b)/2 <= 1/8 (nearly every such piece) alpha = x sum_k (-x)^k /
+ * (k+1)! to k = 9, which leaves out at most (16/15) x^10 / 11! <= 2.5e-17 of
+ * it (alternating, decreasing terms; alpha >= x (1 - x/2)), evaluated by
+ * Estrin's scheme; above, expm1.
+ */
+inline double Alpha(double a, double b)
+{
+  const double x = 0.5 * ((a > 0.0 ? a : 0.0) + (b > 0.0 ? b : 0.0));
+  if (x <= 0.125)
+  {
+    const double y = -x, y2 = y * y, y4 = y2 * y2;
+    // 1/(k+1)!, k = 0..9.
+    const double p01 = 1.0 + y * 0.5;
+    const double p23 = 1.0 / 6.0 + y * (1.0 / 24.0);
+    const double p45 = 1.0 / 120.0 + y * (1.0 / 720.0);
+    const double p67 = 1.0 / 5040.0 + y * (1.0 / 40320.0);
+    const double p89 = 1.0 / 362880.0 + y * (1.0 / 3628800.0);
+    const double p03 = p01 + y2 * p23, p47 = p45 + y2 * p67;
+    return x * ((p03 + y4 * p47) + (y4 * y4) * p89);
+  }
+  return x < HUGE_VAL ? -std::expm1(-x) : 1.0;
+}
 
 /**
  * @brief The number of power-series terms Weights() sums for (a, b), 0

@@ -28,7 +28,8 @@
  * default 512 x 128 table the maximum |beta error| over every cell
  * (MeasureTableError) is 1.8e-5 for mean optical depths up to 1e4 and
  * 1.7e-4 over all depths (the last cells, t > 1e5, where alpha is 1 to
- * double precision). Cost: one expm1, one sqrt and four table reads per
+ * double precision). Cost: one alpha (a polynomial for thin pieces, expm1
+ * above: vtkPiecewiseLinearKernel::Alpha), two sqrt and four table reads per
  * piece.
  *
  * @sa vtkPiecewiseLinearIntegrator vtkPiecewiseRayIntegrator

@@ -241,9 +241,11 @@ protected:
   /**
    * The standard segment function: split at the breakpoints of every model
    * (per the data layout), then `kernel(length, front, back, rgba)` per piece,
-   * composited with *under*.
+   * composited with *under*. A piece of one colour (a discretized map's bin)
+   * is L alpha whatever the kernel (vtkPiecewiseKernels::OneColourPiece)
+   * unless `OneColour` is false (the reference, which checks that).
    */
-  template <typename PieceKernel>
+  template <bool OneColour = true, typename PieceKernel>
   void IntegratePieces(const PieceKernel& kernel, vtkDoubleArray* lengths,
     vtkDataArray* nearScalars, vtkDataArray* farScalars, float color[4]);
 

@@ -10,6 +10,7 @@
 #define vtkPiecewiseRayIntegratorImpl_h
 
 #include "vtkPiecewiseCompositing.h"
+#include "vtkPiecewiseKernels.h"
 #include "vtkPiecewiseRayIntegrator.h"
 
 #include "vtkDataArray.h"
@@ -329,7 +330,7 @@ void vtkPiecewiseRayIntegrator::ForEachPieceMulti(
 }
 
 //------------------------------------------------------------------------------
-template <typename PieceKernel>
+template <bool OneColour, typename PieceKernel>
 void vtkPiecewiseRayIntegrator::IntegratePieces(const PieceKernel& kernel,
   vtkDoubleArray* lengths, vtkDataArray* nearScalars, vtkDataArray* farScalars, float color[4])
 {
@@ -341,7 +342,14 @@ void vtkPiecewiseRayIntegrator::IntegratePieces(const PieceKernel& kernel,
       length, sf, sb, nc,
       [&kernel, acc](double l, const Value& front, const Value& back) VTK_PIECEWISE_ALWAYS_INLINE {
         double rgba[4];
-        kernel(l, front, back, rgba);
+        if (OneColour && vtkPiecewiseKernels::OneColour(front, back))
+        {
+          vtkPiecewiseKernels::OneColourPiece(l, front, back, rgba);
+        }
+        else
+        {
+          kernel(l, front, back, rgba);
+        }
         vtkPiecewiseCompositing::Under(acc, rgba);
       },
       cursor);

@@ -203,7 +203,9 @@ void vtkPiecewiseReferenceIntegrator::Integrate(
     const double alpha = Weights(f.Tau * l, b.Tau * l, tolerance, wf, wb);
     vtkPiecewiseKernels::Emit(f, b, wf, wb, alpha, rgba);
   };
-  this->IntegratePieces(kernel, lengths, nearScalars, farScalars, color);
+  // Every piece by quadrature, one colour or not: the reference checks the
+  // other integrators' shortcut for those.
+  this->IntegratePieces<false>(kernel, lengths, nearScalars, farScalars, color);
 }
 
 //------------------------------------------------------------------------------

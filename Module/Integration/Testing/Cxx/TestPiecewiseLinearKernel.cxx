@@ -3,6 +3,7 @@
 // Gauss-Kronrod quadrature of their defining integrals.
 
 #include "PiecewiseTestSupport.h"
+#include "vtkPiecewiseKernels.h"
 #include "vtkPiecewiseLinearKernel.h"
 
 #include <algorithm>
@@ -489,8 +490,73 @@ void CheckSeriesTerms()
             << " x 2^-54 at a=" << worstA << " b=" << worstB << "\n";
 }
 
+/// A piece of one colour takes alpha alone (vtkPiecewiseKernels::
+/// OneColourPiece, which the integrators use for those): its colour is L
+/// alpha, as the Linear and Homogeneous kernels' weights give it (to
+/// rounding), and Alpha() treats its input as Weights() does.
+void CheckConstantColour()
+{
+  double worst = 0.0;
+  const double inf = std::numeric_limits<double>::infinity();
+  const double taus[] = { 0.0, 1e-300, 1e-12, 1e-6, 0.01, 0.3, 1.0, 1.7, 20.0, 1e4, 1e300, inf,
+    -1.0, std::nan("") };
+  for (double tf : taus)
+  {
+    for (double tb : taus)
+    {
+      vtkPiecewiseKernels::Value f{ { 0.25, 0.5, 1.0 }, tf }, b{ { 0.25, 0.5, 1.0 }, tb };
+      double rgba[4], linear[4], homogeneous[4];
+      vtkPiecewiseKernels::OneColourPiece(1.0, f, b, rgba);
+      vtkPiecewiseKernels::Linear()(1.0, f, b, linear);
+      vtkPiecewiseKernels::Homogeneous()(1.0, f, b, homogeneous);
+      for (const double* want : { linear, homogeneous })
+      {
+        for (int c = 0; c < 4; ++c)
+        {
+          const double e =
+            want[c] != 0.0 ? std::fabs(rgba[c] - want[c]) / want[c] : std::fabs(rgba[c]);
+          worst = std::max(worst, e);
+          if (!(e <= 1e-15))
+          {
+            PiecewiseTest::Fail() << std::setprecision(17) << "one colour, tau " << tf << ", "
+                                  << tb << ": channel " << c << " is " << rgba[c] << ", the "
+                                  << (want == linear ? "Linear" : "Homogeneous")
+                                  << " kernel's " << want[c];
+          }
+        }
+      }
+    }
+  }
+  // Alpha() against long double across its polynomial's end (x = 1/8) and
+  // the whole range: truncation <= 2.5e-17 plus a few ulps of rounding.
+  double worstAlpha = 0.0;
+  auto alphaAt = [&](double s) {
+    const double got = vtkPiecewiseLinearKernel::Alpha(0.3 * s, s - 0.3 * s);
+    const ld x = 0.5L * (static_cast<ld>(0.3 * s) + static_cast<ld>(s - 0.3 * s));
+    const ld want = -std::expm1(-x);
+    const double e = static_cast<double>(std::fabs((got - want) / want));
+    worstAlpha = std::max(worstAlpha, e);
+    if (!(e <= 1e-15))
+    {
+      PiecewiseTest::Fail() << std::setprecision(17) << "Alpha at a + b = " << s << ": " << got
+                            << ", relative error " << e;
+    }
+  };
+  for (double s = 1e-300; s < 1e3; s *= 1.01)
+  {
+    alphaAt(s);
+  }
+  for (int i = -1000; i <= 1000; ++i)
+  {
+    alphaAt(0.25 * (1.0 + i * 1e-6));
+  }
+  std::cout << "One colour: alpha alone, largest relative difference from the kernels' "
+            << worst << "; Alpha() from long double " << worstAlpha << "\n";
+}
+
 int TestPiecewiseLinearKernel(int, char*[])
 {
+  CheckConstantColour();
   CheckSeriesTerms();
   std::cout.precision(3);
 
