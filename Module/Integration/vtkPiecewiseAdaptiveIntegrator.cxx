@@ -104,10 +104,18 @@ void vtkPiecewiseAdaptiveIntegrator::Integrate(
   auto piece = [tol2, tableConstant, thinConstant, fast, fastSeries, &table](
                  double l, const Value& f, const Value& b, double acc[4])
                  VTK_PIECEWISE_ALWAYS_INLINE {
+    double rgba[4];
+    // A piece of one colour is exact with its alpha alone (a discretized
+    // map's bins): no budget spent.
+    if (vtkPiecewiseKernels::OneColour(f, b))
+    {
+      vtkPiecewiseKernels::OneColourPiece(l, f, b, rgba);
+      vtkPiecewiseCompositing::Under(acc, rgba);
+      return;
+    }
     const double s = (f.Tau + b.Tau) * l;
     const double T = 1.0 - acc[3];
     const double s2 = s * s, u = s2 * s2 * T;
-    double rgba[4];
     if (s <= 2.0 * ThinSeries::MaximumDepth && u <= fast)
     {
       ThinSeries()(l, f, b, rgba);
