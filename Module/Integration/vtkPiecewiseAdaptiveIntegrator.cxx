@@ -105,17 +105,24 @@ void vtkPiecewiseAdaptiveIntegrator::Integrate(
                  double l, const Value& f, const Value& b, double acc[4])
                  VTK_PIECEWISE_ALWAYS_INLINE {
     double rgba[4];
-    // A piece of one colour is exact with its alpha alone (a discretized
-    // map's bins): no budget spent.
-    if (vtkPiecewiseKernels::OneColour(f, b))
-    {
-      vtkPiecewiseKernels::OneColourPiece(l, f, b, rgba);
-      vtkPiecewiseCompositing::Under(acc, rgba);
-      return;
-    }
     const double s = (f.Tau + b.Tau) * l;
     const double T = 1.0 - acc[3];
     const double s2 = s * s, u = s2 * s2 * T;
+    // A piece of one colour (a discretized map's bins) is L alpha whatever
+    // the kernel: only alpha can err, the series' where its test below
+    // allows it, else none.
+    if (vtkPiecewiseKernels::OneColour(f, b))
+    {
+      const double alpha = s <= 2.0 * ThinSeries::MaximumDepth && u * s2 * s2 <= fastSeries
+        ? s * ThinSeries::AlphaOverDepth(0.5 * s)
+        : vtkPiecewiseLinearKernel::Alpha(f.Tau * l, b.Tau * l);
+      rgba[0] = alpha * f.L[0];
+      rgba[1] = alpha * f.L[1];
+      rgba[2] = alpha * f.L[2];
+      rgba[3] = alpha;
+      vtkPiecewiseCompositing::Under(acc, rgba);
+      return;
+    }
     if (s <= 2.0 * ThinSeries::MaximumDepth && u <= fast)
     {
       ThinSeries()(l, f, b, rgba);
