@@ -29,7 +29,9 @@ bool vtkPiecewiseAdaptiveIntegrator::InitializeKernel(vtkVolume* volume, bool mo
   {
     const double lmax = this->GetModelMaximumLuminance();
     this->MaximumLuminance = lmax;
-    const double tol = this->Tolerance / 16.0;
+    // The model's share of a piece's budget, alpha Tolerance / 4: L within
+    // Tolerance / 8 and tau within a relative Tolerance / (8 L_max).
+    const double tol = this->Tolerance / 8.0;
     this->Coarse = this->Functions[0].Simplified(tol, tol / std::max(lmax, 1e-300));
     this->Coarse.BuildIntegrals();
     this->CoarseTolerance = this->Tolerance;
@@ -70,8 +72,8 @@ void vtkPiecewiseAdaptiveIntegrator::Integrate(
     return; // a failed Initialize (reported there): add nothing
   }
   const double tol = this->Tolerance;
-  // The tail behind is negligible once T * max(1, Lmax) < tol / 2.
-  const double tailT = 0.5 * tol / std::max(1.0, this->MaximumLuminance);
+  // The tail behind is negligible once T * max(1, Lmax) < tol / 4.
+  const double tailT = 0.25 * tol / std::max(1.0, this->MaximumLuminance);
   // Kernels from cheapest to exact; each is used where its bound fits the
   // per-piece budget (Documentation/adaptive.md), with T the transmittance
   // in front of the piece, s its optical depth and dl the largest colour
@@ -94,10 +96,10 @@ void vtkPiecewiseAdaptiveIntegrator::Integrate(
   // Both tests on u = s^4 T: the thin kernel's, thinConstant u dl^2 <= tol^2,
   // and the series alpha's, (s/2)^8 T = u s^4 / 256 <= seriesLimit. Most
   // pieces pass the first with dl at its largest, L_max (+ the simplified
-  // model's Tol/16), so they skip computing dl; and for s <= 2 MaximumDepth
+  // model's Tol/8), so they skip computing dl; and for s <= 2 MaximumDepth
   // (s^4 <= 1/16), u <= 16 fastSeries implies the second: one test of u
   // against the smaller bound decides them.
-  const double coarseLight = this->MaximumLuminance + tol / 16.0;
+  const double coarseLight = this->MaximumLuminance + tol / 8.0;
   const double fastSeries = 256.0 * seriesLimit;
   const double fast =
     std::min(tol2 / (thinConstant * coarseLight * coarseLight), 16.0 * fastSeries);
@@ -220,7 +222,7 @@ void vtkPiecewiseAdaptiveIntegrator::Integrate(
     }
   };
   // Once T < tailT the rest of the ray cannot change the pixel by more than
-  // tol / 2: stop there.
+  // tol / 4: stop there.
   this->IntegrateWith(segment, lengths, nearScalars, farScalars, color, 1.0 - tailT);
 }
 

@@ -6,16 +6,18 @@
  * Tolerance is absolute, in final colour units (default 1/1024, a quarter of
  * an 8-bit step). The budget is split so that the error of every pixel stays
  * below it (Documentation/adaptive.md derives the bounds):
- * - the ray's tail is dropped once T * max(1, L_max) < Tolerance / 2, T the
+ * - the ray's tail is dropped once T * max(1, L_max) < Tolerance / 4, T the
  *   transmittance left (what is behind can change the pixel by at most that);
- * - each piece i may err by T_i delta_i <= (Tolerance / 4) alpha_i sqrt(T_i);
+ * - each piece i may err by T_i delta_i <= (3 Tolerance / 8) alpha_i sqrt(T_i);
  *   since sum_i alpha_i sqrt(T_i) <= 2 for any ray, all pieces together stay
- *   below Tolerance / 2, while pieces behind much opacity (small T_i) get a
+ *   below 3 Tolerance / 4, while pieces behind much opacity (small T_i) get a
  *   looser bound;
- * - half of that per-piece budget goes to a simplified transfer-function
- *   model (breakpoints removed while L stays within Tolerance / 16 and tau
- *   within a relative Tolerance / (16 L_max): the piece error is then at most
- *   alpha Tolerance / 8), the rest to the kernel, the cheapest that fits:
+ * - two thirds of that per-piece budget go to a simplified transfer-function
+ *   model (breakpoints removed while L stays within Tolerance / 8 and tau
+ *   within a relative Tolerance / (8 L_max): the piece error is then at most
+ *   alpha Tolerance / 4), the rest, (Tolerance / 8) alpha sqrt(T), to the
+ *   kernel, the cheapest that fits (a piece of one colour is L alpha, with
+ *   no kernel error at all):
  *   the thin-piece expansion (vtkPiecewiseKernels::Thin, the homogeneous
  *   kernel plus its first-order correction) where its bound
  *   K s^2 alpha |L_b - L_f| (K = 1e-3, s = a + b <= 2 the piece's optical
