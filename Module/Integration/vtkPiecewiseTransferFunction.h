@@ -467,13 +467,10 @@ VTK_PIECEWISE_ALWAYS_INLINE inline void vtkPiecewiseTransferFunction::ForEachPie
   {
     j = this->Locate(lo);
     iv = &this->P[j + 1];
-    if (j != cursor.J)
-    {
-      cursor.J = j;
-      cursor.S = std::nan(""); // V is another interval's
-    }
     if (!(hi <= iv->Hi))
     {
+      // The cursor still holds the last back (the front of a chain's
+      // segment, whichever way it goes); the crossing code replaces it.
       if constexpr (std::is_same<typename std::decay<W>::type, NoWhole>::value)
       {
         this->ForEachCrossedPiece(j, sf, sb, length, piece, cursor);
@@ -483,6 +480,11 @@ VTK_PIECEWISE_ALWAYS_INLINE inline void vtkPiecewiseTransferFunction::ForEachPie
         this->ForEachCrossedPieceOrWhole(j, sf, sb, length, piece, cursor, whole);
       }
       return;
+    }
+    if (j != cursor.J)
+    {
+      cursor.J = j;
+      cursor.S = std::nan(""); // V is another interval's
     }
   }
   if (iv->Clear)
@@ -553,11 +555,23 @@ VTK_PIECEWISE_ALWAYS_INLINE inline void vtkPiecewiseTransferFunction::CrossedPie
   }
   else
   {
-    // The interval leaving sf downwards.
-    j = this->Locate(sf);
-    if (x[j] == sf)
+    // The interval leaving sf downwards, the last with x[j] < sf: up from
+    // sb's where the segment crosses one or two breakpoints (most crossing
+    // segments), else located.
+    if (j + 3 < n && x[j + 3] < sf)
     {
-      --j;
+      j = this->Locate(sf);
+      if (x[j] == sf)
+      {
+        --j;
+      }
+    }
+    else
+    {
+      while (j + 1 < n && x[j + 1] < sf)
+      {
+        ++j;
+      }
     }
     Value front = frontAt(j);
     const double scale = length / (sf - sb);
