@@ -465,8 +465,13 @@ VTK_PIECEWISE_ALWAYS_INLINE inline void vtkPiecewiseTransferFunction::ForEachPie
   const Interval* iv = &this->P[j + 1];
   if (!(iv->Lo <= lo && lo < iv->Hi && hi <= iv->Hi))
   {
-    j = this->Locate(lo);
-    iv = &this->P[j + 1];
+    // An upward segment of a chain starts in the cursor's interval (its
+    // front is the last back): lo is located only when outside it.
+    if (!(iv->Lo <= lo && lo < iv->Hi))
+    {
+      j = this->Locate(lo);
+      iv = &this->P[j + 1];
+    }
     if (!(hi <= iv->Hi))
     {
       // The cursor still holds the last back (the front of a chain's
