@@ -103,7 +103,12 @@ void vtkPiecewiseAdaptiveIntegrator::Integrate(
   const double fastSeries = 256.0 * seriesLimit;
   const double fast =
     std::min(tol2 / (thinConstant * coarseLight * coarseLight), 16.0 * fastSeries);
-  auto piece = [tol2, tableConstant, thinConstant, fast, fastSeries, &table](
+  // The series alpha's test, (s/2)^8 T <= seriesLimit, on u = s^4 T (s2 = s^2),
+  // for s <= 2 MaximumDepth: a piece's and a whole segment's.
+  auto seriesAlphaFits = [fastSeries](double s, double s2, double u) VTK_PIECEWISE_ALWAYS_INLINE {
+    return s <= 2.0 * ThinSeries::MaximumDepth && u * s2 * s2 <= fastSeries;
+  };
+  auto piece = [tol2, tableConstant, thinConstant, fast, &seriesAlphaFits, &table](
                  double l, const Value& f, const Value& b, double acc[4])
                  VTK_PIECEWISE_ALWAYS_INLINE {
     double rgba[4];
@@ -115,13 +120,10 @@ void vtkPiecewiseAdaptiveIntegrator::Integrate(
     // allows it, else none.
     if (vtkPiecewiseKernels::OneColour(f, b))
     {
-      const double alpha = s <= 2.0 * ThinSeries::MaximumDepth && u * s2 * s2 <= fastSeries
-        ? s * ThinSeries::AlphaOverDepth(0.5 * s)
-        : vtkPiecewiseLinearKernel::Alpha(f.Tau * l, b.Tau * l);
-      rgba[0] = alpha * f.L[0];
-      rgba[1] = alpha * f.L[1];
-      rgba[2] = alpha * f.L[2];
-      rgba[3] = alpha;
+      vtkPiecewiseKernels::EmitOneColour(f,
+        seriesAlphaFits(s, s2, u) ? s * ThinSeries::AlphaOverDepth(0.5 * s)
+                                  : vtkPiecewiseLinearKernel::Alpha(f.Tau * l, b.Tau * l),
+        rgba);
       vtkPiecewiseCompositing::Under(acc, rgba);
       return;
     }
@@ -131,8 +133,7 @@ void vtkPiecewiseAdaptiveIntegrator::Integrate(
       vtkPiecewiseCompositing::Under(acc, rgba);
       return;
     }
-    // The series alpha's test, (s/2)^8 T <= seriesLimit, on u.
-    const bool seriesAlpha = s <= 2.0 * ThinSeries::MaximumDepth && u * s2 * s2 <= fastSeries;
+    const bool seriesAlpha = seriesAlphaFits(s, s2, u);
     double dl = 0.0;
     for (int c = 0; c < 3; ++c)
     {
@@ -172,7 +173,7 @@ void vtkPiecewiseAdaptiveIntegrator::Integrate(
   using Whole = vtkPiecewiseKernels::Whole;
   const double roundingConstant = 1024.0 * DBL_EPSILON * light;
   const double wholeConstant = 256.0 * Whole::ErrorConstant * Whole::ErrorConstant;
-  auto whole = [tol, tol2, fastSeries, roundingConstant, wholeConstant](double length, double lo,
+  auto whole = [tol, tol2, &seriesAlphaFits, roundingConstant, wholeConstant](double length, double lo,
                  double hi, double sigma, const Integral& a, const Integral& b, double acc[4])
                  VTK_PIECEWISE_ALWAYS_INLINE {
     const double dTau = b.Tau - a.Tau;
@@ -185,7 +186,7 @@ void vtkPiecewiseAdaptiveIntegrator::Integrate(
     }
     const double T = 1.0 - acc[3];
     const double s = 2.0 * D, s2 = s * s, u = s2 * s2 * T;
-    const double q = s <= 2.0 * ThinSeries::MaximumDepth && u * s2 * s2 <= fastSeries
+    const double q = seriesAlphaFits(s, s2, u)
       ? 2.0 * ThinSeries::AlphaOverDepth(D)
       : (D > 0.0 ? -std::expm1(-D) / D : 1.0); // alpha / D
     const double alpha = q * D, dl = b.Variation - a.Variation;

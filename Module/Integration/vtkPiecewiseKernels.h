@@ -38,16 +38,21 @@ VTK_PIECEWISE_ALWAYS_INLINE inline bool OneColour(const Value& f, const Value& b
 {
   return f.L[0] == b.L[0] && f.L[1] == b.L[1] && f.L[2] == b.L[2];
 }
-/// The same bits as Emit(f, b, alpha, 0, alpha) (0 L_b is 0: L is finite),
-/// without the back's products.
-VTK_PIECEWISE_ALWAYS_INLINE inline void OneColourPiece(
-  double l, const Value& f, const Value& b, double rgba[4])
+/// Such a piece's premultiplied RGBA from its alpha: the same bits as
+/// Emit(f, b, alpha, 0, alpha) (0 L_b is 0: L is finite), without the
+/// back's products.
+VTK_PIECEWISE_ALWAYS_INLINE inline void EmitOneColour(const Value& f, double alpha, double rgba[4])
 {
-  const double alpha = vtkPiecewiseLinearKernel::Alpha(f.Tau * l, b.Tau * l);
   rgba[0] = alpha * f.L[0];
   rgba[1] = alpha * f.L[1];
   rgba[2] = alpha * f.L[2];
   rgba[3] = alpha;
+}
+/// With the exact alpha.
+VTK_PIECEWISE_ALWAYS_INLINE inline void OneColourPiece(
+  double l, const Value& f, const Value& b, double rgba[4])
+{
+  EmitOneColour(f, vtkPiecewiseLinearKernel::Alpha(f.Tau * l, b.Tau * l), rgba);
 }
 
 /**
