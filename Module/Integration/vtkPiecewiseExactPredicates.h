@@ -181,6 +181,15 @@ VTK_PIECEWISE_ALWAYS_INLINE inline void OrientedEdge(
   }
 }
 
+/// OrientedEdge() for a cell whose point ids increase with the local index
+/// (vtkPiecewiseTetraMesh's): the canonical order is the local one, so the
+/// same bits with no comparison.
+VTK_PIECEWISE_ALWAYS_INLINE inline void OrientedEdgeSorted(
+  int e, const double* x, const double* y, double& value, int& sign)
+{
+  sign = EdgeSign(x[EdgeEnds[e][0]], y[EdgeEnds[e][0]], x[EdgeEnds[e][1]], y[EdgeEnds[e][1]], value);
+}
+
 /// Face k crossed? The common sign of its three oriented edge functions
 /// when they agree and are not 0, else 0.
 VTK_PIECEWISE_ALWAYS_INLINE inline int FaceSign(int k, const int sign[6])
@@ -197,6 +206,9 @@ VTK_PIECEWISE_ALWAYS_INLINE inline int FaceSign(int k, const int sign[6])
 }
 
 /// The hit `h` of a crossed face k (depths z of the vertices in the frame).
+/// SortedIds: the cell's ids increase with the local index, so the sort by
+/// id is the sort by local index (constant for a constant k).
+template <bool SortedIds = false>
 VTK_PIECEWISE_ALWAYS_INLINE inline void FaceHitOf(
   int k, const double value[6], const vtkIdType* ids, const double z[4], FaceHit& h)
 {
@@ -213,7 +225,7 @@ VTK_PIECEWISE_ALWAYS_INLINE inline void FaceHitOf(
   {
     for (int u = 0; u < 2 - s; ++u)
     {
-      if (ids[v[u]] > ids[v[u + 1]])
+      if (SortedIds ? v[u] > v[u + 1] : ids[v[u]] > ids[v[u + 1]])
       {
         std::swap(v[u], v[u + 1]);
         std::swap(w[u], w[u + 1]);

@@ -27,6 +27,7 @@ using vtkPiecewiseExactPredicates::Faces;
 using vtkPiecewiseExactPredicates::FaceSign;
 using vtkPiecewiseExactPredicates::IntersectTetra;
 using vtkPiecewiseExactPredicates::OrientedEdge;
+using vtkPiecewiseExactPredicates::OrientedEdgeSorted;
 using vtkPiecewiseExactPredicates::ToFrame;
 using vtkPiecewiseExactPredicates::VertexEdges;
 
@@ -114,7 +115,9 @@ struct Crossing
 // the ray does not leave through exactly one other face. Within a chain the
 // entry face's vertices, edges and hit are the previous cell's, carried over
 // through the mesh's carry code: only the vertex across the face and its
-// three edges are new.
+// three edges are new. The mesh's cells list their ids in increasing order,
+// so edges and hits take their canonical order without comparing ids
+// (comparisons as random as the cells, so mispredicted half the time).
 template <int kin>
 bool Step(const vtkPiecewiseTetraMesh& mesh, Walk& walk, vtkIdType t, Crossing& crossing)
 {
@@ -158,7 +161,7 @@ bool Step(const vtkPiecewiseTetraMesh& mesh, Walk& walk, vtkIdType t, Crossing& 
     PIECEWISE_UNROLL
     for (int e : VertexEdges[kin])
     {
-      OrientedEdge(e, ids, x, y, value[e], sign[e]);
+      OrientedEdgeSorted(e, x, y, value[e], sign[e]);
     }
   }
   else
@@ -171,13 +174,13 @@ bool Step(const vtkPiecewiseTetraMesh& mesh, Walk& walk, vtkIdType t, Crossing& 
     PIECEWISE_UNROLL
     for (int e = 0; e < 6; ++e)
     {
-      OrientedEdge(e, ids, x, y, value[e], sign[e]);
+      OrientedEdgeSorted(e, x, y, value[e], sign[e]);
     }
     if (FaceSign(kin, sign) == 0)
     {
       return false;
     }
-    FaceHitOf(kin, value, ids, z, entry);
+    FaceHitOf<true>(kin, value, ids, z, entry);
   }
   // Exactly one other face is crossed (with exact signs; be safe).
   int kout = -1;
@@ -201,16 +204,16 @@ bool Step(const vtkPiecewiseTetraMesh& mesh, Walk& walk, vtkIdType t, Crossing& 
   switch (kout) // a constant face in each case, as kin is
   {
     case 0:
-      FaceHitOf(0, value, ids, z, exit);
+      FaceHitOf<true>(0, value, ids, z, exit);
       break;
     case 1:
-      FaceHitOf(1, value, ids, z, exit);
+      FaceHitOf<true>(1, value, ids, z, exit);
       break;
     case 2:
-      FaceHitOf(2, value, ids, z, exit);
+      FaceHitOf<true>(2, value, ids, z, exit);
       break;
     default:
-      FaceHitOf(3, value, ids, z, exit);
+      FaceHitOf<true>(3, value, ids, z, exit);
       break;
   }
   // As IntersectTetra: in face order, then by T.

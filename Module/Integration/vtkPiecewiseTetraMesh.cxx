@@ -57,14 +57,20 @@ bool vtkPiecewiseTetraMesh::Update(vtkDataSet* input)
   }
 
   const double* pts = this->Points.data();
-  auto addTetra = [&](const vtkIdType* ids, vtkIdType cell) {
+  auto addTetra = [&](const vtkIdType* cellIds, vtkIdType cell) {
     for (int k = 0; k < 4; ++k)
     {
-      if (ids[k] < 0 || ids[k] >= np)
+      if (cellIds[k] < 0 || cellIds[k] >= np)
       {
         return;
       }
     }
+    // Local vertices in increasing point id: every edge and face is then
+    // numbered in canonical order in every cell, so the walk's id
+    // comparisons (oriented edges, a hit's vertex order) always go the same
+    // way and never mispredict. The volume's sign records the orientation.
+    vtkIdType ids[4] = { cellIds[0], cellIds[1], cellIds[2], cellIds[3] };
+    std::sort(ids, ids + 4);
     // Degenerate cells have zero volume up to rounding: compare the volume
     // with the longest edge cubed.
     const double* p0 = pts + 3 * ids[0];

@@ -19,7 +19,9 @@
  *   GetNumberOfTetrahedralizations() counts the rebuilds.
  *
  * The tetrahedra keep the dataset's point ids, which the exact predicates
- * order edges and faces by (watertightness: vtkPiecewiseExactPredicates.h).
+ * order edges and faces by (watertightness: vtkPiecewiseExactPredicates.h),
+ * each tetrahedron's four in increasing order: that order is then the local
+ * one, which the walk relies on (no id comparisons per step).
  * All methods but Update() and Reset() are const and thread-safe.
  */
 
@@ -45,7 +47,7 @@ public:
   vtkIdType GetNumberOfTetrahedra() const { return static_cast<vtkIdType>(this->TetraCell.size()); }
   /// 3 coordinates per point.
   const double* GetPoints() const { return this->Points.data(); }
-  /// 4 point ids per tetrahedron.
+  /// 4 point ids per tetrahedron, in increasing order.
   const vtkIdType* GetTetra() const { return this->Tetra.data(); }
   /// Source cell of each tetrahedron.
   const vtkIdType* GetTetraCell() const { return this->TetraCell.data(); }

@@ -13,6 +13,7 @@
 #include "vtkCamera.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
+#include "vtkIdList.h"
 #include "vtkNew.h"
 #include "vtkPiecewiseCameraRays.h"
 #include "vtkPiecewiseRayTraversal.h"
@@ -164,11 +165,34 @@ int TestPiecewiseRayTraversal(int, char*[])
     move->SetInputConnection(scene->GetOutputPort());
     move->SetTransform(shift);
     move->Update();
+    // The scene lists each cell's ids in increasing order, which the walk
+    // relies on: the mesh must put them in that order itself, so every cell
+    // here gets one of the 24 orders.
+    vtkNew<vtkUnstructuredGrid> grid;
+    grid->DeepCopy(move->GetOutput());
+    for (vtkIdType cell = 0; cell < grid->GetNumberOfCells(); ++cell)
+    {
+      vtkNew<vtkIdList> cellIds;
+      grid->GetCellPoints(cell, cellIds);
+      vtkIdType* ids = cellIds->GetPointer(0);
+      std::sort(ids, ids + 4);
+      for (vtkIdType r = 0; r < cell % 24; ++r)
+      {
+        std::next_permutation(ids, ids + 4);
+      }
+      grid->ReplaceCell(cell, 4, ids);
+    }
     vtkPiecewiseTetraMesh mesh;
-    Check(mesh.Update(vtkDataSet::SafeDownCast(move->GetOutput())), "the mesh is prepared");
+    Check(mesh.Update(grid), "the mesh is prepared");
+    bool increasing = mesh.GetNumberOfTetrahedra() == grid->GetNumberOfCells();
+    for (vtkIdType t = 0; t < mesh.GetNumberOfTetrahedra(); ++t)
+    {
+      const vtkIdType* ids = mesh.GetTetra() + 4 * t;
+      increasing = increasing && ids[0] < ids[1] && ids[1] < ids[2] && ids[2] < ids[3];
+    }
+    Check(increasing, "the mesh lists every cell's ids in increasing order");
     std::vector<double> values;
-    Traversal::ToDoubles(
-      vtkDataSet::SafeDownCast(move->GetOutput())->GetPointData()->GetScalars(), values);
+    Traversal::ToDoubles(grid->GetPointData()->GetScalars(), values);
     Traversal::Scalars scalars;
     scalars.Values = values.data();
     const double c[3] = { offset, -0.5 * offset, 0.25 * offset };
