@@ -72,8 +72,6 @@ void vtkPiecewiseAdaptiveIntegrator::Integrate(
     return; // a failed Initialize (reported there): add nothing
   }
   const double tol = this->Tolerance;
-  // The tail behind is negligible once T * max(1, Lmax) < tol / 4.
-  const double tailT = 0.25 * tol / std::max(1.0, this->MaximumLuminance);
   // Kernels from cheapest to exact; each is used where its bound fits the
   // per-piece budget (Documentation/adaptive.md), with T the transmittance
   // in front of the piece, s its optical depth and dl the largest colour
@@ -222,9 +220,16 @@ void vtkPiecewiseAdaptiveIntegrator::Integrate(
       this->ForEachPiece(length, sf, sb, nc, withAcc);
     }
   };
-  // Once T < tailT the rest of the ray cannot change the pixel by more than
-  // tol / 4: stop there.
-  this->IntegrateWith(segment, lengths, nearScalars, farScalars, color, 1.0 - tailT);
+  this->IntegrateWith(
+    segment, lengths, nearScalars, farScalars, color, this->vtkPiecewiseAdaptiveIntegrator::GetStopAlpha());
+}
+
+//------------------------------------------------------------------------------
+double vtkPiecewiseAdaptiveIntegrator::GetStopAlpha() const
+{
+  // Once T max(1, Lmax) < tol / 4 the rest of the ray cannot change the
+  // pixel by more than tol / 4 (T <= 1 and every L <= Lmax).
+  return 1.0 - 0.25 * this->Tolerance / std::max(1.0, this->MaximumLuminance);
 }
 
 //------------------------------------------------------------------------------

@@ -85,6 +85,10 @@ public:
   void SetPixelTolerance(double tolerance) override { this->SetTolerance(tolerance); }
   ///@}
 
+  /// 1 - Tolerance / (4 max(1, L_max)): behind that the rest of the ray
+  /// changes no pixel by more than Tolerance / 4, and Integrate() drops it.
+  double GetStopAlpha() const override;
+
   /// Breakpoints of the simplified model in use (single component), for reports.
   int GetNumberOfSimplifiedBreakpoints() const { return this->Coarse.GetNumberOfBreakpoints(); }
 

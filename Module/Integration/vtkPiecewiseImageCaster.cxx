@@ -7,6 +7,7 @@
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkPiecewiseCameraRays.h"
+#include "vtkPiecewiseRayIntegrator.h"
 #include "vtkPiecewiseTetraMesh.h"
 #include "vtkSMPThreadLocal.h"
 #include "vtkSMPTools.h"
@@ -50,6 +51,11 @@ vtkIdType vtkPiecewiseImageCaster::Cast(const vtkPiecewiseTetraMesh& mesh,
   };
   vtkSMPThreadLocal<Scratch> scratch;
   constexpr double tMax = std::numeric_limits<double>::infinity();
+  // Where Integrate() would add nothing more, no more segments are found:
+  // Piecewise's integrators say where (the adaptive one's tolerance drops
+  // the tail); VTK's add nothing once the float alpha is 1.
+  vtkPiecewiseRayIntegrator* piecewise = vtkPiecewiseRayIntegrator::SafeDownCast(integrator);
+  const double stopAlpha = piecewise ? piecewise->GetStopAlpha() : 1.0;
 
   vtkSMPTools::For(
     0, static_cast<vtkIdType>(tilesX) * tilesY, 1, [&](vtkIdType tileBegin, vtkIdType tileEnd) {
@@ -115,13 +121,14 @@ vtkIdType vtkPiecewiseImageCaster::Cast(const vtkPiecewiseTetraMesh& mesh,
           for (int i = i0; i <= i1; ++i)
           {
             float color[4] = { 0.0f, 0.0f, 0.0f, 0.0f };
-            // Past alpha 1 nothing behind can show: stop handing segments over.
+            // Past the stop alpha nothing behind can show: stop handing
+            // segments over (the test Integrate() makes on entry).
             if (walk)
             {
               Traversal::RaySegments& ray = s.Rays[0];
               Traversal::StartWalk(mesh, view, bins, i, j, 0.0, 0.0, tMax, s.Walk);
               int count = 0;
-              while (color[3] < 1.0f &&
+              while (static_cast<double>(color[3]) < stopAlpha &&
                 (count = Traversal::WalkSegments(mesh, s.Walk, BatchSize, ray)) > 0)
               {
                 integrate(ray, 0, count, color);
@@ -132,7 +139,8 @@ vtkIdType vtkPiecewiseImageCaster::Cast(const vtkPiecewiseTetraMesh& mesh,
               Traversal::RaySegments& ray = s.Rays[(j - j0) * TileSize + (i - i0)];
               ray.Sort();
               const size_t n = ray.Segments.size();
-              for (size_t b = 0; b < n && color[3] < 1.0f; b += BatchSize)
+              for (size_t b = 0; b < n && static_cast<double>(color[3]) < stopAlpha;
+                   b += BatchSize)
               {
                 integrate(ray, b, static_cast<int>(std::min<size_t>(BatchSize, n - b)), color);
               }

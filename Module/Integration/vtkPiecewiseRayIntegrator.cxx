@@ -1,6 +1,7 @@
 #include "vtkPiecewiseRayIntegrator.h"
 
 #include "vtkPiecewiseMessages.h"
+#include "vtkPiecewiseRayIntegratorImpl.h"
 #include "vtkAbstractVolumeMapper.h"
 #include "vtkColorTransferFunction.h"
 #include "vtkDataArray.h"
@@ -417,4 +418,10 @@ double vtkPiecewiseRayIntegrator::GetMaximumOpticalDepth(vtkVolume* volume)
   }
   const double chord = this->GetLongestCellChord(volume);
   return chord > 0.0 ? tauMax * chord : HUGE_VAL;
+}
+
+//------------------------------------------------------------------------------
+double vtkPiecewiseRayIntegrator::GetStopAlpha() const
+{
+  return vtkPiecewiseDetail::OpaqueAlpha;
 }

@@ -105,6 +105,17 @@ public:
   bool IsValid() const { return this->Valid; }
 
   /**
+   * The accumulated alpha at and past which Integrate() adds nothing (it
+   * returns at once for a colour whose alpha, as a double, is at least
+   * this): 1 - 1e-9, where nothing behind can change a float pixel, unless
+   * the integrator's tolerance lets it drop the ray's tail sooner
+   * (vtkPiecewiseAdaptiveIntegrator). Ray casters that feed one ray's
+   * segments batch by batch stop finding segments there (the same image,
+   * bit for bit). Valid once Initialize() has run.
+   */
+  virtual double GetStopAlpha() const;
+
+  /**
    * The last error or warning this integrator reported, prefixed "error: "
    * or "warning: " ("" when Initialize() reported none). Kept also when VTK's
    * messages are not displayed (vtkObject::GlobalWarningDisplayOff(), which

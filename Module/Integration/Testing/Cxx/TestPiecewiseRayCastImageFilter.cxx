@@ -13,6 +13,7 @@
 #include "vtkImageData.h"
 #include "vtkMatrix4x4.h"
 #include "vtkNew.h"
+#include "vtkPiecewiseAdaptiveIntegrator.h"
 #include "vtkPiecewiseLinearIntegrator.h"
 #include "vtkPiecewiseRayCastImageFilter.h"
 #include "vtkPiecewiseSceneSource.h"
@@ -556,6 +557,48 @@ void TestTwoCubes()
   Check(worst <= 1e-5, "two cubes: 1 - exp(-tau (chord1 + chord2)), worst " + Num(worst));
 }
 
+// 4a. Early termination: on a nearly opaque cube (alpha 1 - e^-16 through
+// its middle) the adaptive integrator's stop alpha, 1 - Tolerance / 4 for
+// white light, ends each ray's walk where Integrate() would add nothing
+// more: fewer segments than the exact integrator, which walks on to float
+// alpha 1, and the image within the tolerance of the exact one.
+void TestEarlyStop()
+{
+  // Resolution 16: a ray meets more cells than one batch (32 segments).
+  auto grid = ConstantScene(16);
+  vtkNew<vtkCamera> camera;
+  camera->SetPosition(0.3, -7, 0.5);
+  camera->SetFocalPoint(0, 0, 0);
+  camera->SetViewUp(0, 0, 1);
+  camera->SetViewAngle(20);
+  auto filter = ConstantFilter(grid, camera, 24, 24);
+  filter->GetVolumeProperty()->SetScalarOpacityUnitDistance(0.1); // tau 8 per unit length
+  vtkNew<vtkPiecewiseLinearIntegrator> exact;
+  filter->SetRayIntegrator(exact);
+  const std::vector<float> reference = Render(filter);
+  const vtkIdType all = filter->GetNumberOfSegments();
+  vtkNew<vtkPiecewiseAdaptiveIntegrator> adaptive;
+  filter->SetRayIntegrator(adaptive);
+  const std::vector<float> image = Render(filter);
+  const vtkIdType stopped = filter->GetNumberOfSegments();
+  double worst = 0.0, opaque = 0.0;
+  for (size_t k = 0; k < image.size() && image.size() == reference.size(); ++k)
+  {
+    worst = std::max(worst, static_cast<double>(std::abs(image[k] - reference[k])));
+    opaque = k % 4 == 3 ? std::max(opaque, static_cast<double>(reference[k])) : opaque;
+  }
+  std::cout << "early stop: " << stopped << " of " << all << " segments, worst " << worst << "\n";
+  Check(!image.empty() && image.size() == reference.size() && opaque > 1.0 - 1e-6,
+    "the dense cube renders opaque, alpha " + Num(opaque));
+  Check(stopped > 0 && stopped < all,
+    "the adaptive integrator's stop alpha ends the walks early: " + std::to_string(stopped) +
+      " of " + std::to_string(all) + " segments");
+  Check(worst <= adaptive->GetTolerance(),
+    "and the image stays within its tolerance of the exact one, worst " + Num(worst));
+  Check(adaptive->GetStopAlpha() < 1.0 - 1e-4 && exact->GetStopAlpha() > 1.0 - 1e-8,
+    "the stop alphas: 1 - Tolerance / 4 and 1 - 1e-9");
+}
+
 // 4b. Other cells: a hexahedron is split, a triangle and a flat tetrahedron
 // add nothing.
 void TestCellTypes()
@@ -747,6 +790,7 @@ int TestPiecewiseRayCastImageFilter(int argc, char* argv[])
   TestWatertight();
   TestInside();
   TestTwoCubes();
+  TestEarlyStop();
   TestCellTypes();
   TestInputs();
   TestDeterminism(repeats);
