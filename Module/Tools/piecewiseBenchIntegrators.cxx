@@ -7,7 +7,8 @@
 //    then replayed through each Piecewise integrator and each of VTK's four,
 //    the colour carried from batch to batch within a pixel
 //    (Module/Tools/PiecewiseRecorder.h).
-// 2. ms per frame of the mapper with each integrator on the same scene.
+// 2. ms per frame of the mapper with each integrator on the same scene, and
+//    with vtkPiecewiseRayCastFunction and the adaptive integrator.
 // --colormap NAME gives the scene one of the colour maps of
 // Module/Tools/PiecewiseColorMaps.h (ParaView's default, 256-node presets,
 // ...) instead of its default transfer functions.
@@ -22,6 +23,7 @@
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPiecewiseLinearIntegrator.h"
+#include "vtkPiecewiseRayCastFunction.h"
 #include "vtkPiecewiseRayIntegrator.h"
 #include "vtkPiecewiseSceneSource.h"
 #include "vtkPointData.h"
@@ -33,6 +35,7 @@
 #include "vtkUnstructuredGridLinearRayIntegrator.h"
 #include "vtkUnstructuredGridPartialPreIntegration.h"
 #include "vtkUnstructuredGridPreIntegration.h"
+#include "vtkUnstructuredGridVolumeRayCastFunction.h"
 #include "vtkUnstructuredGridVolumeRayCastMapper.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
@@ -187,6 +190,17 @@ void BM_Frame(benchmark::State& state, Factory make)
   }
   s.Mapper->SetRayIntegrator(s.Record);
 }
+
+// The same frame with vtkPiecewiseRayCastFunction instead of VTK's Bunyk
+// function (the mapper's default), Bunyk's restored after.
+void BM_FrameFunction(benchmark::State& state, Factory make)
+{
+  Scene& s = *TheScene;
+  vtkSmartPointer<vtkUnstructuredGridVolumeRayCastFunction> bunyk = s.Mapper->GetRayCastFunction();
+  s.Mapper->SetRayCastFunction(vtkSmartPointer<vtkPiecewiseRayCastFunction>::New());
+  BM_Frame(state, make);
+  s.Mapper->SetRayCastFunction(bunyk);
+}
 } // namespace
 
 int main(int argc, char** argv)
@@ -251,6 +265,16 @@ int main(int argc, char** argv)
     benchmark::RegisterBenchmark(("Frame/" + e.first).c_str(), BM_Frame, e.second)
       ->Unit(benchmark::kMillisecond)
       ->MinTime(0.5);
+  }
+  for (const auto& e : integrators)
+  {
+    if (e.first == "PiecewiseAdaptive")
+    {
+      benchmark::RegisterBenchmark(
+        ("Frame/PiecewiseFunction+" + e.first).c_str(), BM_FrameFunction, e.second)
+        ->Unit(benchmark::kMillisecond)
+        ->MinTime(0.5);
+    }
   }
   int n = static_cast<int>(rest.size());
   benchmark::Initialize(&n, rest.data());
