@@ -136,8 +136,9 @@ bool Step(const vtkPiecewiseTetraMesh& mesh, Walk& walk, vtkIdType t, Crossing& 
   if (walk.Steps > 1)
   {
     // Copied, not recomputed: the same arithmetic would give the same bits.
-    // An edge keeps its value in canonical (point id) order; in local order
-    // it is negated where the two cells number its ends the other way round.
+    // An edge keeps its value in canonical (point id) order, which is both
+    // cells' local order (their ids increase), so it is copied as it is:
+    // the carry's flip bit is never set.
     const std::uint32_t carry = walk.Carry;
     PIECEWISE_UNROLL
     for (int v : Faces[kin])
@@ -151,11 +152,9 @@ bool Step(const vtkPiecewiseTetraMesh& mesh, Walk& walk, vtkIdType t, Crossing& 
     for (int i = 0; i < 3; ++i)
     {
       const int e = FaceEdges[kin][i];
-      const unsigned field = (carry >> (8 + 4 * i)) & 15u;
-      const int pe = static_cast<int>(field & 7u);
-      const bool flip = (field & 8u) != 0;
-      value[e] = flip ? -prev.Value[pe] : prev.Value[pe];
-      sign[e] = flip ? -prev.Sign[pe] : prev.Sign[pe];
+      const int pe = static_cast<int>((carry >> (8 + 4 * i)) & 7u);
+      value[e] = prev.Value[pe];
+      sign[e] = prev.Sign[pe];
     }
     ToFrame(walk.Frame, points + 3 * ids[kin], x[kin], y[kin], z[kin]);
     PIECEWISE_UNROLL

@@ -66,7 +66,8 @@ public:
    * neighbour's vertex j; bits 8 + 4i .. 11 + 4i: for the neighbour's edge
    * vtkPiecewiseExactPredicates::FaceEdges[k'][i], the index of the same
    * edge in t (3 bits) and whether the two cells number its ends the other
-   * way round (bit 3).
+   * way round (bit 3: never, as both list their ids in increasing order;
+   * the walk relies on it).
    */
   std::uint32_t GetNeighborCarry(vtkIdType t, int k) const
   {

@@ -189,8 +189,14 @@ int TestPiecewiseRayTraversal(int, char*[])
     {
       const vtkIdType* ids = mesh.GetTetra() + 4 * t;
       increasing = increasing && ids[0] < ids[1] && ids[1] < ids[2] && ids[2] < ids[3];
+      for (int k = 0; k < 4; ++k)
+      {
+        // No shared edge numbered the other way round (the carry's flip bits).
+        increasing = increasing && (mesh.GetNeighborCarry(t, k) & 0x88800u) == 0;
+      }
     }
-    Check(increasing, "the mesh lists every cell's ids in increasing order");
+    Check(increasing,
+      "the mesh lists every cell's ids in increasing order, and neighbours number shared edges alike");
     std::vector<double> values;
     Traversal::ToDoubles(grid->GetPointData()->GetScalars(), values);
     Traversal::Scalars scalars;
