@@ -20,7 +20,8 @@
 namespace
 {
 namespace Traversal = vtkPiecewiseRayTraversal;
-// Segments per Integrate() call, as in VTK's unstructured-grid mappers.
+// Segments per Integrate() call: the binned path's, as in VTK's
+// unstructured-grid mappers.
 constexpr int BatchSize = 32;
 // Pixels per side of a tile: the bins' tiles.
 constexpr int TileSize = Traversal::DefaultTileSize;
@@ -128,8 +129,10 @@ vtkIdType vtkPiecewiseImageCaster::Cast(const vtkPiecewiseTetraMesh& mesh,
               Traversal::RaySegments& ray = s.Rays[0];
               Traversal::StartWalk(mesh, view, bins, i, j, 0.0, 0.0, tMax, s.Walk);
               int count = 0;
-              while (static_cast<double>(color[3]) < stopAlpha &&
-                (count = Traversal::WalkSegments(mesh, s.Walk, BatchSize, ray)) > 0)
+              for (int batch = Traversal::FirstWalkBatch;
+                   static_cast<double>(color[3]) < stopAlpha &&
+                   (count = Traversal::WalkSegments(mesh, s.Walk, batch, ray)) > 0;
+                   batch = Traversal::NextWalkBatch(batch))
               {
                 integrate(ray, 0, count, color);
               }

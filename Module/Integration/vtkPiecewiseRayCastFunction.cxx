@@ -105,12 +105,15 @@ public:
   }
 
 protected:
-  vtkPiecewiseRayCastFunctionIterator() = default;
+  // Batches grow as the image filter's (Traversal::NextWalkBatch), capped by
+  // MaxNumberOfIntersections, which defaults to the largest batch here.
+  vtkPiecewiseRayCastFunctionIterator() { this->MaxNumberOfIntersections = Traversal::MaximumWalkBatch; }
   ~vtkPiecewiseRayCastFunctionIterator() override { this->SetFunction(nullptr); }
 
   vtkPiecewiseRayCastFunction* Function = nullptr;
   Traversal::Walk Walk;
   Traversal::RaySegments Ray; // the current batch
+  int Batch = Traversal::FirstWalkBatch; // the next batch's size
 
 private:
   vtkPiecewiseRayCastFunctionIterator(const vtkPiecewiseRayCastFunctionIterator&) = delete;
@@ -123,6 +126,7 @@ vtkStandardNewMacro(vtkPiecewiseRayCastFunctionIterator);
 void vtkPiecewiseRayCastFunctionIterator::Initialize(int x, int y)
 {
   this->Ray.Clear();
+  this->Batch = Traversal::FirstWalkBatch;
   this->Walk.Starts.clear();
   this->Walk.NextStart = 0;
   this->Walk.Tetra = -1;
@@ -166,10 +170,11 @@ vtkIdType vtkPiecewiseRayCastFunctionIterator::GetNextIntersections(vtkIdList* i
     // Cell scalars (the mapper looks them up from the cells) or none.
     nearIntersections = farIntersections = nullptr;
   }
-  const int count = usable
-    ? Traversal::WalkSegments(in->Tetrahedra, this->Walk,
-        static_cast<int>(std::max<vtkIdType>(1, this->MaxNumberOfIntersections)), this->Ray)
-    : 0;
+  const int batch = static_cast<int>(std::max<vtkIdType>(
+    1, std::min<vtkIdType>(this->Batch, this->MaxNumberOfIntersections)));
+  this->Batch = Traversal::NextWalkBatch(this->Batch);
+  const int count =
+    usable ? Traversal::WalkSegments(in->Tetrahedra, this->Walk, batch, this->Ray) : 0;
   if (count == 0)
   {
     if (intersectedCells)

@@ -52,6 +52,19 @@ using RayFrame = vtkPiecewiseExactPredicates::RayFrame;
 /// Pixels per side of a binning tile, as both front ends bin.
 constexpr int DefaultTileSize = 8;
 
+/// The batches both front ends ask a walk for: FirstWalkBatch segments,
+/// then each time twice as many up to MaximumWalkBatch. Resuming a walk
+/// costs far more than its instructions (Documentation/performance.md,
+/// "A walk's batches"), so most rays should need one batch; doubling keeps
+/// what a ray that turns opaque walks in vain below its walk so far plus
+/// FirstWalkBatch.
+constexpr int FirstWalkBatch = 128;
+constexpr int MaximumWalkBatch = 1024;
+inline int NextWalkBatch(int batch)
+{
+  return batch < MaximumWalkBatch / 2 ? 2 * batch : MaximumWalkBatch;
+}
+
 /// Tetrahedra binned by their pixel bounding box (1e-6 pixel margin) into
 /// square tiles of pixels.
 struct Bins

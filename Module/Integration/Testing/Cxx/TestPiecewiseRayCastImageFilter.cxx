@@ -8,6 +8,7 @@
 #include "vtkCamera.h"
 #include "vtkCellArray.h"
 #include "vtkCommand.h"
+#include "vtkDataSetTriangleFilter.h"
 #include "vtkDoubleArray.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
@@ -557,22 +558,36 @@ void TestTwoCubes()
   Check(worst <= 1e-5, "two cubes: 1 - exp(-tau (chord1 + chord2)), worst " + Num(worst));
 }
 
-// 4a. Early termination: on a nearly opaque cube (alpha 1 - e^-16 through
-// its middle) the adaptive integrator's stop alpha, 1 - Tolerance / 4 for
-// white light, ends each ray's walk where Integrate() would add nothing
-// more: fewer segments than the exact integrator, which walks on to float
-// alpha 1, and the image within the tolerance of the exact one.
+// 4a. Early termination: down a column of 200 voxels (20 units long, each
+// split into tetrahedra, about 2.5 segments per voxel), opacity 2.4 per
+// unit length. The adaptive integrator's stop alpha, 1 - Tolerance / 4 for
+// white light, is reached at optical depth 8.3 (3.5 units, ~90 segments),
+// within the walk's first batch of 128; the exact integrator's float alpha
+// 1 at depth 16.6 (6.9 units, ~170 segments), in its second. So the
+// adaptive integrator walks fewer segments, and its image stays within its
+// tolerance of the exact one.
 void TestEarlyStop()
 {
-  // Resolution 16: a ray meets more cells than one batch (32 segments).
-  auto grid = ConstantScene(16);
+  vtkNew<vtkImageData> column;
+  column->SetDimensions(3, 3, 201);
+  column->SetSpacing(0.1, 0.1, 0.1);
+  column->SetOrigin(-0.1, -0.1, 0.0);
+  vtkNew<vtkDoubleArray> field;
+  field->SetName("Field");
+  field->SetNumberOfTuples(column->GetNumberOfPoints());
+  field->FillValue(0.5);
+  column->GetPointData()->SetScalars(field);
+  vtkNew<vtkDataSetTriangleFilter> split;
+  split->SetInputData(column);
+  split->Update();
   vtkNew<vtkCamera> camera;
-  camera->SetPosition(0.3, -7, 0.5);
-  camera->SetFocalPoint(0, 0, 0);
-  camera->SetViewUp(0, 0, 1);
-  camera->SetViewAngle(20);
-  auto filter = ConstantFilter(grid, camera, 24, 24);
-  filter->GetVolumeProperty()->SetScalarOpacityUnitDistance(0.1); // tau 8 per unit length
+  camera->SetPosition(0.013, 0.007, -5);
+  camera->SetFocalPoint(0.013, 0.007, 10);
+  camera->SetViewUp(0, 1, 0);
+  camera->ParallelProjectionOn();
+  camera->SetParallelScale(0.09); // every ray inside the column's +-0.1
+  auto filter = ConstantFilter(split->GetOutput(), camera, 12, 12);
+  filter->GetVolumeProperty()->SetScalarOpacityUnitDistance(1.0 / 3.0); // tau 2.4
   vtkNew<vtkPiecewiseLinearIntegrator> exact;
   filter->SetRayIntegrator(exact);
   const std::vector<float> reference = Render(filter);
@@ -581,16 +596,16 @@ void TestEarlyStop()
   filter->SetRayIntegrator(adaptive);
   const std::vector<float> image = Render(filter);
   const vtkIdType stopped = filter->GetNumberOfSegments();
-  double worst = 0.0, opaque = 0.0;
+  double worst = 0.0, opaque = 1.0;
   for (size_t k = 0; k < image.size() && image.size() == reference.size(); ++k)
   {
     worst = std::max(worst, static_cast<double>(std::abs(image[k] - reference[k])));
-    opaque = k % 4 == 3 ? std::max(opaque, static_cast<double>(reference[k])) : opaque;
+    opaque = k % 4 == 3 ? std::min(opaque, static_cast<double>(reference[k])) : opaque;
   }
   std::cout << "early stop: " << stopped << " of " << all << " segments, worst " << worst << "\n";
-  Check(!image.empty() && image.size() == reference.size() && opaque > 1.0 - 1e-6,
-    "the dense cube renders opaque, alpha " + Num(opaque));
-  Check(stopped > 0 && stopped < all,
+  Check(!image.empty() && image.size() == reference.size() && opaque == 1.0,
+    "every ray down the column ends opaque, least alpha " + Num(opaque));
+  Check(stopped > 0 && 3 * stopped < 2 * all,
     "the adaptive integrator's stop alpha ends the walks early: " + std::to_string(stopped) +
       " of " + std::to_string(all) + " segments");
   Check(worst <= adaptive->GetTolerance(),
