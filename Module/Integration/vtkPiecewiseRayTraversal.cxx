@@ -51,13 +51,16 @@ bool Emit(const FaceHit& first, const FaceHit& second, vtkIdType t, double tMin,
   {
     return false;
   }
-  if (shared)
+  // Fields written in place: a Segment built apart and copied is reloaded
+  // in 16 bytes from two 8-byte stores, which cannot be forwarded.
+  out.Segments.emplace_back();
+  Segment& segment = out.Segments.back();
+  segment.TIn = a;
+  segment.TOut = b;
+  segment.Tetra = t;
+  segment.Hit = shared ? out.Hits.size() - 1 : out.Hits.size();
+  if (!shared)
   {
-    out.Segments.push_back(Segment{ a, b, t, out.Hits.size() - 1 });
-  }
-  else
-  {
-    out.Segments.push_back(Segment{ a, b, t, out.Hits.size() });
     out.Hits.push_back(first);
   }
   out.Hits.push_back(second);
