@@ -220,8 +220,9 @@ void vtkPiecewiseAdaptiveIntegrator::Integrate(
       this->ForEachPiece(length, sf, sb, nc, withAcc);
     }
   };
-  this->IntegrateWith(
-    segment, lengths, nearScalars, farScalars, color, this->vtkPiecewiseAdaptiveIntegrator::GetStopAlpha());
+  // The stop alpha without a virtual call.
+  const double stop = this->vtkPiecewiseAdaptiveIntegrator::GetStopAlpha();
+  this->IntegrateWith(segment, lengths, nearScalars, farScalars, color, stop);
 }
 
 //------------------------------------------------------------------------------

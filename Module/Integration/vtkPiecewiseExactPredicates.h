@@ -187,7 +187,8 @@ VTK_PIECEWISE_ALWAYS_INLINE inline void OrientedEdge(
 VTK_PIECEWISE_ALWAYS_INLINE inline void OrientedEdgeSorted(
   int e, const double* x, const double* y, double& value, int& sign)
 {
-  sign = EdgeSign(x[EdgeEnds[e][0]], y[EdgeEnds[e][0]], x[EdgeEnds[e][1]], y[EdgeEnds[e][1]], value);
+  const int i = EdgeEnds[e][0], j = EdgeEnds[e][1];
+  sign = EdgeSign(x[i], y[i], x[j], y[j], value);
 }
 
 /// Face k crossed? The common sign of its three oriented edge functions

@@ -107,7 +107,10 @@ public:
 protected:
   // Batches grow as the image filter's (Traversal::NextWalkBatch), capped by
   // MaxNumberOfIntersections, which defaults to the largest batch here.
-  vtkPiecewiseRayCastFunctionIterator() { this->MaxNumberOfIntersections = Traversal::MaximumWalkBatch; }
+  vtkPiecewiseRayCastFunctionIterator()
+  {
+    this->MaxNumberOfIntersections = Traversal::MaximumWalkBatch;
+  }
   ~vtkPiecewiseRayCastFunctionIterator() override { this->SetFunction(nullptr); }
 
   vtkPiecewiseRayCastFunction* Function = nullptr;

@@ -34,7 +34,10 @@
  *   the cell cut by the near plane when the camera is inside), chains sorted
  *   by depth; exactly the segments of a brute-force test of every cell (the
  *   same predicates, the same bits), produced front to back only as far as
- *   the mapper asks (it stops at alpha 0.99).
+ *   the mapper asks (it stops at alpha 0.99), in batches of 128 segments
+ *   that double up to 1 024 (resuming a walk costs far more than its
+ *   segments). The iterators' MaxNumberOfIntersections defaults to 1 024 and
+ *   caps the batches.
  * - Threads: Initialize() (on the mapper's thread) transforms and bins the
  *   boundary tetrahedra (and those cut by the near plane) by their projected
  *   pixel boxes into tiles; then the function is read-only, and each of the

@@ -66,9 +66,9 @@ bool vtkPiecewiseTetraMesh::Update(vtkDataSet* input)
       }
     }
     // Local vertices in increasing point id: every edge and face is then
-    // numbered in canonical order in every cell, so the walk's id
-    // comparisons (oriented edges, a hit's vertex order) always go the same
-    // way and never mispredict. The volume's sign records the orientation.
+    // numbered in canonical order in every cell, so the walk compares no
+    // ids (oriented edges, a hit's vertex order: comparisons as random as
+    // the cells). The volume's sign records the orientation.
     vtkIdType ids[4] = { cellIds[0], cellIds[1], cellIds[2], cellIds[3] };
     std::sort(ids, ids + 4);
     // Degenerate cells have zero volume up to rounding: compare the volume

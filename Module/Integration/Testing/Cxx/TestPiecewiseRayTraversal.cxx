@@ -196,7 +196,8 @@ int TestPiecewiseRayTraversal(int, char*[])
       }
     }
     Check(increasing,
-      "the mesh lists every cell's ids in increasing order, and neighbours number shared edges alike");
+      "the mesh lists every cell's ids in increasing order, and neighbours number "
+      "shared edges alike");
     std::vector<double> values;
     Traversal::ToDoubles(grid->GetPointData()->GetScalars(), values);
     Traversal::Scalars scalars;
