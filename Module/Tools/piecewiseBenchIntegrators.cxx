@@ -22,6 +22,7 @@
 #include "vtkDoubleArray.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
+#include "vtkPiecewiseAdaptiveIntegrator.h"
 #include "vtkPiecewiseLinearIntegrator.h"
 #include "vtkPiecewiseRayCastFunction.h"
 #include "vtkPiecewiseRayIntegrator.h"
@@ -266,16 +267,10 @@ int main(int argc, char** argv)
       ->Unit(benchmark::kMillisecond)
       ->MinTime(0.5);
   }
-  for (const auto& e : integrators)
-  {
-    if (e.first == "PiecewiseAdaptive")
-    {
-      benchmark::RegisterBenchmark(
-        ("Frame/PiecewiseFunction+" + e.first).c_str(), BM_FrameFunction, e.second)
-        ->Unit(benchmark::kMillisecond)
-        ->MinTime(0.5);
-    }
-  }
+  benchmark::RegisterBenchmark("Frame/PiecewiseFunction+PiecewiseAdaptive", BM_FrameFunction,
+    Make<vtkPiecewiseAdaptiveIntegrator>())
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(0.5);
   int n = static_cast<int>(rest.size());
   benchmark::Initialize(&n, rest.data());
   benchmark::RunSpecifiedBenchmarks();
