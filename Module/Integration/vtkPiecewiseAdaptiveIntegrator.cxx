@@ -234,6 +234,12 @@ double vtkPiecewiseAdaptiveIntegrator::GetStopAlpha() const
 }
 
 //------------------------------------------------------------------------------
+bool vtkPiecewiseAdaptiveIntegrator::IsClear(double lo, double hi) const
+{
+  return this->Superclass::IsClear(lo, hi) && this->Table && this->Coarse.IsClear(lo, hi);
+}
+
+//------------------------------------------------------------------------------
 void vtkPiecewiseAdaptiveIntegrator::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);

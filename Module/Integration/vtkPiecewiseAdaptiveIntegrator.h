@@ -89,6 +89,10 @@ public:
   /// changes no pixel by more than Tolerance / 4, and Integrate() drops it.
   double GetStopAlpha() const override;
 
+  /// Clear in the built model and in the simplified one Integrate() reads
+  /// (simplification keeps the edges of transparent ranges).
+  bool IsClear(double lo, double hi) const override;
+
   /// Breakpoints of the simplified model in use (single component), for reports.
   int GetNumberOfSimplifiedBreakpoints() const { return this->Coarse.GetNumberOfBreakpoints(); }
 

@@ -30,7 +30,8 @@ constexpr int TileSize = Traversal::DefaultTileSize;
 //------------------------------------------------------------------------------
 vtkIdType vtkPiecewiseImageCaster::Cast(const vtkPiecewiseTetraMesh& mesh,
   const vtkPiecewiseCameraRays& view, const vtkPiecewiseRayTraversal::Scalars& scalars,
-  int scalarType, vtkUnstructuredGridVolumeRayIntegrator* integrator, float* image)
+  int scalarType, vtkUnstructuredGridVolumeRayIntegrator* integrator, const unsigned char* skip,
+  float* image)
 {
   const int ncomp = scalars.NComp;
   const int W = view.W, H = view.H;
@@ -61,6 +62,7 @@ vtkIdType vtkPiecewiseImageCaster::Cast(const vtkPiecewiseTetraMesh& mesh,
   vtkSMPTools::For(
     0, static_cast<vtkIdType>(tilesX) * tilesY, 1, [&](vtkIdType tileBegin, vtkIdType tileEnd) {
       Scratch& s = scratch.Local();
+      s.Walk.Skip = skip;
       if (!s.Lengths)
       {
         s.Lengths = vtkSmartPointer<vtkDoubleArray>::New();
@@ -104,6 +106,10 @@ vtkIdType vtkPiecewiseImageCaster::Cast(const vtkPiecewiseTetraMesh& mesh,
                it != bins.End(static_cast<int>(tile)); ++it)
           {
             const vtkIdType t = *it;
+            if (skip && skip[t])
+            {
+              continue;
+            }
             const int* r = bins.Ranges.data() + 4 * t;
             const int ja = std::max(j0, r[2]), jb = std::min(j1, r[3]);
             const int ia = std::max(i0, r[0]), ib = std::min(i1, r[1]);

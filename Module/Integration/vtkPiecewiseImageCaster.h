@@ -43,12 +43,14 @@ namespace vtkPiecewiseImageCaster
  * tetrahedron) and write premultiplied RGBA, 4 floats per pixel, row j at
  * image + 4 W j, into `image`. `scalars` and `scalarType` (the data type of
  * the scalars' array: the integrator's near and far arrays are of it) feed
- * the integrator, already initialised. Returns the number of segments
- * handed to it.
+ * the integrator, already initialised. The segments of the tetrahedra
+ * `skip` marks (vtkPiecewiseRayTraversal::ClearCells(), or nullptr) are not
+ * handed over: the walks pass through them. Returns the number of segments
+ * handed to the integrator.
  */
 vtkIdType Cast(const vtkPiecewiseTetraMesh& mesh, const vtkPiecewiseCameraRays& view,
   const vtkPiecewiseRayTraversal::Scalars& scalars, int scalarType,
-  vtkUnstructuredGridVolumeRayIntegrator* integrator, float* image);
+  vtkUnstructuredGridVolumeRayIntegrator* integrator, const unsigned char* skip, float* image);
 } // namespace vtkPiecewiseImageCaster
 
 #endif

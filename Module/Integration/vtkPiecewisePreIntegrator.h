@@ -106,6 +106,13 @@ public:
 
   /// KERNEL_PRE_INTEGRATION.
   int GetKernel() const override { return KERNEL_PRE_INTEGRATION; }
+
+  /// False where the tables are used: their interpolation near the edge of
+  /// a transparent range need not give exactly nothing.
+  bool IsClear(double lo, double hi) const override
+  {
+    return !this->HasTables && this->Superclass::IsClear(lo, hi);
+  }
 #ifndef __VTK_WRAP__
   /**
    * Adds the tables and the longest segment they serve; KERNEL_LINEAR when

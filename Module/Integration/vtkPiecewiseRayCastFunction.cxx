@@ -8,6 +8,7 @@
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPiecewiseCameraRays.h"
+#include "vtkPiecewiseRayIntegrator.h"
 #include "vtkPiecewiseRayTraversal.h"
 #include "vtkPiecewiseTetraMesh.h"
 #include "vtkRenderer.h"
@@ -51,6 +52,14 @@ public:
 
   // The camera without its explicit projection matrix, if it has one.
   vtkNew<vtkCamera> DepthCamera;
+
+  // The mapper of the last Initialize(), whose integrator the iterators'
+  // segments go to, and the tetrahedra it adds nothing for (point scalars:
+  // the walks pass through them without returning them).
+  vtkUnstructuredGridVolumeRayCastMapper* Mapper = nullptr;
+  Traversal::ClearCellCache Clear;
+  const unsigned char* Skip = nullptr;
+  bool SkipFound = false; // this render's Skip (found at the first NewIterator())
 
   // The ray parameters of the depths 0 (tStart: the near plane), b0 and b1
   // on the ray of pixel (x, y); false if [t0, t1] is empty.
@@ -135,6 +144,7 @@ void vtkPiecewiseRayCastFunctionIterator::Initialize(int x, int y)
   this->Walk.Tetra = -1;
   const vtkPiecewiseRayCastFunction::vtkInternals* in =
     this->Function ? this->Function->Internals : nullptr;
+  this->Walk.Skip = in ? in->Skip : nullptr;
   if (!in || !in->Valid)
   {
     return;
@@ -258,6 +268,9 @@ void vtkPiecewiseRayCastFunction::Initialize(vtkRenderer* ren, vtkVolume* vol)
     return;
   }
   in.ScalarArray = scalars;
+  in.Mapper = mapper;
+  in.SkipFound = false;
+  in.Skip = nullptr;
   in.CellScalars = cellFlag == 1;
   in.NComp = scalars->GetNumberOfComponents();
   if (in.CellScalars)
@@ -342,6 +355,22 @@ void vtkPiecewiseRayCastFunction::Finalize()
 //------------------------------------------------------------------------------
 vtkUnstructuredGridVolumeRayCastIterator* vtkPiecewiseRayCastFunction::NewIterator()
 {
+  // VTK's mapper initialises its integrator after this function and before
+  // it asks for the iterators (on the main thread): the first one of a
+  // render learns from the integrator which cells it adds nothing for.
+  vtkInternals& in = *this->Internals;
+  if (in.Valid && !in.SkipFound)
+  {
+    in.SkipFound = true;
+    auto* piecewise = vtkPiecewiseRayIntegrator::SafeDownCast(in.Mapper->GetRayIntegrator());
+    if (piecewise && !in.CellScalars)
+    {
+      Traversal::Scalars source;
+      source.Values = in.Values.data();
+      source.NComp = in.NComp;
+      in.Skip = in.Clear.Get(in.Tetrahedra, source, in.ScalarArray, *piecewise);
+    }
+  }
   vtkPiecewiseRayCastFunctionIterator* it = vtkPiecewiseRayCastFunctionIterator::New();
   it->SetFunction(this);
   return it;

@@ -15,6 +15,7 @@
 #include "vtkPiecewiseCameraRays.h"
 #include "vtkPiecewiseImageCaster.h"
 #include "vtkPiecewiseLinearIntegrator.h"
+#include "vtkPiecewiseRayIntegrator.h"
 #include "vtkPiecewiseRayTraversal.h"
 #include "vtkPiecewiseTetraMesh.h"
 #include "vtkPointData.h"
@@ -92,6 +93,9 @@ public:
     this->Mapper->SetInputData(this->MapperInput);
     this->Volume->SetMapper(this->Mapper);
   }
+
+  // The tetrahedra the integrator adds nothing for.
+  vtkPiecewiseRayTraversal::ClearCellCache Clear;
 };
 
 vtkStandardNewMacro(vtkPiecewiseRayCastImageFilter);
@@ -284,8 +288,15 @@ int vtkPiecewiseRayCastImageFilter::RequestData(
   source.Cells = cellScalars;
   source.Round = scalarType != VTK_FLOAT && scalarType != VTK_DOUBLE;
 
-  this->NumberOfSegments =
-    vtkPiecewiseImageCaster::Cast(mesh, view, source, scalarType, integrator, rgba->GetPointer(0));
+  // The cells the integrator would add nothing for: walked through, not
+  // integrated. Kept while the mesh, the scalars and the model stay.
+  const unsigned char* skip = nullptr;
+  if (vtkPiecewiseRayIntegrator* piecewise = vtkPiecewiseRayIntegrator::SafeDownCast(integrator))
+  {
+    skip = in.Clear.Get(mesh, source, scalars, *piecewise);
+  }
+  this->NumberOfSegments = vtkPiecewiseImageCaster::Cast(
+    mesh, view, source, scalarType, integrator, skip, rgba->GetPointer(0));
   return 1;
 }
 

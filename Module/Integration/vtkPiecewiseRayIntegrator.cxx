@@ -425,3 +425,12 @@ double vtkPiecewiseRayIntegrator::GetStopAlpha() const
 {
   return vtkPiecewiseDetail::OpaqueAlpha;
 }
+
+//------------------------------------------------------------------------------
+bool vtkPiecewiseRayIntegrator::IsClear(double lo, double hi) const
+{
+  // One component: Integrate() reads Functions[0] alone and cuts its
+  // segments into that model's pieces, which add nothing where tau = 0.
+  return this->Valid && this->DataLayout == SINGLE && this->NumberOfComponents == 1 &&
+    !this->Functions.empty() && this->Functions[0].IsClear(lo, hi);
+}

@@ -116,6 +116,17 @@ public:
   virtual double GetStopAlpha() const;
 
   /**
+   * True when Integrate() adds exactly nothing, bit for bit, for every
+   * segment of one-component scalars whose two ends lie in [lo, hi],
+   * whatever its length: the model's attenuation is 0 there. Ray casters
+   * skip the cells whose scalars all lie in such a range
+   * (vtkPiecewiseRayCastImageFilter). False when the integrator cannot
+   * promise it (more than one component, an invalid Initialize(), full
+   * pre-integration's tables). Valid once Initialize() has run.
+   */
+  virtual bool IsClear(double lo, double hi) const;
+
+  /**
    * The last error or warning this integrator reported, prefixed "error: "
    * or "warning: " ("" when Initialize() reported none). Kept also when VTK's
    * messages are not displayed (vtkObject::GlobalWarningDisplayOff(), which

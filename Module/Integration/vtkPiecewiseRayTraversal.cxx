@@ -9,10 +9,14 @@
 #include "vtkFloatArray.h"
 #include "vtkIdList.h"
 #include "vtkPiecewiseCameraRays.h"
+#include "vtkPiecewiseRayIntegrator.h"
 #include "vtkPiecewiseTetraMesh.h"
+#include "vtkPiecewiseTransferFunction.h"
 #include "vtkSMPTools.h"
 
 #include <algorithm>
+#include <atomic>
+#include <cfloat>
 #include <cmath>
 #include <cstdint>
 #include <type_traits>
@@ -606,7 +610,11 @@ int WalkSegments(const vtkPiecewiseTetraMesh& mesh, Walk& walk, int count, RaySe
     // A carried step enters through the last step's exit hit (walk.Exits),
     // which that step stored last unless its crossing was reversed.
     const bool shared = walk.Steps > 1 && c.First == last;
-    if (Emit(*c.First, *c.Second, t, walk.TMin, walk.TMax, out, shared))
+    if (walk.Skip && walk.Skip[t])
+    {
+      last = nullptr; // the next segment stores its entry hit itself
+    }
+    else if (Emit(*c.First, *c.Second, t, walk.TMin, walk.TMax, out, shared))
     {
       last = c.Second;
       ++n;
@@ -626,6 +634,93 @@ int WalkSegments(const vtkPiecewiseTetraMesh& mesh, Walk& walk, int count, RaySe
     walk.Carry = mesh.GetNeighborCarry(t, c.ExitFace);
   }
   return n;
+}
+
+//------------------------------------------------------------------------------
+vtkIdType ClearCells(const vtkPiecewiseTetraMesh& mesh, const Scalars& scalars,
+  const vtkPiecewiseRayIntegrator& integrator, std::vector<unsigned char>& clear)
+{
+  const vtkIdType nt = mesh.GetNumberOfTetrahedra();
+  clear.clear();
+  if (scalars.NComp != 1 || !scalars.Values || nt == 0)
+  {
+    return 0;
+  }
+  clear.assign(static_cast<size_t>(nt), 0);
+  const double* v = scalars.Values;
+  const vtkIdType* tetra = mesh.GetTetra();
+  const vtkIdType* cell = mesh.GetTetraCell();
+  std::atomic<vtkIdType> count(0);
+  vtkSMPTools::For(0, nt, [&](vtkIdType begin, vtkIdType end) {
+    vtkIdType n = 0;
+    for (vtkIdType t = begin; t < end; ++t)
+    {
+      double lo, hi;
+      if (scalars.Cells)
+      {
+        lo = hi = v[cell[t]];
+      }
+      else
+      {
+        const vtkIdType* p = tetra + 4 * t;
+        const double a = v[p[0]], b = v[p[1]], c = v[p[2]], d = v[p[3]];
+        // Infinite or NaN scalars are Integrate()'s to sanitize or report
+        // (std::min and std::max could drop a NaN: tested first).
+        if (!(std::abs(a) <= DBL_MAX && std::abs(b) <= DBL_MAX && std::abs(c) <= DBL_MAX &&
+              std::abs(d) <= DBL_MAX))
+        {
+          continue;
+        }
+        lo = std::min(std::min(a, b), std::min(c, d));
+        hi = std::max(std::max(a, b), std::max(c, d));
+      }
+      if (!(std::abs(lo) <= DBL_MAX))
+      {
+        continue; // a cell's infinite or NaN scalar
+      }
+      const double margin = std::ldexp(std::max(std::abs(lo), std::abs(hi)), -40);
+      if (integrator.IsClear(lo - margin, hi + margin))
+      {
+        clear[t] = 1;
+        ++n;
+      }
+    }
+    count += n;
+  });
+  if (count == 0)
+  {
+    clear.clear();
+  }
+  return count;
+}
+
+//------------------------------------------------------------------------------
+bool ClearCellCache::Key::operator==(const Key& o) const
+{
+  return this->Build == o.Build && this->Array == o.Array && this->ArrayTime == o.ArrayTime &&
+    this->Cells == o.Cells && this->Integrator == o.Integrator &&
+    this->IntegratorTime == o.IntegratorTime && this->Model == o.Model;
+}
+
+//------------------------------------------------------------------------------
+const unsigned char* ClearCellCache::Get(const vtkPiecewiseTetraMesh& mesh,
+  const Scalars& scalars, vtkDataArray* array, vtkPiecewiseRayIntegrator& integrator)
+{
+  const vtkPiecewiseTransferFunction* model = integrator.GetTransferFunctionModel(0);
+  Key key;
+  key.Build = mesh.GetNumberOfTetrahedralizations();
+  key.Array = array;
+  key.ArrayTime = array ? array->GetMTime() : 0;
+  key.Cells = scalars.Cells;
+  key.Integrator = &integrator;
+  key.IntegratorTime = integrator.GetMTime();
+  key.Model = model ? model->GetVersion() : 0;
+  if (!(key == this->For))
+  {
+    ClearCells(mesh, scalars, integrator, this->Clear);
+    this->For = key;
+  }
+  return this->Clear.empty() ? nullptr : this->Clear.data();
 }
 
 //------------------------------------------------------------------------------

@@ -42,6 +42,7 @@ class vtkDataArray;
 class vtkDoubleArray;
 class vtkIdList;
 class vtkPiecewiseCameraRays;
+class vtkPiecewiseRayIntegrator;
 class vtkPiecewiseTetraMesh;
 
 namespace vtkPiecewiseRayTraversal
@@ -184,6 +185,9 @@ struct Walk
   FaceHit Exits[2];        // the exit hit of each (the next cell's entry)
   int Current = 0;         // Cells[Current]: the cell last stepped through
   std::uint32_t Carry = 0; // GetNeighborCarry from it to the current tetrahedron
+  /// Per tetrahedron, non-zero where its segments are walked through but
+  /// not returned (ClearCells()); nullptr: all are returned.
+  const unsigned char* Skip = nullptr;
 };
 
 /**
@@ -202,7 +206,8 @@ bool InFrontOf(const vtkPiecewiseTetraMesh& mesh, const vtkPiecewiseCameraRays& 
   double startZ);
 
 /// The next (up to) `count` segments of the walk, front to back, in `out`
-/// (cleared first); 0 at the end of the ray.
+/// (cleared first), leaving out those of the tetrahedra walk.Skip marks; 0
+/// at the end of the ray.
 int WalkSegments(const vtkPiecewiseTetraMesh& mesh, Walk& walk, int count, RaySegments& out);
 
 /// Where the scalars of Fill() come from.
@@ -216,6 +221,46 @@ struct Scalars
 
 /// All tuples of `array` as doubles (in parallel).
 void ToDoubles(vtkDataArray* array, std::vector<double>& values);
+
+/**
+ * Per tetrahedron of `mesh`, 1 where `integrator` adds exactly nothing for
+ * any segment inside it, else 0: one-component scalars whose range over the
+ * tetrahedron (its four points' values, or its cell's) the integrator's
+ * model calls clear (vtkPiecewiseRayIntegrator::IsClear). Scalars
+ * interpolated in a tetrahedron stay within that range; the range is
+ * widened by 2^-40 of its magnitude for the rounding of the interpolation.
+ * Returns the number of clear tetrahedra; `clear` is emptied when there
+ * are none or the integrator cannot say.
+ */
+vtkIdType ClearCells(const vtkPiecewiseTetraMesh& mesh, const Scalars& scalars,
+  const vtkPiecewiseRayIntegrator& integrator, std::vector<unsigned char>& clear);
+
+/// ClearCells() kept while what it was found from stays: the mesh's
+/// tetrahedralisation, the scalars (array, MTime, per point or cell), the
+/// integrator, its MTime (its settings) and its model's version (the
+/// property's functions). Camera motion alone recomputes nothing.
+class ClearCellCache
+{
+public:
+  /// The flags for Walk::Skip, or nullptr when no tetrahedron is clear.
+  const unsigned char* Get(const vtkPiecewiseTetraMesh& mesh, const Scalars& scalars,
+    vtkDataArray* array, vtkPiecewiseRayIntegrator& integrator);
+
+private:
+  struct Key
+  {
+    vtkIdType Build = -1;
+    const vtkDataArray* Array = nullptr;
+    vtkMTimeType ArrayTime = 0;
+    bool Cells = false;
+    const vtkPiecewiseRayIntegrator* Integrator = nullptr;
+    vtkMTimeType IntegratorTime = 0;
+    unsigned long long Model = 0;
+    bool operator==(const Key& o) const;
+  };
+  Key For;
+  std::vector<unsigned char> Clear;
+};
 
 /**
  * Write segments [first, first + count) of `ray` into the integrator's

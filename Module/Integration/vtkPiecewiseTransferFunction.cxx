@@ -632,6 +632,33 @@ void vtkPiecewiseTransferFunction::BuildIntegrals()
 }
 
 //------------------------------------------------------------------------------
+bool vtkPiecewiseTransferFunction::IsClear(double lo, double hi) const
+{
+  if (!(lo <= hi))
+  {
+    return false;
+  }
+  if (this->Transparent)
+  {
+    return true; // ForEachPiece() makes no pieces at all
+  }
+  // The intervals from lo's up to the one holding hi, each tau = 0 on it
+  // (its pieces' ends, Left and Right included, then have tau = 0).
+  for (int j = this->Locate(lo);; ++j)
+  {
+    const Interval& iv = this->P[j + 1];
+    if (!iv.Clear)
+    {
+      return false;
+    }
+    if (hi <= iv.Hi)
+    {
+      return true;
+    }
+  }
+}
+
+//------------------------------------------------------------------------------
 double vtkPiecewiseTransferFunction::GetMaximumLuminance() const
 {
   double m = 0.0;

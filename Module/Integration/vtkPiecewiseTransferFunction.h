@@ -124,6 +124,14 @@ public:
   /// Largest luminance channel anywhere.
   double GetMaximumLuminance() const;
 
+  /**
+   * True when tau is 0 on all of [lo, hi] (NaN or lo > hi: false): every
+   * piece ForEachPiece() makes of a segment whose scalars stay within it has
+   * zero attenuation at both ends, so emits and absorbs exactly nothing.
+   * Ray casters use it to skip such segments (vtkPiecewiseRayIntegrator::IsClear).
+   */
+  bool IsClear(double lo, double hi) const;
+
   /// Largest deviation from VTK's evaluation found after Build(), in the
   /// tolerance's units, probed in the middle of every interval.
   double GetMeasuredDeviation() const { return this->MeasuredDeviation; }

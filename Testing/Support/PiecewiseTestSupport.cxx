@@ -7,7 +7,9 @@
 #include "vtkCamera.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
+#include "vtkDoubleArray.h"
 #include "vtkNew.h"
+#include "vtkObjectFactory.h"
 #include "vtkPiecewiseRayCastImageFilter.h"
 #include "vtkPiecewiseRayIntegrator.h"
 #include "vtkPointData.h"
@@ -136,5 +138,24 @@ std::vector<float> FloatImage(vtkDataSet* data, vtkVolumeProperty* property, vtk
   auto* rgba = vtkFloatArray::SafeDownCast(filter->GetOutput()->GetPointData()->GetArray("RGBA"));
   return rgba ? std::vector<float>(rgba->GetPointer(0), rgba->GetPointer(0) + rgba->GetNumberOfValues())
               : std::vector<float>();
+}
+} // namespace PiecewiseTest
+
+namespace PiecewiseTest
+{
+vtkStandardNewMacro(ForwardingIntegrator);
+
+//------------------------------------------------------------------------------
+void ForwardingIntegrator::Initialize(vtkVolume* volume, vtkDataArray* scalars)
+{
+  this->Inner->Initialize(volume, scalars);
+}
+
+//------------------------------------------------------------------------------
+void ForwardingIntegrator::Integrate(
+  vtkDoubleArray* lengths, vtkDataArray* nearScalars, vtkDataArray* farScalars, float color[4])
+{
+  this->Segments += lengths->GetNumberOfTuples();
+  this->Inner->Integrate(lengths, nearScalars, farScalars, color);
 }
 } // namespace PiecewiseTest

@@ -9,14 +9,17 @@
  * since ctest fails a test whose output has "ERROR: "; the class is
  * PiecewiseScene::MessageCounter, the one the tools and the atlas use. Also
  * the baseline images' view and window, the optional real datasets'
- * directory, every registered integrator and the float filter's image.
+ * directory, every registered integrator, the float filter's image and an
+ * integrator that hides another from the casters.
  */
 #ifndef PiecewiseTestSupport_h
 #define PiecewiseTestSupport_h
 
 #include "PiecewiseScene.h"
 #include "vtkSmartPointer.h"
+#include "vtkUnstructuredGridVolumeRayIntegrator.h" // For ForwardingIntegrator
 
+#include <atomic>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -87,6 +90,24 @@ std::vector<float> FloatImage(vtkDataSet* data, vtkVolumeProperty* property, vtk
 /// Counts the events it observes (vtkCommand::ErrorEvent, WarningEvent, ...)
 /// and keeps the first message.
 using EventCounter = PiecewiseScene::MessageCounter;
+
+/**
+ * An integrator that hides another from the ray casters: Initialize() and
+ * Integrate() forwarded to Inner, counting the segments handed over. The
+ * casters then see no vtkPiecewiseRayIntegrator, so they skip no cells and
+ * stop no walk early: the reference for what those shortcuts must not change.
+ */
+class ForwardingIntegrator : public vtkUnstructuredGridVolumeRayIntegrator
+{
+public:
+  static ForwardingIntegrator* New();
+  vtkTypeMacro(ForwardingIntegrator, vtkUnstructuredGridVolumeRayIntegrator);
+  void Initialize(vtkVolume* volume, vtkDataArray* scalars) override;
+  void Integrate(vtkDoubleArray* lengths, vtkDataArray* nearScalars, vtkDataArray* farScalars,
+    float color[4]) override;
+  vtkSmartPointer<vtkUnstructuredGridVolumeRayIntegrator> Inner;
+  std::atomic<long long> Segments{ 0 };
+};
 } // namespace PiecewiseTest
 
 #endif

@@ -25,6 +25,9 @@
 #include "vtkMath.h"
 #include "vtkMatrix4x4.h"
 #include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPiecewiseAdaptiveIntegrator.h"
+#include "vtkPiecewiseFunction.h"
 #include "vtkPiecewiseLinearIntegrator.h"
 #include "vtkPiecewiseRayCastFunction.h"
 #include "vtkPiecewiseSceneSource.h"
@@ -46,6 +49,7 @@
 #include "vtkPiecewiseRayCastImageFilter.h"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -361,6 +365,58 @@ void TestCellScalars()
   Check(scene.Events->Count == 0, "cell scalars: no error or warning");
 }
 
+// 3c. The cells the mapper's Piecewise integrator adds nothing for (opacity
+// 0 below 0.1) are walked through, not returned: the window is the one the
+// same integrator gives hidden from the function, bit for bit, with fewer
+// segments; after the opacity changes, none is skipped.
+class CountingAdaptive : public vtkPiecewiseAdaptiveIntegrator
+{
+public:
+  static CountingAdaptive* New();
+  vtkTypeMacro(CountingAdaptive, vtkPiecewiseAdaptiveIntegrator);
+  void Integrate(vtkDoubleArray* lengths, vtkDataArray* nearScalars, vtkDataArray* farScalars,
+    float color[4]) override
+  {
+    this->Segments += lengths->GetNumberOfTuples();
+    this->Superclass::Integrate(lengths, nearScalars, farScalars, color);
+  }
+  std::atomic<long long> Segments{ 0 };
+};
+vtkStandardNewMacro(CountingAdaptive);
+
+void TestClearCells()
+{
+  GeneratedScene generated(8);
+  vtkNew<vtkPiecewiseRayCastFunction> function;
+  Scene scene(generated, 96, function);
+  vtkNew<CountingAdaptive> adaptive;
+  vtkNew<PiecewiseTest::ForwardingIntegrator> hidden;
+  hidden->Inner = adaptive;
+  for (int round = 0; round < 2; ++round)
+  {
+    if (round == 1)
+    {
+      generated.Property->GetScalarOpacity()->AddPoint(0.0, 0.3);
+    }
+    scene.Mapper->SetRayIntegrator(adaptive);
+    adaptive->Segments = 0;
+    const std::vector<float> skipped = scene.Render();
+    const long long fewer = adaptive->Segments;
+    scene.Mapper->SetRayIntegrator(hidden);
+    adaptive->Segments = 0;
+    const std::vector<float> all = scene.Render();
+    const long long every = adaptive->Segments;
+    const std::string what = round ? "opacity everywhere" : "opacity 0 below 0.1";
+    std::cout << what << ": " << fewer << " of " << every << " segments handed over\n";
+    Check(!all.empty() && all.size() == skipped.size() &&
+        std::memcmp(all.data(), skipped.data(), 4 * all.size()) == 0,
+      what + ": the same window with and without the clear cells");
+    Check(round ? fewer == every : fewer > 0 && fewer < every,
+      what + ": " + std::to_string(fewer) + " of " + std::to_string(every) + " segments");
+  }
+  Check(scene.Events->Count == 0, "clear cells: no error or warning");
+}
+
 //------------------------------------------------------------------------------
 // 4. Hexahedra: tetrahedralised once, silently, and rendered like the filter.
 void TestHexahedra()
@@ -651,6 +707,7 @@ int TestPiecewiseRayCastFunction(int argc, char* argv[])
   TestAgainstFilter();
   TestExplicitProjection();
   TestCellScalars();
+  TestClearCells();
   TestHexahedra();
   TestIntermixed();
   if (baseline == vtkRegressionTester::NOT_RUN)

@@ -1,7 +1,8 @@
 // Tests of vtkPiecewiseRayCastImageFilter on generated data: equality with
 // segments computed independently, watertightness on rays through edges and
 // vertices, a camera inside the mesh, a non-convex mesh, cell scalars, array
-// selection, bad input, determinism across runs and thread counts.
+// selection, bad input, the cells skipped where the model is clear,
+// determinism across runs and thread counts.
 #include "PiecewiseConstantScene.h"
 #include "PiecewiseTestSupport.h"
 #include "vtkUnstructuredGridVolumeRayIntegrator.h"
@@ -14,11 +15,14 @@
 #include "vtkImageData.h"
 #include "vtkMatrix4x4.h"
 #include "vtkNew.h"
+#include "vtkPiecewiseFunction.h"
 #include "vtkPiecewiseAdaptiveIntegrator.h"
 #include "vtkPiecewiseLinearIntegrator.h"
 #include "vtkPiecewiseRayCastImageFilter.h"
+#include "vtkPiecewiseRayIntegrator.h"
 #include "vtkPiecewiseSceneSource.h"
 #include "vtkPointData.h"
+#include "vtkPointDataToCellData.h"
 #include "vtkPoints.h"
 #include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"
@@ -740,6 +744,89 @@ void TestInputs()
   Check(allZero(img, 12) && errors->Count == 3, "missing input: error and zero image");
 }
 
+// 5b. The tetrahedra whose scalars all lie where the opacity is 0 add
+// nothing (vtkPiecewiseRayIntegrator::IsClear): the filter walks through
+// them without handing them over. The image must be the one the same
+// integrator gives when the filter cannot skip them, bit for bit, for every
+// integrator, through the walk (eye outside) and the binned path (eye
+// inside), point and cell scalars, and again after the opacity changes (the
+// skipped cells are kept per model).
+void TestClearCells()
+{
+  vtkNew<vtkPiecewiseSceneSource> scene;
+  scene->SetResolution(8);
+  vtkNew<vtkPointDataToCellData> toCells;
+  toCells->SetInputConnection(scene->GetOutputPort());
+  vtkNew<vtkVolumeProperty> property;
+  vtkPiecewiseSceneSource::ConfigureProperty(property); // opacity 0 below 0.1
+  vtkNew<vtkCamera> camera;
+  vtkNew<vtkPiecewiseRayCastImageFilter> filter;
+  filter->SetCamera(camera);
+  filter->SetVolumeProperty(property);
+  filter->SetImageSize(48, 40);
+  // The reference: the same integrator behind one the filter cannot see into.
+  vtkNew<PiecewiseTest::ForwardingIntegrator> forward;
+  auto same = [](const std::vector<float>& a, const std::vector<float>& b) {
+    return !a.empty() && a.size() == b.size() && std::memcmp(a.data(), b.data(), 4 * a.size()) == 0;
+  };
+  const double eyes[2][3] = { { 3.0, 2.0, 4.0 }, { 0.1, -0.2, 0.3 } };
+  for (int cells = 0; cells < 2; ++cells)
+  {
+    filter->SetInputConnection(cells ? toCells->GetOutputPort() : scene->GetOutputPort());
+    for (int e = 0; e < 2; ++e)
+    {
+      camera->SetPosition(eyes[e][0], eyes[e][1], eyes[e][2]);
+      camera->SetFocalPoint(e ? 0.5 : 0.0, 0.0, e ? -0.5 : 0.0);
+      camera->SetViewUp(0, 1, 0);
+      camera->SetViewAngle(e ? 80 : 30);
+      const std::string where = std::string(cells ? "cell" : "point") + " scalars, eye " +
+        (e ? "inside" : "outside");
+      for (int k = 0; k < vtkPiecewiseRayIntegrator::GetNumberOfIntegratorNames(); ++k)
+      {
+        const char* name = vtkPiecewiseRayIntegrator::GetIntegratorName(k);
+        vtkSmartPointer<vtkPiecewiseRayIntegrator> integrator =
+          vtkSmartPointer<vtkPiecewiseRayIntegrator>::Take(
+            vtkPiecewiseRayIntegrator::NewByName(name));
+        forward->Inner = integrator;
+        filter->SetRayIntegrator(forward);
+        const std::vector<float> all = Render(filter);
+        const vtkIdType allSegments = filter->GetNumberOfSegments();
+        filter->SetRayIntegrator(integrator);
+        const std::vector<float> skipped = Render(filter);
+        const vtkIdType fewer = filter->GetNumberOfSegments();
+        // Full pre-integration's tables are not promised to give exactly 0.
+        const bool skips = integrator->IsClear(0.0, 0.05);
+        Check(same(all, skipped),
+          where + ", " + name + ": the same image with and without the clear cells");
+        Check(skips == (std::strcmp(name, "Pre") != 0),
+          where + ", " + name + ": says its model is clear below 0.1 unless tabulated");
+        Check(skips ? fewer < allSegments && fewer > 0 : fewer == allSegments,
+          where + ", " + name + ": " + std::to_string(fewer) + " of " +
+            std::to_string(allSegments) + " segments handed over");
+      }
+    }
+  }
+  // Opacity everywhere: nothing is clear any more, and the image follows.
+  filter->SetInputConnection(scene->GetOutputPort());
+  camera->SetPosition(3.0, 2.0, 4.0);
+  camera->SetFocalPoint(0.0, 0.0, 0.0);
+  camera->SetViewAngle(30);
+  vtkNew<vtkPiecewiseAdaptiveIntegrator> adaptive;
+  filter->SetRayIntegrator(adaptive);
+  const std::vector<float> before = Render(filter);
+  const vtkIdType beforeSegments = filter->GetNumberOfSegments();
+  property->GetScalarOpacity()->AddPoint(0.0, 0.3);
+  const std::vector<float> after = Render(filter);
+  const vtkIdType afterSegments = filter->GetNumberOfSegments();
+  forward->Inner = adaptive;
+  filter->SetRayIntegrator(forward);
+  const std::vector<float> reference = Render(filter);
+  Check(same(after, reference) && !same(before, after) &&
+      afterSegments == filter->GetNumberOfSegments() && beforeSegments < afterSegments,
+    "after the opacity changes, no cell is skipped and the image is the unskipped one (" +
+      std::to_string(beforeSegments) + " then " + std::to_string(afterSegments) + " segments)");
+}
+
 // 6. Determinism across runs and thread counts; timing of the default scene.
 void TestDeterminism(int repeats)
 {
@@ -808,6 +895,7 @@ int TestPiecewiseRayCastImageFilter(int argc, char* argv[])
   TestEarlyStop();
   TestCellTypes();
   TestInputs();
+  TestClearCells();
   TestDeterminism(repeats);
   return PiecewiseTest::Result();
 }

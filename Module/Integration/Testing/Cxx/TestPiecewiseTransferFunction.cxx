@@ -69,6 +69,35 @@ int TestPiecewiseTransferFunction(int, char*[])
   Check(d1 < 1e-14, "linear RGB model is exact, deviation " + std::to_string(d1));
   Check(std::abs(model.GetMaximumTau() - 0.5) < 1e-15, "max tau = 1 / unit distance 2");
 
+  // 1b. Clear ranges: opacity 0 below its first node 0.2, across the colour
+  // node at 0; a range ending on 0.2 is clear, one reaching past it is not,
+  // and every piece ForEachPiece() makes in a clear range has tau 0 at both
+  // ends.
+  Check(model.IsClear(-1.0, 0.2) && model.IsClear(0.0, 0.0) && model.IsClear(-HUGE_VAL, 0.1),
+    "IsClear: below the first opacity node, across the colour node at 0");
+  Check(!model.IsClear(-1.0, std::nextafter(0.2, 1.0)) && !model.IsClear(0.3, 0.4) &&
+      !model.IsClear(0.95, HUGE_VAL) && !model.IsClear(0.1, 0.05) &&
+      !model.IsClear(std::nan(""), 0.1),
+    "IsClear: not past 0.2, not where tau > 0, not for lo > hi or NaN");
+  {
+    bool zero = true;
+    int pieces = 0;
+    for (double sf = -1.0; sf <= 0.2; sf += 0.0625)
+    {
+      for (double sb = -1.0; sb <= 0.2; sb += 0.0625)
+      {
+        model.ForEachPiece(sf, sb, 1.0,
+          [&](double, const vtkPiecewiseTransferFunction::Value& f,
+            const vtkPiecewiseTransferFunction::Value& b) {
+            zero = zero && f.Tau == 0.0 && b.Tau == 0.0;
+            ++pieces;
+          });
+      }
+    }
+    Check(zero && pieces > 0,
+      "IsClear: the " + std::to_string(pieces) + " pieces within [-1, 0.2] have tau 0");
+  }
+
   // 2. Piece splitting: lengths add up, the ends match the model, both ways.
   for (int dir = 0; dir < 2; ++dir)
   {
