@@ -37,7 +37,12 @@
  *   the mapper asks (it stops at alpha 0.99), in batches of 128 segments
  *   that double up to 1 024 (resuming a walk costs far more than its
  *   segments). The iterators' MaxNumberOfIntersections defaults to 1 024 and
- *   caps the batches.
+ *   caps the batches. When the mapper's integrator is a Piecewise one and
+ *   the scalars are per point, the cells whose scalar range its model calls
+ *   clear (vtkPiecewiseRayIntegrator::IsClear(): opacity 0, nothing to add)
+ *   are walked through but not returned; they are found when the mapper
+ *   asks for its first iterator of a render (after it initialised the
+ *   integrator) and kept while the mesh, scalars and model stay.
  * - Threads: Initialize() (on the mapper's thread) transforms and bins the
  *   boundary tetrahedra (and those cut by the near plane) by their projected
  *   pixel boxes into tiles; then the function is read-only, and each of the

@@ -55,10 +55,17 @@
  * each tile intersects its listed tetrahedra with the rays of the pixels
  * their box covers, and per pixel the segments (clipped to t >= 0) are
  * sorted by entry depth (ties by exit depth, then cell). Both give the same
- * segments. They are handed to the integrator front to back in batches of at
- * most 32, the colour accumulated in front carried from batch to batch, until
- * the pixel is opaque (a walk then stops). Empty space between segments
- * (non-convex meshes, holes) contributes nothing.
+ * segments. They are handed to the integrator front to back in batches (a
+ * walk's of 128 segments, doubling up to 1024; the sorted segments 32 at a
+ * time), the colour accumulated in front carried from batch to batch, until
+ * the integrator's stop alpha (vtkPiecewiseRayIntegrator::GetStopAlpha(),
+ * else 1). Empty space between segments (non-convex meshes, holes)
+ * contributes nothing. With a Piecewise integrator and one-component
+ * scalars, the tetrahedra whose scalar range its model calls clear
+ * (opacity 0 there: vtkPiecewiseRayIntegrator::IsClear()) are walked
+ * through but not handed over, since it would add exactly nothing for them:
+ * the same image, fewer segments (NumberOfSegments counts those handed
+ * over).
  *
  * Threading. RequestData calls the integrator's Initialize() once on the
  * calling thread (with an internal vtkVolume holding the property and no
@@ -130,7 +137,8 @@ public:
   vtkGetObjectMacro(RayIntegrator, vtkUnstructuredGridVolumeRayIntegrator);
   ///@}
 
-  /// Segments handed to the integrator by the last update (all pixels).
+  /// Segments handed to the integrator by the last update (all pixels;
+  /// not those of the clear tetrahedra).
   vtkGetMacro(NumberOfSegments, vtkIdType);
 
   /// Non-degenerate tetrahedra of the last update's input.
