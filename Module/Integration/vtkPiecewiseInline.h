@@ -30,11 +30,22 @@
 /**
  * max(x, 0), and 0 for NaN, without a branch: GCC compiles x > 0 ? x : 0
  * (and std::max against the constant) to a compare and a jump, one per
- * clamped value, where maxsd has exactly these semantics.
+ * clamped value, where maxsd has exactly these semantics (the second
+ * operand, 0, when x is NaN or x <= 0). The intrinsics cost two moves more
+ * a value (_mm_set_sd clears the upper lane): with GCC or Clang on x86-64,
+ * the one instruction itself.
  */
 inline double vtkPiecewiseNonNegative(double x)
 {
-#if defined(__SSE2__)
+#if defined(__GNUC__) && defined(__x86_64__) && defined(__AVX__)
+  const double zero = 0.0;
+  __asm__("vmaxsd %1, %0, %0" : "+x"(x) : "x"(zero));
+  return x;
+#elif defined(__GNUC__) && defined(__x86_64__)
+  const double zero = 0.0;
+  __asm__("maxsd %1, %0" : "+x"(x) : "x"(zero));
+  return x;
+#elif defined(__SSE2__)
   return _mm_cvtsd_f64(_mm_max_sd(_mm_set_sd(x), _mm_setzero_pd()));
 #else
   return x > 0.0 ? x : 0.0;
