@@ -54,8 +54,8 @@ public:
   vtkNew<vtkCamera> DepthCamera;
 
   // The mapper of the last Initialize(), whose integrator the iterators'
-  // segments go to, and the tetrahedra it adds nothing for (point scalars:
-  // the walks pass through them without returning them).
+  // segments go to, and the tetrahedra it adds nothing for (the walks pass
+  // through them without returning them).
   vtkUnstructuredGridVolumeRayCastMapper* Mapper = nullptr;
   Traversal::ClearCellCache Clear;
   const unsigned char* Skip = nullptr;
@@ -363,11 +363,18 @@ vtkUnstructuredGridVolumeRayCastIterator* vtkPiecewiseRayCastFunction::NewIterat
   {
     in.SkipFound = true;
     auto* piecewise = vtkPiecewiseRayIntegrator::SafeDownCast(in.Mapper->GetRayIntegrator());
-    if (piecewise && !in.CellScalars)
+    if (piecewise)
     {
+      if (in.CellScalars)
+      {
+        // The iterators hand over cell ids only (the mapper looks the
+        // scalars up): the values are for the clear cells alone.
+        Traversal::ToDoubles(in.ScalarArray, in.Values);
+      }
       Traversal::Scalars source;
       source.Values = in.Values.data();
       source.NComp = in.NComp;
+      source.Cells = in.CellScalars;
       in.Skip = in.Clear.Get(in.Tetrahedra, source, in.ScalarArray, *piecewise);
     }
   }

@@ -38,8 +38,8 @@
  *   that double up to 1 024 (resuming a walk costs far more than its
  *   segments). The iterators' MaxNumberOfIntersections defaults to 1 024 and
  *   caps the batches. When the mapper's integrator is a Piecewise one and
- *   the scalars are per point, the cells whose scalar range its model calls
- *   clear (vtkPiecewiseRayIntegrator::IsClear(): opacity 0, nothing to add)
+ *   the scalars have one component, the cells whose scalar range its model
+ *   calls clear (vtkPiecewiseRayIntegrator::IsClear(): opacity 0, nothing to add)
  *   are walked through but not returned; they are found when the mapper
  *   asks for its first iterator of a render (after it initialised the
  *   integrator) and kept while the mesh, scalars and model stay.

@@ -368,7 +368,8 @@ void TestCellScalars()
 // 3c. The cells the mapper's Piecewise integrator adds nothing for (opacity
 // 0 below 0.1) are walked through, not returned: the window is the one the
 // same integrator gives hidden from the function, bit for bit, with fewer
-// segments; after the opacity changes, none is skipped.
+// segments; after the opacity changes, none is skipped. Point and cell
+// scalars.
 class CountingAdaptive : public vtkPiecewiseAdaptiveIntegrator
 {
 public:
@@ -384,9 +385,9 @@ public:
 };
 vtkStandardNewMacro(CountingAdaptive);
 
-void TestClearCells()
+void TestClearCells(bool cellScalars)
 {
-  GeneratedScene generated(8);
+  GeneratedScene generated(8, cellScalars);
   vtkNew<vtkPiecewiseRayCastFunction> function;
   Scene scene(generated, 96, function);
   vtkNew<CountingAdaptive> adaptive;
@@ -406,7 +407,8 @@ void TestClearCells()
     adaptive->Segments = 0;
     const std::vector<float> all = scene.Render();
     const long long every = adaptive->Segments;
-    const std::string what = round ? "opacity everywhere" : "opacity 0 below 0.1";
+    const std::string what = std::string(cellScalars ? "cell scalars, " : "point scalars, ") +
+      (round ? "opacity everywhere" : "opacity 0 below 0.1");
     std::cout << what << ": " << fewer << " of " << every << " segments handed over\n";
     Check(!all.empty() && all.size() == skipped.size() &&
         std::memcmp(all.data(), skipped.data(), 4 * all.size()) == 0,
@@ -707,7 +709,8 @@ int TestPiecewiseRayCastFunction(int argc, char* argv[])
   TestAgainstFilter();
   TestExplicitProjection();
   TestCellScalars();
-  TestClearCells();
+  TestClearCells(false);
+  TestClearCells(true);
   TestHexahedra();
   TestIntermixed();
   if (baseline == vtkRegressionTester::NOT_RUN)
