@@ -363,7 +363,7 @@ vtkUnstructuredGridVolumeRayCastIterator* vtkPiecewiseRayCastFunction::NewIterat
   {
     in.SkipFound = true;
     auto* piecewise = vtkPiecewiseRayIntegrator::SafeDownCast(in.Mapper->GetRayIntegrator());
-    if (piecewise)
+    if (piecewise && in.NComp == 1) // the flags are for one component only
     {
       if (in.CellScalars)
       {
