@@ -365,14 +365,11 @@ vtkUnstructuredGridVolumeRayCastIterator* vtkPiecewiseRayCastFunction::NewIterat
     auto* piecewise = vtkPiecewiseRayIntegrator::SafeDownCast(in.Mapper->GetRayIntegrator());
     if (piecewise && in.NComp == 1) // the flags are for one component only
     {
-      if (in.CellScalars)
-      {
-        // The iterators hand over cell ids only (the mapper looks the
-        // scalars up): the values are for the clear cells alone.
-        Traversal::ToDoubles(in.ScalarArray, in.Values);
-      }
+      // Cell scalars are not converted for the iterators (they hand over
+      // cell ids, and the mapper looks the scalars up): the cache converts
+      // them when it needs them.
       Traversal::Scalars source;
-      source.Values = in.Values.data();
+      source.Values = in.CellScalars ? nullptr : in.Values.data();
       source.NComp = in.NComp;
       source.Cells = in.CellScalars;
       in.Skip = in.Clear.Get(in.Tetrahedra, source, in.ScalarArray, *piecewise);

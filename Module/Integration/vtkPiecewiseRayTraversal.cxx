@@ -717,7 +717,14 @@ const unsigned char* ClearCellCache::Get(const vtkPiecewiseTetraMesh& mesh,
   key.Model = model ? model->GetVersion() : 0;
   if (!(key == this->For))
   {
-    ClearCells(mesh, scalars, integrator, this->Clear);
+    Scalars source = scalars;
+    std::vector<double> values;
+    if (!source.Values && array)
+    {
+      ToDoubles(array, values);
+      source.Values = values.data();
+    }
+    ClearCells(mesh, source, integrator, this->Clear);
     this->For = key;
   }
   return this->Clear.empty() ? nullptr : this->Clear.data();

@@ -243,6 +243,8 @@ class ClearCellCache
 {
 public:
   /// The flags for Walk::Skip, or nullptr when no tetrahedron is clear.
+  /// `scalars` without Values: `array`'s are converted (ToDoubles), only
+  /// when the flags are found again.
   const unsigned char* Get(const vtkPiecewiseTetraMesh& mesh, const Scalars& scalars,
     vtkDataArray* array, vtkPiecewiseRayIntegrator& integrator);
 
