@@ -9,7 +9,8 @@ Xvfb that resets when its last client leaves can refuse the next one.)
 For the generated scene (vtkPiecewiseSceneSource, 24 576 tetrahedra, its own
 transfer functions), post.vtk and disk_out_ref.ex2 (tetrahedralised), from one camera position
 turning by 1 degree a frame, FRAMES rounds after a first frame (printed
-apart, mesh preparation included); each round renders one frame of every path
+apart, mesh preparation included; each window has rendered once without the
+volume before, so that its context's creation is not counted); each round renders one frame of every path
 in turn, so that the machine's changing speed affects all paths alike, and the
 ratio printed is the median of the rounds' ratios:
   VTK's ray-cast mapper with Bunyk's function and VTK's homogeneous integrator,
@@ -111,6 +112,12 @@ for name in ["generated", "post.vtk", "disk_out_ref.ex2"]:
         renderer.AddVolume(volume)
         place(renderer.GetActiveCamera())
         renderer.ResetCameraClippingRange()
+        # The window's own first render (its context, the driver's set-up)
+        # without the volume: what it costs depends on how many windows the
+        # process has opened, not on the path.
+        volume.VisibilityOff()
+        window.Render()
+        volume.VisibilityOn()
 
         def render(again, window=window, renderer=renderer):
             if again:
