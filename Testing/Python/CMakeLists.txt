@@ -1,6 +1,6 @@
 # vtk_add_test_python passes --enable-bt, which /usr/bin/python3 rejects: plain add_test.
 find_program(PIECEWISE_PYTHON_EXECUTABLE NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
-foreach (test IN ITEMS TestPiecewisePython TestReadmeSnippets)
+foreach (test IN ITEMS TestPiecewisePython TestReadmeSnippets TestProfileScripts)
   add_test(NAME "PiecewisePython-${test}"
     COMMAND "${PIECEWISE_PYTHON_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/${test}.py")
   set_tests_properties("PiecewisePython-${test}" PROPERTIES
