@@ -60,27 +60,30 @@ PIECEWISEINTEGRATION_EXPORT double Weights(double a, double b, double& wFront, d
  * its input (negative and NaN as 0, +inf opaque), to a few ulps.
  *
  * Inline: the integrators call it for every piece of one colour. For
- * x = (a + b)/2 <= 1/8 (nearly every such piece) alpha = x sum_k (-x)^k /
- * (k+1)! to k = 9, which leaves out at most (16/15) x^10 / 11! <= 2.5e-17 of
+ * x = (a + b)/2 <= 1/4 (nearly every such piece) alpha = x sum_k (-x)^k /
+ * (k+1)! to k = 11, which leaves out at most (8/7) x^12 / 13! <= 1.1e-17 of
  * it (alternating, decreasing terms; alpha >= x (1 - x/2)), evaluated by
- * Estrin's scheme; above, expm1.
+ * Estrin's scheme. Above, 1 - exp(-x): exp(-x) < 0.78 there, so the
+ * subtraction magnifies exp's rounding at most e^-x / (1 - e^-x) < 3.6
+ * times (a few ulps in all), and exp costs half of expm1.
  */
 inline double Alpha(double a, double b)
 {
   const double x = 0.5 * ((a > 0.0 ? a : 0.0) + (b > 0.0 ? b : 0.0));
-  if (x <= 0.125)
+  if (x <= 0.25)
   {
     const double y = -x, y2 = y * y, y4 = y2 * y2;
-    // 1/(k+1)!, k = 0..9.
+    // 1/(k+1)!, k = 0..11.
     const double p01 = 1.0 + y * 0.5;
     const double p23 = 1.0 / 6.0 + y * (1.0 / 24.0);
     const double p45 = 1.0 / 120.0 + y * (1.0 / 720.0);
     const double p67 = 1.0 / 5040.0 + y * (1.0 / 40320.0);
     const double p89 = 1.0 / 362880.0 + y * (1.0 / 3628800.0);
-    const double p03 = p01 + y2 * p23, p47 = p45 + y2 * p67;
-    return x * ((p03 + y4 * p47) + (y4 * y4) * p89);
+    const double p1011 = 1.0 / 39916800.0 + y * (1.0 / 479001600.0);
+    const double p03 = p01 + y2 * p23, p47 = p45 + y2 * p67, p811 = p89 + y2 * p1011;
+    return x * ((p03 + y4 * p47) + (y4 * y4) * p811);
   }
-  return x < HUGE_VAL ? -std::expm1(-x) : 1.0;
+  return x < HUGE_VAL ? 1.0 - std::exp(-x) : 1.0;
 }
 
 /**
