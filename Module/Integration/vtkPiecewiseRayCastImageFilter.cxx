@@ -54,6 +54,12 @@ public:
   // The input's tetrahedra and their neighbours, cached on its MTime.
   vtkPiecewiseTetraMesh Tetrahedra;
 
+  // The last image's array, reused for the next image of the same size when
+  // nothing else holds it any more (the pipeline has released it from the
+  // output), as vtkImageData::AllocateScalars() reuses its scalars: a frame
+  // then neither allocates nor faults in and clears 16 bytes a pixel.
+  vtkSmartPointer<vtkFloatArray> Image;
+
   // What the integrator's Initialize() sees: the volume, with the property
   // and a mapper whose input is the input itself when it is an unstructured
   // grid, else the tetrahedra; rebuilt with them.
@@ -204,14 +210,28 @@ int vtkPiecewiseRayCastImageFilter::RequestData(
   output->SetExtent(0, W - 1, 0, H - 1, 0, 0);
   output->SetSpacing(1.0, 1.0, 1.0);
   output->SetOrigin(0.0, 0.0, 0.0);
-  vtkNew<vtkFloatArray> rgba;
+  vtkInternals& in = *this->Internals;
+  const vtkIdType pixels = static_cast<vtkIdType>(W) * H;
+  output->GetPointData()->Initialize(); // the last image's array, if it is still there
+  if (!in.Image || in.Image->GetReferenceCount() > 1 || in.Image->GetNumberOfComponents() != 4 ||
+    in.Image->GetNumberOfTuples() != pixels)
+  {
+    in.Image = vtkSmartPointer<vtkFloatArray>::New();
+    in.Image->SetNumberOfComponents(4);
+    in.Image->SetNumberOfTuples(pixels);
+  }
+  vtkFloatArray* rgba = in.Image;
   rgba->SetName("RGBA");
-  rgba->SetNumberOfComponents(4);
-  rgba->SetNumberOfTuples(static_cast<vtkIdType>(W) * H);
-  rgba->FillValue(0.0f);
+  rgba->Modified();
   output->GetPointData()->SetScalars(rgba);
   this->NumberOfSegments = 0;
   this->NumberOfTetrahedra = 0;
+  // Each return before the cast (which writes every pixel) leaves the image
+  // transparent.
+  auto empty = [rgba]() {
+    rgba->FillValue(0.0f);
+    return 1;
+  };
 
   vtkDataSet* input = inputVector[0]->GetNumberOfInformationObjects() > 0
     ? vtkDataSet::GetData(inputVector[0], 0)
@@ -219,21 +239,21 @@ int vtkPiecewiseRayCastImageFilter::RequestData(
   if (!input)
   {
     vtkErrorMacro("No input: the image is left empty.");
-    return 1;
+    return empty();
   }
   if (!this->Camera)
   {
     vtkErrorMacro("No camera: the image is left empty.");
-    return 1;
+    return empty();
   }
   if (!this->VolumeProperty)
   {
     vtkErrorMacro("No volume property: the image is left empty.");
-    return 1;
+    return empty();
   }
   if (input->GetNumberOfCells() == 0 || input->GetNumberOfPoints() == 0)
   {
-    return 1; // nothing to see
+    return empty(); // nothing to see
   }
   int association = vtkDataObject::FIELD_ASSOCIATION_POINTS;
   vtkDataArray* scalars = this->GetInputArrayToProcess(0, input, association);
@@ -244,17 +264,16 @@ int vtkPiecewiseRayCastImageFilter::RequestData(
     (association != vtkDataObject::FIELD_ASSOCIATION_POINTS && !cellScalars))
   {
     vtkErrorMacro("No point or cell scalars to render: the image is left empty.");
-    return 1;
+    return empty();
   }
 
-  vtkInternals& in = *this->Internals;
   in.Tetrahedra.Update(input);
   const vtkPiecewiseTetraMesh& mesh = in.Tetrahedra;
   const vtkIdType nt = mesh.GetNumberOfTetrahedra();
   this->NumberOfTetrahedra = nt;
   if (nt == 0)
   {
-    return 1;
+    return empty();
   }
 
   if (!this->RayIntegrator)
@@ -275,7 +294,7 @@ int vtkPiecewiseRayCastImageFilter::RequestData(
   {
     vtkErrorMacro(
       "Degenerate camera (zero view angle or parallel scale): the image is left empty.");
-    return 1;
+    return empty();
   }
 
   // Scalars as doubles: per point or per cell.

@@ -20,7 +20,11 @@
  * Output: vtkImageData of ImageSize[0] x ImageSize[1] x 1 points (spacing 1,
  * origin 0) whose active point scalars are a 4-component float array "RGBA":
  * premultiplied linear RGBA, row 0 at the bottom as in every VTK image.
- * Pixels whose rays hit nothing are 0, 0, 0, 0.
+ * Pixels whose rays hit nothing are 0, 0, 0, 0. The next image of the same
+ * size is written into the same array when nothing else holds it (as
+ * vtkImageData::AllocateScalars() reuses its scalars), which spares a frame
+ * the allocation and clearing of 16 bytes a pixel; an array you keep a
+ * reference to (or a shallow copy of the output) keeps its image.
  *
  * Rays. Pixel (i, j) has its centre at ((i + 0.5) / W, (j + 0.5) / H) in
  * normalised viewport coordinates, aspect = W / H, and uses the camera's view

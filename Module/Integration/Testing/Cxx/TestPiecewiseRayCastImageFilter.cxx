@@ -744,6 +744,61 @@ void TestInputs()
   Check(allZero(img, 12) && errors->Count == 3, "missing input: error and zero image");
 }
 
+// 5a. The output's array is reused from image to image, but only when
+// nothing else holds it: an array the caller keeps is never written again,
+// and an image with nothing to cast is cleared even in a reused array.
+void TestImageArray()
+{
+  vtkNew<vtkCamera> camera;
+  camera->SetPosition(2.5, 1.8, 3.5);
+  camera->SetFocalPoint(0, 0, 0);
+  camera->SetViewAngle(35);
+  vtkNew<vtkVolumeProperty> property;
+  vtkPiecewiseSceneSource::ConfigureProperty(property);
+  vtkNew<vtkPiecewiseSceneSource> scene;
+  scene->SetResolution(4);
+  vtkNew<vtkPiecewiseRayCastImageFilter> filter;
+  filter->SetInputConnection(scene->GetOutputPort());
+  filter->SetCamera(camera);
+  filter->SetVolumeProperty(property);
+  filter->SetImageSize(24, 20);
+  auto array = [&filter]() {
+    return vtkFloatArray::SafeDownCast(filter->GetOutput()->GetPointData()->GetScalars());
+  };
+  const std::vector<float> first = Render(filter);
+  vtkSmartPointer<vtkFloatArray> held = array();
+  camera->Azimuth(40.0);
+  const std::vector<float> second = Render(filter);
+  Check(first != second, "a turned camera gives another image");
+  Check(array() != held.Get() && held->GetNumberOfTuples() == 24 * 20 &&
+      std::equal(first.begin(), first.end(), held->GetPointer(0)),
+    "an array the caller holds keeps its image");
+  vtkFloatArray* current = array();
+  held = nullptr;
+  camera->Azimuth(40.0);
+  const std::vector<float> third = Render(filter);
+  vtkNew<vtkPiecewiseRayCastImageFilter> fresh;
+  fresh->SetInputConnection(scene->GetOutputPort());
+  fresh->SetCamera(camera);
+  fresh->SetVolumeProperty(property);
+  fresh->SetImageSize(24, 20);
+  const bool reused = array() == current;
+  Check(reused, "an array nobody else holds is reused");
+  Check(third == Render(fresh) && third != second, "the reused array has the new image in full");
+  vtkNew<ErrorCounter> errors;
+  filter->AddObserver(vtkCommand::ErrorEvent, errors);
+  filter->SetVolumeProperty(nullptr);
+  const std::vector<float> none = Render(filter);
+  Check(array() == current && errors->Count == 1 &&
+      std::all_of(none.begin(), none.end(), [](float x) { return x == 0.0f; }),
+    "no property: the reused array is cleared");
+  filter->SetVolumeProperty(property);
+  filter->SetImageSize(16, 16);
+  const std::vector<float> smaller = Render(filter);
+  Check(smaller.size() == 4 * 16 * 16 && array()->GetNumberOfTuples() == 16 * 16,
+    "a new size gets an array of that size");
+}
+
 // 5b. The tetrahedra whose scalars all lie where the opacity is 0 add
 // nothing (vtkPiecewiseRayIntegrator::IsClear): the filter walks through
 // them without handing them over. The image must be the one the same
@@ -895,6 +950,7 @@ int TestPiecewiseRayCastImageFilter(int argc, char* argv[])
   TestEarlyStop();
   TestCellTypes();
   TestInputs();
+  TestImageArray();
   TestClearCells();
   TestDeterminism(repeats);
   return PiecewiseTest::Result();
