@@ -251,7 +251,8 @@ VTK_PIECEWISE_ALWAYS_INLINE inline void FaceHitOf(
 }
 
 /// Face k crossed (its three oriented edge signs agree)? Then its hit `h`
-/// and the common sign.
+/// and the common sign. SortedIds as for FaceHitOf().
+template <bool SortedIds = false>
 VTK_PIECEWISE_ALWAYS_INLINE inline bool CrossedFace(int k, const double value[6],
   const int sign[6], const vtkIdType* ids, const double z[4], FaceHit& h, int& common)
 {
@@ -260,7 +261,7 @@ VTK_PIECEWISE_ALWAYS_INLINE inline bool CrossedFace(int k, const double value[6]
   {
     return false;
   }
-  FaceHitOf(k, value, ids, z, h);
+  FaceHitOf<SortedIds>(k, value, ids, z, h);
   return true;
 }
 

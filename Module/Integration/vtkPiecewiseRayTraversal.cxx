@@ -299,25 +299,44 @@ unsigned char EntryFaces(const vtkPiecewiseTetraMesh& mesh, const double* cam, d
 
 // The ray's crossing of face k of tetrahedron t, with the arithmetic of
 // IntersectTetra() and the walk's Step() (the same bits), when it enters t
-// there.
-bool EntryHit(const vtkPiecewiseTetraMesh& mesh, const RayFrame& frame, vtkIdType t, int k,
-  FaceHit& hit)
+// there. A template, as Step() is, so that the face's indices are constants,
+// and with the sorted variants (the mesh's ids increase with the local
+// index), which give the general ones' bits without comparing ids.
+template <int k>
+bool EntryHit(const vtkPiecewiseTetraMesh& mesh, const RayFrame& frame, vtkIdType t, FaceHit& hit)
 {
   const vtkIdType* ids = mesh.GetTetra() + 4 * t;
-  const int(&f)[3] = Faces[k];
   double x[4], y[4], z[4], value[6];
   int sign[6];
-  for (int v : f)
+  PIECEWISE_UNROLL
+  for (int v : Faces[k])
   {
     ToFrame(frame, mesh.GetPoints() + 3 * ids[v], x[v], y[v], z[v]);
   }
+  PIECEWISE_UNROLL
   for (int e : FaceEdges[k])
   {
-    OrientedEdge(e, ids, x, y, value[e], sign[e]);
+    OrientedEdgeSorted(e, x, y, value[e], sign[e]);
   }
   int common;
-  return CrossedFace(k, value, sign, ids, z, hit, common) &&
+  return CrossedFace<true>(k, value, sign, ids, z, hit, common) &&
     Enters(common, mesh.GetOrientation(t));
+}
+
+bool EntryHit(const vtkPiecewiseTetraMesh& mesh, const RayFrame& frame, vtkIdType t, int k,
+  FaceHit& hit)
+{
+  switch (k)
+  {
+    case 0:
+      return EntryHit<0>(mesh, frame, t, hit);
+    case 1:
+      return EntryHit<1>(mesh, frame, t, hit);
+    case 2:
+      return EntryHit<2>(mesh, frame, t, hit);
+    default:
+      return EntryHit<3>(mesh, frame, t, hit);
+  }
 }
 } // namespace
 
