@@ -31,12 +31,11 @@ constexpr int TileSize = Traversal::DefaultTileSize;
 vtkIdType vtkPiecewiseImageCaster::Cast(const vtkPiecewiseTetraMesh& mesh,
   const vtkPiecewiseCameraRays& view, const vtkPiecewiseRayTraversal::Scalars& scalars,
   int scalarType, vtkUnstructuredGridVolumeRayIntegrator* integrator, const unsigned char* skip,
-  float* image)
+  float* image, Traversal::Bins& bins)
 {
   const int ncomp = scalars.NComp;
   const int W = view.W, H = view.H;
   const bool walk = Traversal::InFrontOf(mesh, view, 0.0);
-  Traversal::Bins bins;
   bins.Build(mesh, view, TileSize, walk, 0.0);
   const int tilesX = bins.TilesX, tilesY = bins.TilesY;
 

@@ -45,12 +45,15 @@ namespace vtkPiecewiseImageCaster
  * the scalars' array: the integrator's near and far arrays are of it) feed
  * the integrator, already initialised. The segments of the tetrahedra
  * `skip` marks (vtkPiecewiseRayTraversal::ClearCells(), or nullptr) are not
- * handed over: the walks pass through them. Returns the number of segments
- * handed to the integrator.
+ * handed over: the walks pass through them. `bins` is scratch the caller
+ * keeps from frame to frame (rebuilt for each view; kept, its memory need not
+ * be allocated and faulted in again). Returns the number of segments handed
+ * to the integrator.
  */
 vtkIdType Cast(const vtkPiecewiseTetraMesh& mesh, const vtkPiecewiseCameraRays& view,
   const vtkPiecewiseRayTraversal::Scalars& scalars, int scalarType,
-  vtkUnstructuredGridVolumeRayIntegrator* integrator, const unsigned char* skip, float* image);
+  vtkUnstructuredGridVolumeRayIntegrator* integrator, const unsigned char* skip, float* image,
+  vtkPiecewiseRayTraversal::Bins& bins);
 } // namespace vtkPiecewiseImageCaster
 
 #endif

@@ -60,6 +60,9 @@ public:
   // then neither allocates nor faults in and clears 16 bytes a pixel.
   vtkSmartPointer<vtkFloatArray> Image;
 
+  // The caster's bins, rebuilt for each image in the same memory.
+  vtkPiecewiseRayTraversal::Bins Bins;
+
   // What the integrator's Initialize() sees: the volume, with the property
   // and a mapper whose input is the input itself when it is an unstructured
   // grid, else the tetrahedra; rebuilt with them.
@@ -315,7 +318,7 @@ int vtkPiecewiseRayCastImageFilter::RequestData(
     skip = in.Clear.Get(mesh, source, scalars, *piecewise);
   }
   this->NumberOfSegments = vtkPiecewiseImageCaster::Cast(
-    mesh, view, source, scalarType, integrator, skip, rgba->GetPointer(0));
+    mesh, view, source, scalarType, integrator, skip, rgba->GetPointer(0), in.Bins);
   return 1;
 }
 

@@ -354,7 +354,10 @@ void Bins::Build(const vtkPiecewiseTetraMesh& mesh, const vtkPiecewiseCameraRays
   const vtkIdType* tetra = mesh.GetTetra();
 
   // Camera-space points, pixel ranges, tiles.
-  std::vector<double> cam(3 * static_cast<size_t>(np));
+  // Scratch kept from frame to frame (a fresh vector's pages are faulted in
+  // and zeroed by the kernel at every frame).
+  std::vector<double>& cam = this->CameraPoints;
+  cam.resize(3 * static_cast<size_t>(np));
   vtkSMPTools::For(0, np, [&](vtkIdType begin, vtkIdType end) {
     for (vtkIdType i = begin; i < end; ++i)
     {
@@ -386,7 +389,8 @@ void Bins::Build(const vtkPiecewiseTetraMesh& mesh, const vtkPiecewiseCameraRays
   this->Ranges.resize(4 * static_cast<size_t>(nt));
   this->StartFlags.assign(starts ? static_cast<size_t>(nt) : 0, 0);
   this->FaceRanges.resize(starts ? 16 * static_cast<size_t>(nt) : 0);
-  std::vector<char> visible(nt);
+  std::vector<char>& visible = this->Visible;
+  visible.resize(nt);
   vtkSMPTools::For(0, nt, [&](vtkIdType begin, vtkIdType end) {
     for (vtkIdType t = begin; t < end; ++t)
     {
@@ -462,7 +466,8 @@ void Bins::Build(const vtkPiecewiseTetraMesh& mesh, const vtkPiecewiseCameraRays
     this->TileStart[k] += this->TileStart[k - 1];
   }
   this->TileList.resize(static_cast<size_t>(this->TileStart.back()));
-  std::vector<vtkIdType> fill(this->TileStart.begin(), this->TileStart.end() - 1);
+  std::vector<vtkIdType>& fill = this->Fill;
+  fill.assign(this->TileStart.begin(), this->TileStart.end() - 1);
   for (vtkIdType t = 0; t < nt; ++t) // in order: the lists are deterministic
   {
     if (!visible[t])

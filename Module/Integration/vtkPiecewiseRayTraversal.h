@@ -93,6 +93,10 @@ struct Bins
     int tileSize, bool starts = false, double startZ = 0.0);
   const vtkIdType* Begin(int tile) const { return this->TileList.data() + this->TileStart[tile]; }
   const vtkIdType* End(int tile) const { return this->TileList.data() + this->TileStart[tile + 1]; }
+  // Build()'s scratch, kept for the next frame's.
+  std::vector<double> CameraPoints;
+  std::vector<char> Visible;
+  std::vector<vtkIdType> Fill;
   bool Covers(vtkIdType t, int i, int j) const
   {
     return InRange(this->Ranges.data() + 4 * t, i, j);
