@@ -661,23 +661,30 @@ void TestCellTypes()
       std::to_string(filter->GetNumberOfTetrahedra()));
 }
 
+// The generated scene at resolution 4, its property and one camera, into
+// `filter`.
+void SetUpScene(vtkPiecewiseRayCastImageFilter* filter, vtkPiecewiseSceneSource* scene,
+  vtkCamera* camera, vtkVolumeProperty* property)
+{
+  camera->SetPosition(2.5, 1.8, 3.5);
+  camera->SetFocalPoint(0, 0, 0);
+  camera->SetViewAngle(35);
+  vtkPiecewiseSceneSource::ConfigureProperty(property);
+  scene->SetResolution(4);
+  filter->SetInputConnection(scene->GetOutputPort());
+  filter->SetCamera(camera);
+  filter->SetVolumeProperty(property);
+}
+
 // 5. Cell scalars of the real field, array selection, bad input.
 void TestInputs()
 {
   vtkNew<vtkCamera> camera;
-  camera->SetPosition(2.5, 1.8, 3.5);
-  camera->SetFocalPoint(0, 0, 0);
-  camera->SetViewAngle(35);
   vtkNew<vtkVolumeProperty> property;
-  vtkPiecewiseSceneSource::ConfigureProperty(property);
-
   vtkNew<vtkPiecewiseSceneSource> scene;
-  scene->SetResolution(4);
-  scene->CellScalarsOn();
   vtkNew<vtkPiecewiseRayCastImageFilter> filter;
-  filter->SetInputConnection(scene->GetOutputPort());
-  filter->SetCamera(camera);
-  filter->SetVolumeProperty(property);
+  SetUpScene(filter, scene, camera, property);
+  scene->CellScalarsOn();
   filter->SetImageSize(32, 32);
   std::vector<float> img = Render(filter);
   int lit = 0;
@@ -750,17 +757,10 @@ void TestInputs()
 void TestImageArray()
 {
   vtkNew<vtkCamera> camera;
-  camera->SetPosition(2.5, 1.8, 3.5);
-  camera->SetFocalPoint(0, 0, 0);
-  camera->SetViewAngle(35);
   vtkNew<vtkVolumeProperty> property;
-  vtkPiecewiseSceneSource::ConfigureProperty(property);
   vtkNew<vtkPiecewiseSceneSource> scene;
-  scene->SetResolution(4);
   vtkNew<vtkPiecewiseRayCastImageFilter> filter;
-  filter->SetInputConnection(scene->GetOutputPort());
-  filter->SetCamera(camera);
-  filter->SetVolumeProperty(property);
+  SetUpScene(filter, scene, camera, property);
   filter->SetImageSize(24, 20);
   auto array = [&filter]() {
     return vtkFloatArray::SafeDownCast(filter->GetOutput()->GetPointData()->GetScalars());
