@@ -72,30 +72,6 @@ bool Emit(const FaceHit& first, const FaceHit& second, vtkIdType t, double tMin,
 }
 
 //------------------------------------------------------------------------------
-// The tetrahedra binned in the tile of pixel (i, j), [begin, end), and the
-// pixel's ray in `frame`; false if the pixel is off the image or the tile
-// lists none.
-bool BinnedRay(const vtkPiecewiseCameraRays& view, const Bins& bins, int i, int j,
-  const vtkIdType*& begin, const vtkIdType*& end, RayFrame& frame)
-{
-  if (i < 0 || j < 0 || i >= view.W || j >= view.H || bins.TilesX == 0)
-  {
-    return false;
-  }
-  const int tile = (j / bins.TileSize) * bins.TilesX + i / bins.TileSize;
-  begin = bins.Begin(tile);
-  end = bins.End(tile);
-  if (begin == end)
-  {
-    return false;
-  }
-  double o[3], d[3];
-  view.Ray(i, j, o, d);
-  frame.Set(o, d);
-  return true;
-}
-
-//------------------------------------------------------------------------------
 // The step's loops are short and their indices constants once unrolled.
 #if defined(__GNUC__) && !defined(__clang__)
 #define PIECEWISE_UNROLL _Pragma("GCC unroll 6")
@@ -445,7 +421,57 @@ void Bins::Build(const vtkPiecewiseTetraMesh& mesh, const vtkPiecewiseCameraRays
     }
   });
   const int tilesX = this->TilesX;
-  this->TileStart.assign(static_cast<size_t>(tilesX) * this->TilesY + 1, 0);
+  const size_t tiles = static_cast<size_t>(tilesX) * this->TilesY;
+  this->FaceTileStart.assign(tiles + 1, 0);
+  this->FaceTileList.clear();
+  if (starts)
+  {
+    // The entry faces of the cells not cut, per tile, in cell and face order
+    // (deterministic); those cells then leave the cell lists.
+    auto forFaceTiles = [&](auto&& f) {
+      for (vtkIdType t = 0; t < nt; ++t)
+      {
+        const unsigned char flags = this->StartFlags[t];
+        if (!visible[t] || (flags & CutByStart))
+        {
+          continue;
+        }
+        for (int k = 0; k < 4; ++k)
+        {
+          if (flags & (1 << k))
+          {
+            const int* r = this->FaceRanges.data() + 16 * t + 4 * k;
+            for (int ty = r[2] / ts; ty <= r[3] / ts; ++ty)
+            {
+              for (int tx = r[0] / ts; tx <= r[1] / ts; ++tx)
+              {
+                f(ty * tilesX + tx, t, k, r);
+              }
+            }
+          }
+        }
+      }
+    };
+    forFaceTiles([this](int tile, vtkIdType, int, const int*) { ++this->FaceTileStart[tile + 1]; });
+    for (size_t k = 1; k < this->FaceTileStart.size(); ++k)
+    {
+      this->FaceTileStart[k] += this->FaceTileStart[k - 1];
+    }
+    this->FaceTileList.resize(static_cast<size_t>(this->FaceTileStart.back()));
+    std::vector<vtkIdType>& next = this->Fill;
+    next.assign(this->FaceTileStart.begin(), this->FaceTileStart.end() - 1);
+    forFaceTiles([this, &next](int tile, vtkIdType t, int k, const int* r) {
+      StartFace& face = this->FaceTileList[next[tile]++];
+      std::copy(r, r + 4, face.Range);
+      face.Tetra = t;
+      face.Face = k;
+    });
+    for (vtkIdType t = 0; t < nt; ++t)
+    {
+      visible[t] = visible[t] && (this->StartFlags[t] & CutByStart);
+    }
+  }
+  this->TileStart.assign(tiles + 1, 0);
   for (vtkIdType t = 0; t < nt; ++t)
   {
     if (!visible[t])
@@ -531,12 +557,34 @@ void StartWalk(const vtkPiecewiseTetraMesh& mesh, const vtkPiecewiseCameraRays& 
   walk.Steps = 0;
   walk.TMin = tMin;
   walk.TMax = tMax;
-  const vtkIdType* begin = nullptr;
-  const vtkIdType* end = nullptr;
-  if (!(tMax > tMin) || !BinnedRay(view, bins, i, j, begin, end, walk.Frame))
+  if (!(tMax > tMin) || i < 0 || j < 0 || i >= view.W || j >= view.H || bins.TilesX == 0)
   {
     return;
   }
+  const int tile = (j / bins.TileSize) * bins.TilesX + i / bins.TileSize;
+  const vtkIdType* begin = bins.Begin(tile);
+  const vtkIdType* end = bins.End(tile);
+  const Bins::StartFace* face = bins.FaceTileList.data() + bins.FaceTileStart[tile];
+  const Bins::StartFace* lastFace = bins.FaceTileList.data() + bins.FaceTileStart[tile + 1];
+  if (begin == end && face == lastFace)
+  {
+    return;
+  }
+  double o[3], d[3];
+  view.Ray(i, j, o, d);
+  walk.Frame.Set(o, d);
+  // Entries through boundary faces: only the faces.
+  for (; face != lastFace; ++face)
+  {
+    FaceHit hit;
+    if (Bins::InRange(face->Range, i, j) &&
+      EntryHit(mesh, walk.Frame, face->Tetra, face->Face, hit) && hit.T >= tStart &&
+      hit.T < tMax)
+    {
+      walk.Starts.push_back(Walk::Start{ hit.T, face->Tetra, face->Face });
+    }
+  }
+  // The cells the start plane cuts: the whole cell.
   FaceHit hits[2];
   int faces[2], signs[2];
   for (const vtkIdType* it = begin; it != end; ++it)
@@ -544,21 +592,6 @@ void StartWalk(const vtkPiecewiseTetraMesh& mesh, const vtkPiecewiseCameraRays& 
     const vtkIdType t = *it;
     if (!bins.Covers(t, i, j))
     {
-      continue;
-    }
-    const unsigned char flags = bins.StartFlags[t];
-    if (!(flags & Bins::CutByStart))
-    {
-      // Only entries through boundary faces: test just those faces.
-      for (int k = 0; k < 4; ++k)
-      {
-        FaceHit hit;
-        if ((flags & (1 << k)) && bins.FaceCovers(t, k, i, j) &&
-          EntryHit(mesh, walk.Frame, t, k, hit) && hit.T >= tStart && hit.T < tMax)
-        {
-          walk.Starts.push_back(Walk::Start{ hit.T, t, k });
-        }
-      }
       continue;
     }
     if (!IntersectTetra(walk.Frame, mesh.GetPoints(), mesh.GetTetra() + 4 * t, hits, faces, signs))

@@ -74,7 +74,8 @@ struct Bins
   int TilesX = 0, TilesY = 0;
   std::vector<int> Ranges;          // i0, i1, j0, j1 per tetrahedron
   std::vector<vtkIdType> TileStart; // tiles + 1 offsets into TileList
-  std::vector<vtkIdType> TileList;  // tetrahedra, increasing per tile
+  std::vector<vtkIdType> TileList;  // tetrahedra, increasing per tile (with
+                                    // `starts`: those the start plane cuts)
   /// With `starts`, per tetrahedron: bit k (k < 4) for a boundary face k
   /// some ray may cross inwards, CutByStart for a cell the start plane cuts.
   std::vector<unsigned char> StartFlags;
@@ -84,15 +85,28 @@ struct Bins
   /// union, or its own where the start plane cuts it.
   std::vector<int> FaceRanges;
   /**
-   * Bin the tetrahedra; with `starts`, only those where a walk may start:
-   * those with a boundary face some ray may cross inwards (a conservative
-   * cull of the faces that face away from the eye) and those that cross the
-   * camera-space plane z = startZ (where the rays start).
+   * Bin the tetrahedra; with `starts`, only where a walk may start: the
+   * boundary faces some ray may cross inwards (a conservative cull of the
+   * faces that face away from the eye), in FaceTileList, and the tetrahedra
+   * that cross the camera-space plane z = startZ (where the rays start), in
+   * TileList.
    */
   void Build(const vtkPiecewiseTetraMesh& mesh, const vtkPiecewiseCameraRays& view,
     int tileSize, bool starts = false, double startZ = 0.0);
   const vtkIdType* Begin(int tile) const { return this->TileList.data() + this->TileStart[tile]; }
   const vtkIdType* End(int tile) const { return this->TileList.data() + this->TileStart[tile + 1]; }
+  /// With `starts`: the entry faces of the cells the start plane does not
+  /// cut, listed per tile as the cells are (TileList then lists only the
+  /// cut cells), each with its pixel range, so that a pixel's walk start
+  /// reads its candidates in one run instead of looking up each cell's.
+  struct StartFace
+  {
+    int Range[4]; // i0, i1, j0, j1
+    vtkIdType Tetra;
+    int Face;
+  };
+  std::vector<vtkIdType> FaceTileStart; // tiles + 1 offsets into FaceTileList
+  std::vector<StartFace> FaceTileList;
   // Build()'s scratch, kept for the next frame's.
   std::vector<double> CameraPoints;
   std::vector<char> Visible;
