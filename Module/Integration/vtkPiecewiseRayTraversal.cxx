@@ -314,6 +314,39 @@ bool EntryHit(const vtkPiecewiseTetraMesh& mesh, const RayFrame& frame, vtkIdTyp
       return EntryHit<3>(mesh, frame, t, hit);
   }
 }
+
+//------------------------------------------------------------------------------
+// Calls f(tile) for each tile of `ts`-pixel tiles (tilesX a row) that the
+// pixel range r (i0, i1, j0, j1) overlaps.
+template <typename F>
+void ForTiles(const int* r, int ts, int tilesX, F&& f)
+{
+  for (int ty = r[2] / ts; ty <= r[3] / ts; ++ty)
+  {
+    for (int tx = r[0] / ts; tx <= r[1] / ts; ++tx)
+    {
+      f(ty * tilesX + tx);
+    }
+  }
+}
+
+// Items listed per tile: each(put) calls put(tile, item) for every pair, in
+// an order that does not change between its two calls (one counts, one
+// fills), so that the lists are deterministic. `next` is scratch.
+template <typename Item, typename Each>
+void ListPerTile(size_t tiles, std::vector<vtkIdType>& start, std::vector<Item>& list,
+  std::vector<vtkIdType>& next, Each&& each)
+{
+  start.assign(tiles + 1, 0);
+  each([&](int tile, const Item&) { ++start[tile + 1]; });
+  for (size_t k = 1; k < start.size(); ++k)
+  {
+    start[k] += start[k - 1];
+  }
+  list.resize(static_cast<size_t>(start.back()));
+  next.assign(start.begin(), start.end() - 1);
+  each([&](int tile, const Item& item) { list[next[tile]++] = item; });
+}
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -422,93 +455,45 @@ void Bins::Build(const vtkPiecewiseTetraMesh& mesh, const vtkPiecewiseCameraRays
   });
   const int tilesX = this->TilesX;
   const size_t tiles = static_cast<size_t>(tilesX) * this->TilesY;
-  this->FaceTileStart.assign(tiles + 1, 0);
-  this->FaceTileList.clear();
-  if (starts)
-  {
-    // The entry faces of the cells not cut, per tile, in cell and face order
-    // (deterministic); those cells then leave the cell lists.
-    auto forFaceTiles = [&](auto&& f) {
-      for (vtkIdType t = 0; t < nt; ++t)
-      {
-        const unsigned char flags = this->StartFlags[t];
-        if (!visible[t] || (flags & CutByStart))
-        {
-          continue;
-        }
-        for (int k = 0; k < 4; ++k)
-        {
-          if (flags & (1 << k))
-          {
-            const int* r = this->FaceRanges.data() + 16 * t + 4 * k;
-            for (int ty = r[2] / ts; ty <= r[3] / ts; ++ty)
-            {
-              for (int tx = r[0] / ts; tx <= r[1] / ts; ++tx)
-              {
-                f(ty * tilesX + tx, t, k, r);
-              }
-            }
-          }
-        }
-      }
-    };
-    forFaceTiles([this](int tile, vtkIdType, int, const int*) { ++this->FaceTileStart[tile + 1]; });
-    for (size_t k = 1; k < this->FaceTileStart.size(); ++k)
-    {
-      this->FaceTileStart[k] += this->FaceTileStart[k - 1];
-    }
-    this->FaceTileList.resize(static_cast<size_t>(this->FaceTileStart.back()));
-    std::vector<vtkIdType>& next = this->Fill;
-    next.assign(this->FaceTileStart.begin(), this->FaceTileStart.end() - 1);
-    forFaceTiles([this, &next](int tile, vtkIdType t, int k, const int* r) {
-      StartFace& face = this->FaceTileList[next[tile]++];
-      std::copy(r, r + 4, face.Range);
-      face.Tetra = t;
-      face.Face = k;
-    });
+  // Calls f(tile, t, k, range) for each tile of each entry face k of the
+  // cells the start plane does not cut (with `starts`), in cell and face
+  // order, and cell(tile, t) for each tile of each other cell still listed.
+  auto forEntryFaceTiles = [&](auto&& f) {
     for (vtkIdType t = 0; t < nt; ++t)
     {
-      visible[t] = visible[t] && (this->StartFlags[t] & CutByStart);
-    }
-  }
-  this->TileStart.assign(tiles + 1, 0);
-  for (vtkIdType t = 0; t < nt; ++t)
-  {
-    if (!visible[t])
-    {
-      continue;
-    }
-    const int* r = this->Ranges.data() + 4 * t;
-    for (int ty = r[2] / ts; ty <= r[3] / ts; ++ty)
-    {
-      for (int tx = r[0] / ts; tx <= r[1] / ts; ++tx)
+      const unsigned char flags = starts ? this->StartFlags[t] : 0;
+      if (!visible[t] || !starts || (flags & CutByStart))
       {
-        ++this->TileStart[ty * tilesX + tx + 1];
+        continue;
+      }
+      for (int k = 0; k < 4; ++k)
+      {
+        if (flags & (1 << k))
+        {
+          const int* r = this->FaceRanges.data() + 16 * t + 4 * k;
+          ForTiles(r, ts, tilesX, [&](int tile) { f(tile, t, k, r); });
+        }
       }
     }
-  }
-  for (size_t k = 1; k < this->TileStart.size(); ++k)
-  {
-    this->TileStart[k] += this->TileStart[k - 1];
-  }
-  this->TileList.resize(static_cast<size_t>(this->TileStart.back()));
-  std::vector<vtkIdType>& fill = this->Fill;
-  fill.assign(this->TileStart.begin(), this->TileStart.end() - 1);
-  for (vtkIdType t = 0; t < nt; ++t) // in order: the lists are deterministic
-  {
-    if (!visible[t])
+  };
+  auto forCellTiles = [&](auto&& f) {
+    for (vtkIdType t = 0; t < nt; ++t)
     {
-      continue;
-    }
-    const int* r = this->Ranges.data() + 4 * t;
-    for (int ty = r[2] / ts; ty <= r[3] / ts; ++ty)
-    {
-      for (int tx = r[0] / ts; tx <= r[1] / ts; ++tx)
+      if (visible[t] && (!starts || (this->StartFlags[t] & CutByStart)))
       {
-        this->TileList[fill[ty * tilesX + tx]++] = t;
+        ForTiles(this->Ranges.data() + 4 * t, ts, tilesX, [&](int tile) { f(tile, t); });
       }
     }
-  }
+  };
+  // With `starts`, the entry faces of the cells not cut are listed as faces
+  // and those cells leave the cell lists, which keep the cut ones.
+  ListPerTile(tiles, this->FaceTileStart, this->FaceTileList, this->Fill, [&](auto&& put) {
+    forEntryFaceTiles([&](int tile, vtkIdType t, int k, const int* r) {
+      put(tile, StartFace{ { r[0], r[1], r[2], r[3] }, t, k });
+    });
+  });
+  ListPerTile(tiles, this->TileStart, this->TileList, this->Fill,
+    [&](auto&& put) { forCellTiles([&](int tile, vtkIdType t) { put(tile, t); }); });
 }
 
 //------------------------------------------------------------------------------
