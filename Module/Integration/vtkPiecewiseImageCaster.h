@@ -41,9 +41,10 @@ namespace vtkPiecewiseImageCaster
 /**
  * Cast the view.W x view.H pixels of `view` through `mesh` (at least one
  * tetrahedron) and write premultiplied RGBA, 4 floats per pixel, row j at
- * image + 4 W j, into `image`: every pixel, so `image` need not be cleared. `scalars` and `scalarType` (the data type of
- * the scalars' array: the integrator's near and far arrays are of it) feed
- * the integrator, already initialised. The segments of the tetrahedra
+ * image + 4 W j, into `image`: every pixel, so `image` need not be
+ * cleared. `scalars` and `scalarType` (the data type of the scalars' array:
+ * the integrator's near and far arrays are of it) feed the integrator,
+ * already initialised. The segments of the tetrahedra
  * `skip` marks (vtkPiecewiseRayTraversal::ClearCells(), or nullptr) are not
  * handed over: the walks pass through them. `bins` is scratch the caller
  * keeps from frame to frame (rebuilt for each view; kept, its memory need not

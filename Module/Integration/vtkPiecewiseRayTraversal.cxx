@@ -423,9 +423,7 @@ void Bins::Build(const vtkPiecewiseTetraMesh& mesh, const vtkPiecewiseCameraRays
         unsigned char entries =
           mesh.IsBoundary(t) ? EntryFaces(mesh, cam.data(), reach, view.Parallel, t) : 0;
         // Each entry face's own pixels (rays test only the faces, and only
-        // where they may cross them).
-        int* cell = this->Ranges.data() + 4 * t;
-        int faces[4] = { W, -1, H, -1 };
+        // where they may cross them: FaceTileList).
         for (int k = 0; k < 4; ++k)
         {
           if (!(entries & (1 << k)))
@@ -437,16 +435,7 @@ void Bins::Build(const vtkPiecewiseTetraMesh& mesh, const vtkPiecewiseCameraRays
           if (!view.ProjectPoints(cam.data(), face, 3, r))
           {
             entries = static_cast<unsigned char>(entries & ~(1 << k));
-            continue;
           }
-          faces[0] = std::min(faces[0], r[0]);
-          faces[1] = std::max(faces[1], r[1]);
-          faces[2] = std::min(faces[2], r[2]);
-          faces[3] = std::max(faces[3], r[3]);
-        }
-        if (!cut && entries)
-        {
-          std::copy(faces, faces + 4, cell);
         }
         this->StartFlags[t] = static_cast<unsigned char>(entries | (cut ? CutByStart : 0));
         visible[t] = this->StartFlags[t] != 0;
@@ -455,9 +444,10 @@ void Bins::Build(const vtkPiecewiseTetraMesh& mesh, const vtkPiecewiseCameraRays
   });
   const int tilesX = this->TilesX;
   const size_t tiles = static_cast<size_t>(tilesX) * this->TilesY;
-  // Calls f(tile, t, k, range) for each tile of each entry face k of the
-  // cells the start plane does not cut (with `starts`), in cell and face
-  // order, and cell(tile, t) for each tile of each other cell still listed.
+  // forEntryFaceTiles calls f(tile, t, k, range) for each tile of each
+  // entry face k of the cells the start plane does not cut (with `starts`),
+  // forCellTiles f(tile, t) for each tile of each other listed cell; both in
+  // cell (and face) order.
   auto forEntryFaceTiles = [&](auto&& f) {
     for (vtkIdType t = 0; t < nt; ++t)
     {

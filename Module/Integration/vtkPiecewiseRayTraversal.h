@@ -81,8 +81,7 @@ struct Bins
   std::vector<unsigned char> StartFlags;
   static constexpr unsigned char CutByStart = 16;
   /// With `starts`, the pixel range of each face in StartFlags (16 per
-  /// tetrahedron, face k at 4 k); the tetrahedron's range is then their
-  /// union, or its own where the start plane cuts it.
+  /// tetrahedron, face k at 4 k), from which FaceTileList is made.
   std::vector<int> FaceRanges;
   /**
    * Bin the tetrahedra; with `starts`, only where a walk may start: the
@@ -114,10 +113,6 @@ struct Bins
   bool Covers(vtkIdType t, int i, int j) const
   {
     return InRange(this->Ranges.data() + 4 * t, i, j);
-  }
-  bool FaceCovers(vtkIdType t, int k, int i, int j) const
-  {
-    return InRange(this->FaceRanges.data() + 16 * t + 4 * k, i, j);
   }
   static bool InRange(const int* r, int i, int j)
   {
